@@ -1,0 +1,84 @@
+cmake_minimum_required(VERSION 3.16)
+project(Ricci_flow VERSION 0.1.0 LANGUAGES CXX)
+
+# Header-only CGAL-style package: one INTERFACE target, examples/tests/benchmarks as options.
+option(RICCI_FLOW_BUILD_EXAMPLES "Build the example programs and the ricci_flow program" ON)
+option(RICCI_FLOW_BUILD_TESTS "Build the test suite (ctest)" ON)
+option(RICCI_FLOW_BUILD_BENCHMARKS "Build the benchmark programs" OFF)
+option(RICCI_FLOW_USE_CHOLMOD "Use CHOLMOD (SuiteSparse) when it is found" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+find_package(CGAL 5.5 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(ZLIB)
+
+add_library(CGAL_Ricci_flow INTERFACE)
+add_library(Ricci_flow::Ricci_flow ALIAS CGAL_Ricci_flow)
+target_include_directories(CGAL_Ricci_flow INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_compile_features(CGAL_Ricci_flow INTERFACE cxx_std_17)
+target_link_libraries(CGAL_Ricci_flow INTERFACE CGAL::CGAL Eigen3::Eigen)
+target_compile_definitions(CGAL_Ricci_flow INTERFACE CGAL_EIGEN3_ENABLED)
+
+# Optional: CHOLMOD supernodal Cholesky (Debian: libsuitesparse-dev)
+if(RICCI_FLOW_USE_CHOLMOD)
+  find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+  find_library(CHOLMOD_LIBRARY cholmod)
+  if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
+    message(STATUS "Ricci_flow: CHOLMOD found (${CHOLMOD_LIBRARY})")
+    add_library(Ricci_flow_cholmod INTERFACE)
+    target_include_directories(Ricci_flow_cholmod INTERFACE ${CHOLMOD_INCLUDE_DIR})
+    target_link_libraries(Ricci_flow_cholmod INTERFACE ${CHOLMOD_LIBRARY})
+    target_compile_definitions(Ricci_flow_cholmod INTERFACE CGAL_RICCI_FLOW_USE_CHOLMOD)
+    set(RICCI_FLOW_HAS_CHOLMOD TRUE)
+  else()
+    message(STATUS "Ricci_flow: CHOLMOD not found, using Eigen's SimplicialLDLT")
+  endif()
+endif()
+
+# What the programs link: the package, zlib for .gz meshes, CHOLMOD if available.
+add_library(Ricci_flow_programs INTERFACE)
+target_link_libraries(Ricci_flow_programs INTERFACE CGAL_Ricci_flow)
+if(ZLIB_FOUND)
+  target_link_libraries(Ricci_flow_programs INTERFACE ZLIB::ZLIB)
+  target_compile_definitions(Ricci_flow_programs INTERFACE CGAL_RICCI_FLOW_HAS_ZLIB)
+endif()
+if(RICCI_FLOW_HAS_CHOLMOD)
+  target_link_libraries(Ricci_flow_programs INTERFACE Ricci_flow_cholmod)
+endif()
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(Ricci_flow_programs INTERFACE -Wall -Wextra)
+endif()
+
+if(RICCI_FLOW_BUILD_EXAMPLES)
+  add_subdirectory(examples/Ricci_flow)
+endif()
+if(RICCI_FLOW_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test/Ricci_flow)
+endif()
+if(RICCI_FLOW_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark/Ricci_flow)
+endif()
+
+# Installation: headers + a CMake package config (find_package(Ricci_flow))
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/CGAL DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS CGAL_Ricci_flow EXPORT Ricci_flowTargets)
+install(EXPORT Ricci_flowTargets NAMESPACE Ricci_flow:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Ricci_flow)
+configure_package_config_file(cmake/Ricci_flowConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/Ricci_flowConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Ricci_flow)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/Ricci_flowConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/Ricci_flowConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/Ricci_flowConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Ricci_flow)

@@ -1,0 +1,25 @@
+// Copyright (c) 2026 Ricci_flow contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s): Ricci_flow developers
+
+#ifndef CGAL_RICCI_FLOW_H
+#define CGAL_RICCI_FLOW_H
+
+/// \file Ricci_flow.h
+/// Umbrella header of the Ricci_flow package (everything but the IO headers).
+
+#include <CGAL/Ricci_flow/Status.h>
+#include <CGAL/Ricci_flow/Polygon_soup.h>
+#include <CGAL/Ricci_flow/check_polygon_soup.h>
+#include <CGAL/Ricci_flow/Intrinsic_triangulation.h>
+#include <CGAL/Ricci_flow/make_intrinsic_triangulation.h>
+#include <CGAL/Ricci_flow/parameters.h>
+#include <CGAL/Ricci_flow/Flow_result.h>
+#include <CGAL/Ricci_flow/Flow_settings.h>
+#include <CGAL/Ricci_flow/Flow_target.h>
+#include <CGAL/Ricci_flow/compute_ricci_flow.h>
+#include <CGAL/Ricci_flow/layout_planar.h>
+#include <CGAL/Ricci_flow/ricci_flow_parameterization.h>
+
+#endif // CGAL_RICCI_FLOW_H

@@ -1,0 +1,74 @@
+// Copyright (c) 2026 Ricci_flow contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s): Ricci_flow developers
+
+#ifndef CGAL_RICCI_FLOW_FLOW_RESULT_H
+#define CGAL_RICCI_FLOW_FLOW_RESULT_H
+
+/// \file Flow_result.h
+/// What a flow returns, what its visitor sees, and the default (empty) visitor.
+
+#include <CGAL/Ricci_flow/Status.h>
+
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Ricci_flow {
+
+/*!
+\ingroup PkgRicciFlowRef
+The outcome of a Ricci flow.
+*/
+struct Flow_result
+{
+  Status status = Status::OK;          ///< `Status::OK` when max |k - k_target| <= accuracy
+  std::string message;                 ///< `status_message(status)`, with details
+  std::size_t iterations = 0;          ///< Newton steps or gradient-flow steps taken
+  std::size_t factorizations = 0;      ///< numerical sparse factorizations
+  std::size_t linear_solves = 0;       ///< triangular solves with a factor
+  std::size_t evaluations = 0;         ///< evaluations of k(u), line-search trial points included
+  double max_curvature_error = std::numeric_limits<double>::quiet_NaN(); ///< final max |k - k_target| over vertices with a curvature target
+  double seconds = 0;                  ///< wall-clock seconds of the flow
+  explicit operator bool() const { return status == Status::OK; } ///< `status == Status::OK`
+};
+
+/*!
+\ingroup PkgRicciFlowRef
+The state of a flow as the visitor sees it after each iteration. All arrays are indexed by the
+intrinsic triangulation's vertex and edge indices and are valid only during the call.
+*/
+struct Flow_state
+{
+  std::size_t iteration = 0;                 ///< 0 for the initial state, then 1, 2, ...
+  double step = 0;                           ///< accepted step length t (Newton) or time step (gradient flow)
+  double max_curvature_error = 0;            ///< max |k - k_target| over vertices with a curvature target
+  const std::vector<double>* u = nullptr;           ///< conformal factors, per vertex
+  const std::vector<double>* lengths = nullptr;     ///< current edge lengths, per edge
+  const std::vector<double>* curvature = nullptr;   ///< current curvature k, per vertex
+};
+
+/*!
+\ingroup PkgRicciFlowRef
+\cgalModels `RicciFlowVisitor`
+
+The default visitor: does nothing and never stops the flow. Derive from it and hide the
+functions you need. The visitor is passed by value; pass `std::ref(v)` to keep its state.
+*/
+struct Default_flow_visitor
+{
+  /// called once with the initial state (iteration 0)
+  void on_start(const Flow_state&) {}
+  /// called after every iteration; return `false` to stop the flow with `Status::INTERRUPTED`
+  bool on_iteration(const Flow_state&) { return true; }
+  /// called once at the end, also on failure
+  void on_finish(const Flow_result&) {}
+};
+
+} // namespace Ricci_flow
+} // namespace CGAL
+
+#endif // CGAL_RICCI_FLOW_FLOW_RESULT_H

@@ -1,0 +1,238 @@
+// Copyright (c) 2026 Ricci_flow contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s): Ricci_flow developers
+
+#ifndef CGAL_RICCI_FLOW_INTRINSIC_TRIANGULATION_H
+#define CGAL_RICCI_FLOW_INTRINSIC_TRIANGULATION_H
+
+/// \file Intrinsic_triangulation.h
+/// The compact, index-based triangulation on which all numerics of the package run.
+
+#include <CGAL/Ricci_flow/Polygon_soup.h>
+#include <CGAL/Ricci_flow/Status.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Ricci_flow {
+
+/*!
+\ingroup PkgRicciFlowRef
+
+An intrinsic triangulation: connectivity, edge lengths and the correspondence to the input,
+stored in flat arrays and independent of the input mesh type.
+
+<b>Halfedges.</b> Face `f` owns the three halfedges `3f`, `3f+1`, `3f+2`, in counter-clockwise
+order; halfedge `h` goes from `origin(h)` to `target(h) = origin(next(h))`. A halfedge on the
+boundary has no twin (`twin(h) == null()`); there are no separate boundary halfedges. Because
+connectivity lives only in `twin` and `origin`, the structure holds multi-edges and self-loops
+(which intrinsic edge flips create) and the double of a surface with boundary (whose mirrored faces
+are glued along the boundary through `twin`).
+
+<b>Corners.</b> Corner `c` is identified with halfedge `c`: it is the corner of face `c/3` at
+vertex `origin(c)`, and the edge opposite it is `next(c)`.
+
+<b>Per-edge data.</b> Each edge has an index; `edge(h)` gives it for both of its halfedges, and
+`length(e)` its length. Later stages (flips, circle packings) attach further per-edge arrays
+indexed the same way (lambda-lengths, scheme coefficients, constrained flags).
+
+<b>Correspondence.</b> `input_vertex(v)` is the index of `v` in the input vertex order, and
+`input_face(f)` the index of the input face that `f` was built from (valid until the first flip).
+
+The class does not keep a reference to the input; it never modifies it.
+*/
+class Intrinsic_triangulation
+{
+public:
+  /// index type of vertices, halfedges, edges and faces
+  typedef std::uint32_t Index;
+
+  /// the index meaning "no element" (a boundary halfedge's twin)
+  static constexpr Index null() { return (std::numeric_limits<Index>::max)(); }
+
+  /// \name Construction
+  /// @{
+
+  /// an empty triangulation
+  Intrinsic_triangulation() {}
+
+  /*!
+  builds the triangulation of a checked soup: `triangles` index into `input_vertex_count`
+  input vertices, `lengths[3f+k]` is the length of the edge from corner `k` to corner `k+1` of
+  triangle `f`. Vertices that no triangle uses get no intrinsic vertex.
+
+  \pre the soup passed `check_polygon_soup()` (manifold, consistently oriented triangles).
+  \return `Status::OK`, or `Status::NOT_MANIFOLD_EDGE` / `Status::INCONSISTENT_ORIENTATION` if
+  the precondition is violated after all (the triangulation is then left empty).
+  */
+  Status build(std::size_t input_vertex_count,
+               const std::vector<std::array<std::size_t, 3> >& triangles,
+               const std::vector<double>& lengths)
+  {
+    clear();
+    const std::size_t nf = triangles.size();
+    // compact vertex numbering in input order
+    std::vector<Index> new_index(input_vertex_count, null());
+    for(const auto& t : triangles)
+      for(std::size_t k = 0; k < 3; ++k) new_index[t[k]] = 0;
+    for(std::size_t v = 0; v < input_vertex_count; ++v)
+      if(new_index[v] != null()) { new_index[v] = Index(input_vertex_.size()); input_vertex_.push_back(Index(v)); }
+
+    origin_.resize(3 * nf);
+    for(std::size_t f = 0; f < nf; ++f)
+      for(std::size_t k = 0; k < 3; ++k) origin_[3 * f + k] = new_index[triangles[f][k]];
+    input_face_.resize(nf);
+    for(std::size_t f = 0; f < nf; ++f) input_face_[f] = Index(f);
+
+    // pair halfedges by sorting (deterministic, no hashing)
+    std::vector<std::tuple<Index, Index, Index> > keys; keys.reserve(3 * nf);
+    for(Index h = 0; h < Index(3 * nf); ++h) {
+      Index a = origin_[h], b = origin_[next(h)];
+      keys.emplace_back((std::min)(a, b), (std::max)(a, b), h);
+    }
+    std::sort(keys.begin(), keys.end());
+    twin_.assign(3 * nf, null());
+    edge_.assign(3 * nf, null());
+    for(std::size_t i = 0; i < keys.size();) {
+      std::size_t j = i + 1;
+      while(j < keys.size() && std::get<0>(keys[j]) == std::get<0>(keys[i]) &&
+            std::get<1>(keys[j]) == std::get<1>(keys[i])) ++j;
+      const Index h0 = std::get<2>(keys[i]);
+      const Index e = Index(edge_halfedge_.size());
+      if(j - i > 2) { clear(); return Status::NOT_MANIFOLD_EDGE; }
+      if(j - i == 2) {
+        const Index h1 = std::get<2>(keys[i + 1]);
+        if(origin_[h0] == origin_[h1]) { clear(); return Status::INCONSISTENT_ORIENTATION; }
+        twin_[h0] = h1; twin_[h1] = h0;
+        edge_[h0] = e; edge_[h1] = e;
+      } else {
+        edge_[h0] = e;
+      }
+      edge_halfedge_.push_back(h0);
+      length_.push_back(lengths[h0]);
+      i = j;
+    }
+    // one outgoing halfedge per vertex; the boundary one for boundary vertices
+    vertex_halfedge_.assign(input_vertex_.size(), null());
+    is_boundary_vertex_.assign(input_vertex_.size(), 0);
+    for(Index h = 0; h < Index(3 * nf); ++h) {
+      const Index v = origin_[h];
+      if(vertex_halfedge_[v] == null()) vertex_halfedge_[v] = h;
+      if(twin_[h] == null()) { vertex_halfedge_[v] = h; is_boundary_vertex_[v] = 1; }
+    }
+    return Status::OK;
+  }
+
+  /// removes everything
+  void clear()
+  {
+    origin_.clear(); twin_.clear(); edge_.clear(); edge_halfedge_.clear(); length_.clear();
+    vertex_halfedge_.clear(); is_boundary_vertex_.clear(); input_vertex_.clear(); input_face_.clear();
+  }
+  /// @}
+
+  /// \name Sizes
+  /// @{
+  std::size_t number_of_vertices() const { return input_vertex_.size(); }   ///< vertices used by faces
+  std::size_t number_of_faces() const { return origin_.size() / 3; }         ///< triangles
+  std::size_t number_of_halfedges() const { return origin_.size(); }         ///< 3 per face
+  std::size_t number_of_edges() const { return edge_halfedge_.size(); }      ///< interior + boundary edges
+  /// V - E + F
+  long euler_characteristic() const
+  { return long(number_of_vertices()) - long(number_of_edges()) + long(number_of_faces()); }
+  /// @}
+
+  /// \name Connectivity
+  /// @{
+  static Index next(Index h) { return (h % 3 == 2) ? h - 2 : h + 1; }          ///< next halfedge in the face
+  static Index prev(Index h) { return (h % 3 == 0) ? h + 2 : h - 1; }          ///< previous halfedge in the face
+  static Index face(Index h) { return h / 3; }                                  ///< face of a halfedge
+  static Index halfedge(Index f, int k) { return 3 * f + Index(k); }            ///< k-th halfedge of face f
+  Index twin(Index h) const { return twin_[h]; }                                ///< opposite halfedge or `null()`
+  Index origin(Index h) const { return origin_[h]; }                            ///< tail vertex
+  Index target(Index h) const { return origin_[next(h)]; }                      ///< head vertex
+  Index apex(Index h) const { return origin_[prev(h)]; }                        ///< vertex opposite h in its face
+  Index edge(Index h) const { return edge_[h]; }                                ///< edge of a halfedge
+  Index edge_halfedge(Index e) const { return edge_halfedge_[e]; }              ///< a halfedge of edge e
+  bool is_boundary_halfedge(Index h) const { return twin_[h] == null(); }       ///< no face on the other side
+  bool is_boundary_edge(Index e) const { return twin_[edge_halfedge_[e]] == null(); } ///< one face only
+  bool is_boundary_vertex(Index v) const { return is_boundary_vertex_[v] != 0; }///< on a boundary
+  /// an outgoing halfedge of v; for a boundary vertex, the outgoing boundary halfedge
+  Index vertex_halfedge(Index v) const { return vertex_halfedge_[v]; }
+  /// next outgoing halfedge around origin(h), clockwise; `null()` past the boundary
+  Index next_around_origin(Index h) const { return twin_[prev(h)]; }
+  /// the boundary halfedge that follows boundary halfedge h along its boundary loop
+  Index next_boundary_halfedge(Index h) const
+  {
+    Index g = next(h);
+    while(twin_[g] != null()) g = next(twin_[g]);
+    return g;
+  }
+  /// calls `f(h)` for every outgoing halfedge of v (boundary vertices: from the boundary halfedge on)
+  template <class F> void for_each_outgoing(Index v, F f) const
+  {
+    const Index start = vertex_halfedge_[v];
+    Index h = start;
+    do { f(h); h = twin_[prev(h)]; } while(h != null() && h != start);
+  }
+  /// number of boundary loops
+  std::size_t number_of_boundary_loops() const
+  {
+    std::vector<char> seen(origin_.size(), 0);
+    std::size_t loops = 0;
+    for(Index h = 0; h < Index(origin_.size()); ++h) {
+      if(twin_[h] != null() || seen[h]) continue;
+      ++loops;
+      Index g = h;
+      do { seen[g] = 1; g = next_boundary_halfedge(g); } while(g != h && !seen[g]);
+    }
+    return loops;
+  }
+  /// the halfedges of every boundary loop, each loop in order, loops ordered by their smallest halfedge
+  std::vector<std::vector<Index> > boundary_loops() const
+  {
+    std::vector<std::vector<Index> > loops;
+    std::vector<char> seen(origin_.size(), 0);
+    for(Index h = 0; h < Index(origin_.size()); ++h) {
+      if(twin_[h] != null() || seen[h]) continue;
+      loops.emplace_back();
+      Index g = h;
+      do { seen[g] = 1; loops.back().push_back(g); g = next_boundary_halfedge(g); } while(g != h && !seen[g]);
+    }
+    return loops;
+  }
+  /// @}
+
+  /// \name Metric and correspondence
+  /// @{
+  double length(Index e) const { return length_[e]; }                        ///< length of edge e
+  void set_length(Index e, double l) { length_[e] = l; }                     ///< sets the length of edge e
+  const std::vector<double>& lengths() const { return length_; }             ///< all edge lengths, by edge index
+  Index input_vertex(Index v) const { return input_vertex_[v]; }             ///< input index of vertex v
+  Index input_face(Index f) const { return input_face_[f]; }                 ///< input index of face f
+  /// @}
+
+private:
+  std::vector<Index> origin_;            // per halfedge
+  std::vector<Index> twin_;              // per halfedge
+  std::vector<Index> edge_;              // per halfedge
+  std::vector<Index> edge_halfedge_;     // per edge
+  std::vector<double> length_;           // per edge
+  std::vector<Index> vertex_halfedge_;   // per vertex
+  std::vector<char> is_boundary_vertex_; // per vertex
+  std::vector<Index> input_vertex_;      // per vertex
+  std::vector<Index> input_face_;        // per face
+};
+
+} // namespace Ricci_flow
+} // namespace CGAL
+
+#endif // CGAL_RICCI_FLOW_INTRINSIC_TRIANGULATION_H

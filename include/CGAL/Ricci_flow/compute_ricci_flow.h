@@ -1,0 +1,221 @@
+// Copyright (c) 2026 Ricci_flow contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s): Ricci_flow developers
+
+#ifndef CGAL_RICCI_FLOW_COMPUTE_RICCI_FLOW_H
+#define CGAL_RICCI_FLOW_COMPUTE_RICCI_FLOW_H
+
+/// \file compute_ricci_flow.h
+/// Vertex-scaling (discrete Yamabe) Ricci flow to a prescribed curvature, by Newton's method or
+/// the gradient flow; on an intrinsic triangulation or directly on a `TriangleMesh`.
+
+#include <CGAL/Ricci_flow/Flow_result.h>
+#include <CGAL/Ricci_flow/Flow_settings.h>
+#include <CGAL/Ricci_flow/Flow_target.h>
+#include <CGAL/Ricci_flow/Intrinsic_triangulation.h>
+#include <CGAL/Ricci_flow/make_intrinsic_triangulation.h>
+#include <CGAL/Ricci_flow/parameters.h>
+#include <CGAL/Ricci_flow/internal/vertex_scaling_flow.h>
+
+#include <functional>
+#include <type_traits>
+#include <vector>
+
+namespace CGAL {
+namespace Ricci_flow {
+
+/*!
+\ingroup PkgRicciFlowRef
+
+runs the Euclidean vertex-scaling flow l_ij = exp((u_i + u_j)/2) l0_ij on `itr` (whose lengths
+are l0) until max |k - k_target| <= `settings.accuracy` over the vertices with a curvature target.
+
+`u` is the starting point on input (resized to the number of vertices and zero-filled if its size
+differs) and the result on output; vertices with a `SCALE` target keep their prescribed value.
+When no vertex has a `SCALE` target the Hessian has the constant vector as kernel: Newton keeps
+the first vertex with a curvature target at its starting value (the gauge). On success
+`final_lengths` (if given) receives the edge lengths of the final metric.
+
+Newton: the Hessian is the cotangent Laplacian of the current metric (exact for vertex scaling),
+assembled into a pattern analysed once; the line search accepts a step when the directional
+derivative of the convex energy has dropped to half its initial magnitude (it never evaluates the
+energy, which drowns in round-off near convergence) and halves the step when a face would break
+a triangle inequality (exact test). The gradient flow takes linearly implicit steps
+(I + dt H) du = dt (k_target - k).
+
+Fails with `check_target()`'s statuses, `TRIANGLE_INEQUALITY_VIOLATED` (the solution lies outside
+the metrics of this triangulation: it needs edge flips), `LINE_SEARCH_FAILED`, `SOLVER_FAILED`,
+`NOT_CONVERGED`, `TIME_LIMIT_REACHED` or `INTERRUPTED`; `u` then holds the last accepted iterate.
+*/
+inline Flow_result compute_ricci_flow(const Intrinsic_triangulation& itr, const Flow_target& target,
+                                      std::vector<double>& u, const Flow_settings& settings = Flow_settings(),
+                                      const Flow_callbacks& callbacks = Flow_callbacks(),
+                                      std::vector<double>* final_lengths = nullptr)
+{
+  Flow_result r;
+  std::string msg;
+  if(!(settings.accuracy > 0) || !(settings.max_seconds > 0)) {
+    r.status = Status::INVALID_PARAMETER;
+    r.message = std::string(status_message(r.status)) + " (accuracy and time limit must be positive)";
+    return r;
+  }
+  const Status ts = check_target(itr, target, 0.5 * settings.accuracy, &msg);
+  if(ts != Status::OK) { r.status = ts; r.message = msg; return r; }
+  internal::Vertex_scaling_flow flow(itr, target, settings, callbacks);
+  r = flow.run(u);
+  if(final_lengths) *final_lengths = flow.metric().lengths();
+  return r;
+}
+
+namespace internal {
+
+template <class V> V& unwrap_visitor(V& v) { return v; }
+template <class V> V& unwrap_visitor(std::reference_wrapper<V>& v) { return v.get(); }
+template <class V> V& unwrap_visitor(const std::reference_wrapper<V>& v) { return v.get(); }
+
+/// wraps a visitor (or a `std::reference_wrapper` to one) into type-erased callbacks
+template <class Visitor>
+Flow_callbacks make_callbacks(Visitor& visitor)
+{
+  Flow_callbacks cb;
+  cb.on_start = [&visitor](const Flow_state& s) { unwrap_visitor(visitor).on_start(s); };
+  cb.on_iteration = [&visitor](const Flow_state& s) { return bool(unwrap_visitor(visitor).on_iteration(s)); };
+  cb.on_finish = [&visitor](const Flow_result& r) { unwrap_visitor(visitor).on_finish(r); };
+  return cb;
+}
+
+/// reads the flow settings from named parameters
+template <class NamedParameters>
+Flow_settings flow_settings_from(const NamedParameters& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  Flow_settings s;
+  s.method = choose_parameter(get_parameter(np, Ricci_flow::internal_np::flow_method), Flow_method::NEWTON);
+  s.accuracy = choose_parameter(get_parameter(np, CGAL::internal_np::accuracy), 1e-10);
+  s.max_iterations = std::size_t(choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 0));
+  s.max_seconds = choose_parameter(get_parameter(np, CGAL::internal_np::maximum_running_time), std::numeric_limits<double>::infinity());
+  s.time_step = choose_parameter(get_parameter(np, Ricci_flow::internal_np::time_step), 0.5);
+  return s;
+}
+
+/// builds the target of the mesh-level functions from named parameters
+template <class TriangleMesh, class NamedParameters>
+Status flow_target_from(const TriangleMesh& tm, const Intrinsic_triangulation& itr,
+                        const Mesh_correspondence<TriangleMesh>& corr, const NamedParameters& np,
+                        Flow_target& target, std::string& message)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  (void)tm;
+  const Boundary_condition bc = choose_parameter(get_parameter(np, Ricci_flow::internal_np::boundary_condition), Boundary_condition::FREE);
+  constexpr bool has_map = !CGAL::parameters::is_default_parameter<NamedParameters, Ricci_flow::internal_np::target_curvature_map_t>::value;
+  std::vector<double> k(itr.number_of_vertices(), 0.0);
+  if constexpr(has_map) {
+    auto kmap = get_parameter(np, Ricci_flow::internal_np::target_curvature_map);
+    for(std::size_t v = 0; v < k.size(); ++v)
+      k[v] = double(get(kmap, corr.vertices[itr.input_vertex(Intrinsic_triangulation::Index(v))]));
+  }
+  if(bc == Boundary_condition::PRESCRIBED_CURVATURE) {
+    if(!has_map) {
+      message = std::string(status_message(Status::INVALID_PARAMETER)) + " (PRESCRIBED_CURVATURE needs a target_curvature_map)";
+      return Status::INVALID_PARAMETER;
+    }
+    target = make_curvature_target(itr, k);
+  } else {
+    target = make_free_boundary_target(itr, k);
+  }
+  return Status::OK;
+}
+
+template <class NamedParameters, class Tag>
+struct Has_parameter : std::integral_constant<bool, !CGAL::parameters::is_default_parameter<NamedParameters, Tag>::value> {};
+
+/// writes u (per vertex) and lengths (per edge) into the optional output maps
+template <class TriangleMesh, class NamedParameters>
+void write_metric(const TriangleMesh& tm, const Intrinsic_triangulation& itr,
+                  const Mesh_correspondence<TriangleMesh>& corr,
+                  const std::vector<double>& u, const std::vector<double>& lengths, const NamedParameters& np)
+{
+  using CGAL::parameters::get_parameter;
+  typedef Intrinsic_triangulation::Index Index;
+  if constexpr(Has_parameter<NamedParameters, Ricci_flow::internal_np::vertex_conformal_factor_map_t>::value) {
+    auto umap = get_parameter(np, Ricci_flow::internal_np::vertex_conformal_factor_map);
+    for(Index v = 0; v < Index(itr.number_of_vertices()); ++v) put(umap, corr.vertices[itr.input_vertex(v)], u[v]);
+  }
+  if constexpr(Has_parameter<NamedParameters, Ricci_flow::internal_np::edge_length_map_t>::value) {
+    auto lmap = get_parameter(np, Ricci_flow::internal_np::edge_length_map);
+    for(Index h = 0; h < Index(itr.number_of_halfedges()); ++h) {
+      // intrinsic halfedge 3f+k is input halfedge corner_halfedges[3f+(k+1)%3] (no flips yet)
+      put(lmap, edge(corr.corner_halfedges[Intrinsic_triangulation::next(h)], tm), lengths[itr.edge(h)]);
+    }
+  }
+}
+
+/// the visitor of the named parameters, or the default one
+template <class NamedParameters>
+auto visitor_from(const NamedParameters& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  return choose_parameter(get_parameter(np, CGAL::internal_np::visitor), Default_flow_visitor());
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgRicciFlowRef
+
+checks `tm`, builds its intrinsic triangulation and runs `compute_ricci_flow()` on it with the
+target given by the named parameters; writes the conformal factors and the final edge lengths
+into the output maps. `tm` is never modified; on failure nothing is written.
+
+Works for every connected, orientable, manifold triangle mesh (closed or with boundary) whose
+target is admissible: with the free boundary (default) u = 0 on the boundary and the interior
+targets are the map's values (0, flat, without a map); with
+`Boundary_condition::PRESCRIBED_CURVATURE` the map gives every vertex's target, which must
+satisfy Gauss-Bonnet.
+
+\tparam TriangleMesh a model of `FaceListGraph` (`CGAL::Surface_mesh`, `CGAL::Polyhedron_3`, ...)
+
+\cgalNamedParamsBegin
+  \cgalParamNBegin{vertex_point_map} \cgalParamDescription{input positions} \cgalParamDefault{`get(CGAL::vertex_point, tm)`} \cgalParamNEnd
+  \cgalParamNBegin{vertex_index_map} \cgalParamDescription{vertex numbering} \cgalParamDefault{the mesh's, or a dynamic one} \cgalParamNEnd
+  \cgalParamNBegin{target_curvature_map} \cgalParamDescription{readable vertex map to `double`: target curvature (radians)} \cgalParamDefault{0 inside} \cgalParamNEnd
+  \cgalParamNBegin{boundary_condition} \cgalParamDescription{`Boundary_condition::FREE` or `PRESCRIBED_CURVATURE`} \cgalParamDefault{`FREE`} \cgalParamNEnd
+  \cgalParamNBegin{flow_method} \cgalParamDescription{`Flow_method::NEWTON` or `GRADIENT_FLOW`} \cgalParamDefault{`NEWTON`} \cgalParamNEnd
+  \cgalParamNBegin{accuracy} \cgalParamDescription{max |k - k_target| to reach} \cgalParamDefault{1e-10} \cgalParamNEnd
+  \cgalParamNBegin{number_of_iterations} \cgalParamDescription{iteration cap} \cgalParamDefault{100 (Newton), 100000 (gradient flow)} \cgalParamNEnd
+  \cgalParamNBegin{maximum_running_time} \cgalParamDescription{seconds} \cgalParamDefault{no limit} \cgalParamNEnd
+  \cgalParamNBegin{time_step} \cgalParamDescription{gradient-flow time step} \cgalParamDefault{0.5} \cgalParamNEnd
+  \cgalParamNBegin{visitor} \cgalParamDescription{a model of `RicciFlowVisitor` (or `std::ref` to one)} \cgalParamDefault{`Default_flow_visitor`} \cgalParamNEnd
+  \cgalParamNBegin{vertex_conformal_factor_map} \cgalParamDescription{writable vertex map to `double`: u} \cgalParamDefault{not written} \cgalParamNEnd
+  \cgalParamNBegin{edge_length_map} \cgalParamDescription{writable edge map to `double`: final lengths} \cgalParamDefault{not written} \cgalParamNEnd
+  \cgalParamNBegin{allow_isolated_vertices} \cgalParamDescription{accept vertices without faces (left unwritten)} \cgalParamDefault{`false`} \cgalParamNEnd
+\cgalNamedParamsEnd
+*/
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+Flow_result compute_ricci_flow(const TriangleMesh& tm, const NamedParameters& np = CGAL::parameters::default_values())
+{
+  Flow_result r;
+  Intrinsic_triangulation itr;
+  Mesh_correspondence<TriangleMesh> corr;
+  const Input_report in = make_intrinsic_triangulation(tm, itr, corr, np);
+  if(!in) { r.status = in.status; r.message = in.message; return r; }
+  Flow_target target;
+  std::string msg;
+  const Status ts = internal::flow_target_from(tm, itr, corr, np, target, msg);
+  if(ts != Status::OK) { r.status = ts; r.message = msg; return r; }
+  auto visitor = internal::visitor_from(np);
+  const Flow_callbacks cb = internal::make_callbacks(visitor);
+  std::vector<double> u, lengths;
+  r = compute_ricci_flow(itr, target, u, internal::flow_settings_from(np), cb, &lengths);
+  if(r) internal::write_metric(tm, itr, corr, u, lengths, np);
+  return r;
+}
+
+} // namespace Ricci_flow
+} // namespace CGAL
+
+#endif // CGAL_RICCI_FLOW_COMPUTE_RICCI_FLOW_H

@@ -1,0 +1,144 @@
+// Copyright (c) 2026 Ricci_flow contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s): Ricci_flow developers
+
+#ifndef CGAL_RICCI_FLOW_INTERNAL_VERTEX_SCALING_METRIC_H
+#define CGAL_RICCI_FLOW_INTERNAL_VERTEX_SCALING_METRIC_H
+
+// Euclidean vertex scaling on an intrinsic triangulation: l_ij = exp((u_i + u_j)/2) l0_ij,
+// corner angles, curvature and the Hessian (cotangent Laplacian) assembled into a fixed sparse
+// pattern. Flat arrays only; nothing here depends on the input mesh type.
+
+#include <CGAL/Ricci_flow/Intrinsic_triangulation.h>
+#include <CGAL/Ricci_flow/internal/euclidean_triangle.h>
+#include <CGAL/Ricci_flow/internal/exact_predicates.h>
+#include <CGAL/Ricci_flow/internal/Sparse_cholesky.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace CGAL {
+namespace Ricci_flow {
+namespace internal {
+
+constexpr double pi = 3.14159265358979323846;
+
+class Vertex_scaling_metric
+{
+public:
+  typedef Intrinsic_triangulation::Index Index;
+  typedef Sparse_cholesky::Matrix Matrix;
+
+  explicit Vertex_scaling_metric(const Intrinsic_triangulation& itr)
+    : itr_(itr), length_(itr.number_of_edges()), angle_(itr.number_of_halfedges()),
+      cot_(itr.number_of_halfedges()), curvature_(itr.number_of_vertices())
+  {}
+
+  /// lengths, exact validity of every face, angles and curvature at u; false if a face is invalid
+  /// (the arrays are then partially updated)
+  bool evaluate(const std::vector<double>& u)
+  {
+    const std::size_t ne = itr_.number_of_edges();
+    for(Index e = 0; e < Index(ne); ++e) {
+      const Index h = itr_.edge_halfedge(e);
+      length_[e] = std::exp(0.5 * (u[itr_.origin(h)] + u[itr_.target(h)])) * itr_.length(e);
+    }
+    return evaluate_angles();
+  }
+
+  /// angles and curvature of the current lengths (set by evaluate() or set_lengths())
+  bool evaluate_angles()
+  {
+    const std::size_t nf = itr_.number_of_faces();
+    first_invalid_face_ = Intrinsic_triangulation::null();
+    for(Index f = 0; f < Index(nf); ++f) {
+      double l[3];
+      // l[k] = length opposite corner 3f+k = edge of halfedge next(3f+k)
+      for(int k = 0; k < 3; ++k) l[k] = length_[itr_.edge(Intrinsic_triangulation::next(3 * f + Index(k)))];
+      Euclidean_triangle_angles t;
+      if(!is_valid_euclidean_triangle(l[0], l[1], l[2]) || !euclidean_triangle_angles(l, t)) {
+        first_invalid_face_ = f;
+        return false;
+      }
+      for(int k = 0; k < 3; ++k) { angle_[3 * f + k] = t.angle[k]; cot_[3 * f + k] = t.cot[k]; }
+    }
+    const std::size_t nv = itr_.number_of_vertices();
+    for(Index v = 0; v < Index(nv); ++v) curvature_[v] = itr_.is_boundary_vertex(v) ? pi : 2 * pi;
+    for(Index c = 0; c < Index(3 * nf); ++c) curvature_[itr_.origin(c)] -= angle_[c];
+    return true;
+  }
+
+  /// replaces the current lengths (for metrics not given by u)
+  void set_lengths(const std::vector<double>& l) { length_ = l; }
+
+  /// cotangent weight of halfedge h: 1/2 cot of the angle opposite h
+  double half_cot(Index h) const { return 0.5 * cot_[Intrinsic_triangulation::prev(h)]; }
+
+  const std::vector<double>& lengths() const { return length_; }       ///< per edge
+  const std::vector<double>& angles() const { return angle_; }         ///< per corner
+  const std::vector<double>& curvature() const { return curvature_; }  ///< per vertex
+  Index first_invalid_face() const { return first_invalid_face_; }      ///< after a failed evaluation
+
+  // ---- Hessian on a subset of "free" vertices, in a fixed pattern ----
+
+  /// builds the lower-triangular pattern over the free vertices (`free_index[v]` = row, or -1)
+  void build_pattern(const std::vector<int>& free_index, int n_free, Matrix& H)
+  {
+    free_index_ = free_index;
+    std::vector<Eigen::Triplet<double, int> > trip;
+    trip.reserve(std::size_t(n_free) + itr_.number_of_halfedges());
+    for(int i = 0; i < n_free; ++i) trip.emplace_back(i, i, 0.0);
+    const std::size_t nh = itr_.number_of_halfedges();
+    for(Index h = 0; h < Index(nh); ++h) {
+      const int i = free_index[itr_.origin(h)], j = free_index[itr_.target(h)];
+      if(i >= 0 && j >= 0 && i != j) trip.emplace_back((std::max)(i, j), (std::min)(i, j), 0.0);
+    }
+    H.resize(n_free, n_free);
+    H.setFromTriplets(trip.begin(), trip.end());
+    H.makeCompressed();
+    diag_slot_.assign(std::size_t(n_free), -1);
+    off_slot_.assign(nh, -1);
+    auto slot = [&H](int row, int col) -> int {
+      const int* inner = H.innerIndexPtr();
+      const int b = H.outerIndexPtr()[col], e = H.outerIndexPtr()[col + 1];
+      const int* p = std::lower_bound(inner + b, inner + e, row);
+      return int(p - inner);
+    };
+    for(int i = 0; i < n_free; ++i) diag_slot_[std::size_t(i)] = slot(i, i);
+    for(Index h = 0; h < Index(nh); ++h) {
+      const int i = free_index[itr_.origin(h)], j = free_index[itr_.target(h)];
+      if(i >= 0 && j >= 0 && i != j) off_slot_[h] = slot((std::max)(i, j), (std::min)(i, j));
+    }
+  }
+
+  /// H <- identity_shift * I + scale * (Hessian of the current metric), values only
+  void assemble(Matrix& H, double identity_shift = 0.0, double scale = 1.0) const
+  {
+    double* val = H.valuePtr();
+    std::fill(val, val + H.nonZeros(), 0.0);
+    for(int s : diag_slot_) val[s] = identity_shift;
+    const std::size_t nh = itr_.number_of_halfedges();
+    for(Index h = 0; h < Index(nh); ++h) {
+      const double w = scale * half_cot(h);
+      const int i = free_index_[itr_.origin(h)], j = free_index_[itr_.target(h)];
+      if(i >= 0) val[diag_slot_[std::size_t(i)]] += w;
+      if(j >= 0) val[diag_slot_[std::size_t(j)]] += w;
+      if(off_slot_[h] >= 0) val[off_slot_[h]] -= w;
+      else if(i >= 0 && i == j) val[diag_slot_[std::size_t(i)]] -= 2 * w; // self-loop
+    }
+  }
+
+private:
+  const Intrinsic_triangulation& itr_;
+  std::vector<double> length_, angle_, cot_, curvature_;
+  Index first_invalid_face_ = Intrinsic_triangulation::null();
+  std::vector<int> free_index_, diag_slot_, off_slot_;
+};
+
+} // namespace internal
+} // namespace Ricci_flow
+} // namespace CGAL
+
+#endif // CGAL_RICCI_FLOW_INTERNAL_VERTEX_SCALING_METRIC_H

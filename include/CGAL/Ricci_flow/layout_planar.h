@@ -1,0 +1,274 @@
+// Copyright (c) 2026 Ricci_flow contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s): Ricci_flow developers
+
+#ifndef CGAL_RICCI_FLOW_LAYOUT_PLANAR_H
+#define CGAL_RICCI_FLOW_LAYOUT_PLANAR_H
+
+/// \file layout_planar.h
+/// Planar layout of a flat metric on a disk (or a disk cut open along a cut graph), per corner,
+/// with exact injectivity checks.
+
+#include <CGAL/Ricci_flow/Intrinsic_triangulation.h>
+#include <CGAL/Ricci_flow/Status.h>
+#include <CGAL/Ricci_flow/internal/euclidean_triangle.h>
+#include <CGAL/Ricci_flow/internal/layout_checks.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <deque>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Ricci_flow {
+
+/*!
+\ingroup PkgRicciFlowRef
+The outcome of a planar layout.
+*/
+struct Layout_result
+{
+  Status status = Status::OK;          ///< OK, WRONG_TOPOLOGY, TRIANGLE_INEQUALITY_VIOLATED, LAYOUT_NOT_INJECTIVE or LAYOUT_BOUNDARY_NOT_SIMPLE
+  std::string message;                 ///< `status_message(status)` with details
+  std::size_t flipped_faces = 0;       ///< faces that are not positively oriented (exact orientation test)
+  std::size_t boundary_intersections = 0; ///< pairs of boundary segments that intersect improperly (exact), 0 if counting stopped early
+  bool injective = false;              ///< both exact checks passed
+  bool per_vertex = false;             ///< every vertex has a single position (no cut was needed)
+  std::size_t cut_edges = 0;           ///< edges the layout was cut along
+  double max_relative_length_error = 0; ///< max over edges of | |uv_j - uv_i| - l_ij | / l_ij
+  explicit operator bool() const { return status == Status::OK; } ///< `status == Status::OK`
+};
+
+/*!
+\ingroup PkgRicciFlowRef
+
+marks a cut graph that connects every vertex of `cones` to the boundary: cone after cone (nearest
+first), the shortest edge path (Dijkstra on `lengths`) from the cone to the boundary or to the
+part of the cut already built. Cutting along it leaves a disk, on which a metric that is flat
+away from the cones lays out in the plane. Returns one flag per edge.
+
+\pre `itr` is a topological disk and the cones are interior vertices.
+*/
+inline std::vector<char> cut_cones_to_boundary(const Intrinsic_triangulation& itr,
+                                               const std::vector<double>& lengths,
+                                               const std::vector<Intrinsic_triangulation::Index>& cones)
+{
+  typedef Intrinsic_triangulation::Index Index;
+  const std::size_t nv = itr.number_of_vertices();
+  std::vector<char> cut(itr.number_of_edges(), 0);
+  std::vector<char> in_tree(nv, 0), is_cone(nv, 0);
+  for(Index v = 0; v < Index(nv); ++v) if(itr.is_boundary_vertex(v)) in_tree[v] = 1;
+  for(Index c : cones) is_cone[c] = 1;
+  std::size_t remaining = 0;
+  for(Index c : cones) if(!in_tree[c]) ++remaining;
+  while(remaining > 0) {
+    // multi-source Dijkstra from the current tree
+    std::vector<double> dist(nv, std::numeric_limits<double>::infinity());
+    std::vector<Index> via(nv, Intrinsic_triangulation::null()); // halfedge reaching the vertex
+    typedef std::pair<double, Index> QE;
+    std::priority_queue<QE, std::vector<QE>, std::greater<QE> > q;
+    for(Index v = 0; v < Index(nv); ++v) if(in_tree[v]) { dist[v] = 0; q.emplace(0.0, v); }
+    Index reached = Intrinsic_triangulation::null();
+    while(!q.empty()) {
+      const QE top = q.top(); q.pop();
+      const Index v = top.second;
+      if(top.first > dist[v]) continue;
+      if(is_cone[v] && !in_tree[v]) { reached = v; break; }
+      itr.for_each_outgoing(v, [&](Index h) {
+        auto relax = [&](Index g) { // g goes from v to w
+          const Index w = itr.target(g);
+          const double d = dist[v] + lengths[itr.edge(g)];
+          if(d < dist[w]) { dist[w] = d; via[w] = g; q.emplace(d, w); }
+        };
+        relax(h);
+        // boundary vertices: the incoming boundary halfedge's edge is not an outgoing halfedge
+        const Index p = Intrinsic_triangulation::prev(h);
+        if(itr.is_boundary_halfedge(p)) {
+          const Index w = itr.origin(p);
+          const double d = dist[v] + lengths[itr.edge(p)];
+          if(d < dist[w]) { dist[w] = d; via[w] = p; q.emplace(d, w); }
+        }
+      });
+    }
+    if(reached == Intrinsic_triangulation::null()) break; // unreachable: cannot happen on a connected disk
+    for(Index v = reached; !in_tree[v];) {
+      const Index g = via[v];
+      cut[itr.edge(g)] = 1;
+      in_tree[v] = 1;
+      if(is_cone[v]) --remaining;
+      v = (itr.target(g) == v) ? itr.origin(g) : itr.target(g);
+    }
+  }
+  return cut;
+}
+
+/*!
+\ingroup PkgRicciFlowRef
+
+lays out the metric `lengths` (per edge) of a disk in the plane, per corner: `corner_uv[c]` is the
+position of corner `c` (vertex `itr.origin(c)` in face `c/3`). The surface is cut along
+`cut_edges` (one flag per edge; empty = no cut) and along nothing else.
+
+Faces are placed by growing from a central face (the one farthest from the boundary in the dual
+graph) in breadth-first order, so that the error of each placement accumulates along a path of
+at most half the dual diameter; each new vertex is placed rigidly from its face's angle at an
+already placed vertex. Corners of one vertex that are not separated by a cut share one position.
+
+Then two exact tests (on the double coordinates): every face positively oriented, and the
+boundary polygon of the cut layout simple. The layout is injective iff both pass; otherwise the
+status says which failed (`corner_uv` is filled anyway).
+
+The metric must be flat at every vertex that is not on the boundary or on the cut (up to the
+flow's accuracy); the layout does not check this.
+*/
+inline Layout_result layout_planar(const Intrinsic_triangulation& itr, const std::vector<double>& lengths,
+                                   std::vector<std::array<double, 2> >& corner_uv,
+                                   const std::vector<char>& cut_edges = std::vector<char>())
+{
+  typedef Intrinsic_triangulation::Index Index;
+  const Index null = Intrinsic_triangulation::null();
+  Layout_result r;
+  const std::size_t nf = itr.number_of_faces(), nh = itr.number_of_halfedges();
+  auto fail = [&r](Status s, const std::string& d) { r.status = s; r.message = std::string(status_message(s)) + d; return r; };
+  if(nf == 0) return fail(Status::EMPTY_MESH, "");
+  auto is_cut = [&](Index h) { return itr.is_boundary_halfedge(h) || (!cut_edges.empty() && cut_edges[itr.edge(h)]); };
+  // the cut surface must be a single disk: one boundary loop, chi = 1
+  {
+    std::size_t ncut = 0;
+    for(std::size_t e = 0; e < cut_edges.size(); ++e) ncut += cut_edges[e] ? 1 : 0;
+    r.cut_edges = ncut;
+  }
+  // corner angles
+  std::vector<internal::Euclidean_triangle_angles> tri(nf);
+  for(Index f = 0; f < Index(nf); ++f) {
+    double l[3];
+    for(int k = 0; k < 3; ++k) l[k] = lengths[itr.edge(Intrinsic_triangulation::next(3 * f + Index(k)))];
+    if(!internal::is_valid_euclidean_triangle(l[0], l[1], l[2]) || !internal::euclidean_triangle_angles(l, tri[f]))
+      return fail(Status::TRIANGLE_INEQUALITY_VIOLATED, " (face " + std::to_string(itr.input_face(f)) + ")");
+  }
+  // wedges: corners around a vertex joined across uncut edges; corner c and corner next(twin(c))... :
+  // corner c is at origin(c); across the edge of halfedge c the same vertex has corner next(twin(c))
+  std::vector<Index> wedge(nh);
+  for(Index c = 0; c < Index(nh); ++c) wedge[c] = c;
+  std::function<Index(Index)> find = [&](Index x) { while(wedge[x] != x) { wedge[x] = wedge[wedge[x]]; x = wedge[x]; } return x; };
+  for(Index c = 0; c < Index(nh); ++c) {
+    if(is_cut(c)) continue;
+    const Index d = Intrinsic_triangulation::next(itr.twin(c)); // corner of origin(c) in the neighbour face
+    const Index a = find(c), b = find(d);
+    if(a != b) wedge[(std::max)(a, b)] = (std::min)(a, b);
+  }
+  for(Index c = 0; c < Index(nh); ++c) find(c);
+  // dual distance to the cut boundary, for the root
+  std::vector<int> depth(nf, -1);
+  std::deque<Index> dq;
+  for(Index f = 0; f < Index(nf); ++f)
+    for(int k = 0; k < 3; ++k) if(is_cut(3 * f + Index(k))) { depth[f] = 0; dq.push_back(f); break; }
+  if(dq.empty()) return fail(Status::WRONG_TOPOLOGY, " (a closed surface needs a cut graph to be laid out)");
+  while(!dq.empty()) {
+    const Index f = dq.front(); dq.pop_front();
+    for(int k = 0; k < 3; ++k) {
+      const Index h = 3 * f + Index(k);
+      if(is_cut(h)) continue;
+      const Index g = Intrinsic_triangulation::face(itr.twin(h));
+      if(depth[g] < 0) { depth[g] = depth[f] + 1; dq.push_back(g); }
+    }
+  }
+  Index root = 0;
+  for(Index f = 0; f < Index(nf); ++f) if(depth[f] > depth[root]) root = f;
+  // face growing
+  std::vector<std::array<double, 2> > wpos(nh);
+  std::vector<char> wset(nh, 0), placed(nf, 0);
+  auto set_w = [&](Index c, double x, double y) { Index w = wedge[c]; if(!wset[w]) { wset[w] = 1; wpos[w] = {{x, y}}; } };
+  {
+    const Index c0 = 3 * root, c1 = c0 + 1, c2 = c0 + 2;
+    const double l01 = lengths[itr.edge(c0)], l02 = lengths[itr.edge(c2)];
+    const double a0 = tri[root].angle[0];
+    set_w(c0, 0, 0); set_w(c1, l01, 0); set_w(c2, l02 * std::cos(a0), l02 * std::sin(a0));
+    placed[root] = 1;
+  }
+  std::size_t placed_count = 1;
+  dq.push_back(root);
+  while(!dq.empty()) {
+    const Index f = dq.front(); dq.pop_front();
+    for(int k = 0; k < 3; ++k) {
+      const Index h = 3 * f + Index(k);
+      if(is_cut(h)) continue;
+      const Index t = itr.twin(h), g = Intrinsic_triangulation::face(t);
+      if(placed[g]) continue;
+      // in g: t goes from A = target(h) to B = origin(h); corner t is at A, next(t) at B, prev(t) is the apex
+      const Index ca = t, cb = Intrinsic_triangulation::next(t), cc = Intrinsic_triangulation::prev(t);
+      const auto& A = wpos[wedge[ca]];
+      const auto& B = wpos[wedge[cb]];
+      const double dx = B[0] - A[0], dy = B[1] - A[1], d = std::sqrt(dx * dx + dy * dy);
+      const double angA = tri[g].angle[ca % 3];
+      const double lac = lengths[itr.edge(cc)];
+      const double ux = dx / d, uy = dy / d, ca_ = std::cos(angA), sa_ = std::sin(angA);
+      set_w(cc, A[0] + lac * (ca_ * ux - sa_ * uy), A[1] + lac * (sa_ * ux + ca_ * uy));
+      placed[g] = 1;
+      ++placed_count;
+      dq.push_back(g);
+    }
+  }
+  if(placed_count != nf) return fail(Status::WRONG_TOPOLOGY, " (the cut surface is not connected)");
+  corner_uv.resize(nh);
+  for(Index c = 0; c < Index(nh); ++c) corner_uv[c] = wpos[wedge[c]];
+  // one position per vertex?
+  {
+    std::vector<Index> first(itr.number_of_vertices(), null);
+    r.per_vertex = true;
+    for(Index c = 0; c < Index(nh) && r.per_vertex; ++c) {
+      Index& w = first[itr.origin(c)];
+      if(w == null) w = wedge[c]; else if(w != wedge[c]) r.per_vertex = false;
+    }
+  }
+  for(Index h = 0; h < Index(nh); ++h) {
+    const auto& p = corner_uv[h];
+    const auto& q = corner_uv[Intrinsic_triangulation::next(h)];
+    const double l = lengths[itr.edge(h)];
+    const double e = std::abs(std::hypot(q[0] - p[0], q[1] - p[1]) - l) / l;
+    if(!(e <= r.max_relative_length_error)) r.max_relative_length_error = e;
+  }
+  // exact checks
+  r.flipped_faces = internal::count_non_positive_faces(corner_uv, nf);
+  std::vector<Index> loop;
+  {
+    // the boundary of the cut surface, as a sequence of corners
+    Index start = null;
+    for(Index h = 0; h < Index(nh) && start == null; ++h) if(is_cut(h)) start = h;
+    Index h = start;
+    std::size_t guard = 0;
+    do {
+      loop.push_back(h);
+      Index g = Intrinsic_triangulation::next(h);
+      while(!is_cut(g)) g = Intrinsic_triangulation::next(itr.twin(g));
+      h = g;
+    } while(h != start && ++guard <= nh);
+    std::size_t total_cut_halfedges = 0;
+    for(Index x = 0; x < Index(nh); ++x) total_cut_halfedges += is_cut(x) ? 1 : 0;
+    if(loop.size() != total_cut_halfedges)
+      return fail(Status::WRONG_TOPOLOGY, " (the cut surface has several boundary loops: not a disk)");
+  }
+  std::vector<std::array<double, 2> > poly;
+  poly.reserve(loop.size());
+  for(Index h : loop) poly.push_back(corner_uv[h]);
+  r.boundary_intersections = internal::count_boundary_self_intersections(poly);
+  if(r.flipped_faces > 0)
+    return fail(Status::LAYOUT_NOT_INJECTIVE, " (" + std::to_string(r.flipped_faces) + " faces not positively oriented)");
+  if(r.boundary_intersections > 0)
+    return fail(Status::LAYOUT_BOUNDARY_NOT_SIMPLE, " (" + std::to_string(r.boundary_intersections) + " intersecting boundary segment pairs)");
+  r.injective = true;
+  r.status = Status::OK;
+  r.message = status_message(Status::OK);
+  return r;
+}
+
+} // namespace Ricci_flow
+} // namespace CGAL
+
+#endif // CGAL_RICCI_FLOW_LAYOUT_PLANAR_H

@@ -1,0 +1,89 @@
+// Copyright (c) 2026 Ricci_flow contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s): Ricci_flow developers
+
+#ifndef CGAL_RICCI_FLOW_PARAMETERS_H
+#define CGAL_RICCI_FLOW_PARAMETERS_H
+
+/// \file parameters.h
+/// Named parameters of the package: CGAL's own names where they fit, package-local names
+/// for the rest, all chainable in one expression:
+/// \code
+/// namespace RF = CGAL::Ricci_flow;
+/// RF::ricci_flow_parameterization(mesh,
+///     RF::parameters::vertex_uv_map(uv).accuracy(1e-12).vertex_conformal_factor_map(u));
+/// \endcode
+/// CGAL 5.5 cannot register new names in its own `Named_function_parameters`, so the package
+/// derives its own chainable pack from it; CGAL's lookup functions (`get_parameter`,
+/// `choose_parameter`, `is_default_parameter`) work on it unchanged, and a plain CGAL pack
+/// (`CGAL::parameters::vertex_point_map(vpm)`) is accepted as well.
+
+#include <CGAL/Named_function_parameters.h>
+
+namespace CGAL {
+namespace Ricci_flow {
+
+/// how the boundary is treated by the mesh-level functions
+enum class Boundary_condition
+{
+  FREE,                 ///< u = 0 on the boundary: boundary lengths are kept, the boundary shape is free (default)
+  PRESCRIBED_CURVATURE  ///< the target curvature map gives the boundary geodesic curvature too
+};
+
+namespace internal_np {
+enum target_curvature_map_t { target_curvature_map };
+enum boundary_condition_t { boundary_condition };
+enum flow_method_t { flow_method };
+enum time_step_t { time_step };
+enum vertex_conformal_factor_map_t { vertex_conformal_factor_map };
+enum edge_length_map_t { edge_length_map };
+enum vertex_uv_map_t { vertex_uv_map };
+enum halfedge_uv_map_t { halfedge_uv_map };
+enum allow_isolated_vertices_t { allow_isolated_vertices };
+enum initial_conformal_factor_map_t { initial_conformal_factor_map };
+} // namespace internal_np
+
+/*!
+\ingroup PkgRicciFlowRef
+The chainable named-parameter pack of the package. Users build it with the free functions of
+`CGAL::Ricci_flow::parameters` and chain further names with member calls.
+*/
+template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
+struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
+{
+  typedef CGAL::Named_function_parameters<T, Tag, Base> Cgal_base;
+  typedef Named_parameters<T, Tag, Base> self;
+  Named_parameters() : Cgal_base() {}
+  Named_parameters(const T& v) : Cgal_base(v) {}
+  Named_parameters(const T& v, const Base& b) : Cgal_base(v, b) {}
+
+#define CGAL_RICCI_FLOW_PARAMETER(TAGNS, TAG, NAME)                         \
+  template <typename K>                                                     \
+  Named_parameters<K, TAGNS::TAG, self> NAME(const K& k) const              \
+  { return Named_parameters<K, TAGNS::TAG, self>(k, *this); }
+#include <CGAL/Ricci_flow/internal/parameters_list.h>
+#undef CGAL_RICCI_FLOW_PARAMETER
+};
+
+namespace parameters {
+
+/// the type of an empty pack (CGAL's)
+typedef CGAL::parameters::Default_named_parameters Default_named_parameters;
+
+/// the empty pack
+inline Named_parameters<bool, CGAL::internal_np::all_default_t> default_values()
+{ return Named_parameters<bool, CGAL::internal_np::all_default_t>(); }
+
+#define CGAL_RICCI_FLOW_PARAMETER(TAGNS, TAG, NAME)                         \
+  template <typename K>                                                     \
+  Named_parameters<K, TAGNS::TAG> NAME(const K& k)                          \
+  { return Named_parameters<K, TAGNS::TAG>(k); }
+#include <CGAL/Ricci_flow/internal/parameters_list.h>
+#undef CGAL_RICCI_FLOW_PARAMETER
+
+} // namespace parameters
+} // namespace Ricci_flow
+} // namespace CGAL
+
+#endif // CGAL_RICCI_FLOW_PARAMETERS_H
