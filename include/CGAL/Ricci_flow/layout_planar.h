@@ -116,9 +116,10 @@ position of corner `c` (vertex `itr.origin(c)` in face `c/3`). The surface is cu
 `cut_edges` (one flag per edge; empty = no cut) and along nothing else.
 
 Faces are placed by growing from a central face (the one farthest from the boundary in the dual
-graph) in breadth-first order, so that the error of each placement accumulates along a path of
-at most half the dual diameter; each new vertex is placed rigidly from its face's angle at an
-already placed vertex. Corners of one vertex that are not separated by a cut share one position.
+graph). A face is entered across the edge that minimises the accumulated error amplification
+(Dijkstra on the dual graph with cost log(1 + lever/shared edge) per crossing: entering a needle
+through its short side would multiply the error by its aspect ratio); its new vertex is placed
+rigidly from the face's angle at the shared edge's end with the shorter lever. Corners of one vertex that are not separated by a cut share one position.
 
 Then two exact tests (on the double coordinates): every face positively oriented, and the
 boundary polygon of the cut layout simple. The layout is injective iff both pass; otherwise the
@@ -192,28 +193,51 @@ inline Layout_result layout_planar(const Intrinsic_triangulation& itr, const std
     set_w(c0, 0, 0); set_w(c1, l01, 0); set_w(c2, l02 * std::cos(a0), l02 * std::sin(a0));
     placed[root] = 1;
   }
+  // Dijkstra over the dual graph: crossing into a face through a short edge amplifies the
+  // position error of its apex by about (adjacent side)/(shared side), so a face is entered
+  // along the path of least accumulated amplification log(1 + lever/shared)
   std::size_t placed_count = 1;
-  dq.push_back(root);
-  while(!dq.empty()) {
-    const Index f = dq.front(); dq.pop_front();
+  typedef std::pair<double, Index> QE;
+  std::priority_queue<QE, std::vector<QE>, std::greater<QE> > pq;
+  std::vector<double> cost(nf, std::numeric_limits<double>::infinity());
+  cost[root] = 0;
+  auto push_neighbours = [&](Index f) {
     for(int k = 0; k < 3; ++k) {
       const Index h = 3 * f + Index(k);
       if(is_cut(h)) continue;
       const Index t = itr.twin(h), g = Intrinsic_triangulation::face(t);
       if(placed[g]) continue;
-      // in g: t goes from A = target(h) to B = origin(h); corner t is at A, next(t) at B, prev(t) is the apex
-      const Index ca = t, cb = Intrinsic_triangulation::next(t), cc = Intrinsic_triangulation::prev(t);
-      const auto& A = wpos[wedge[ca]];
-      const auto& B = wpos[wedge[cb]];
-      const double dx = B[0] - A[0], dy = B[1] - A[1], d = std::sqrt(dx * dx + dy * dy);
-      const double angA = tri[g].angle[ca % 3];
-      const double lac = lengths[itr.edge(cc)];
-      const double ux = dx / d, uy = dy / d, ca_ = std::cos(angA), sa_ = std::sin(angA);
-      set_w(cc, A[0] + lac * (ca_ * ux - sa_ * uy), A[1] + lac * (sa_ * ux + ca_ * uy));
-      placed[g] = 1;
-      ++placed_count;
-      dq.push_back(g);
+      const double shared = lengths[itr.edge(t)];
+      const double lever = (std::min)(lengths[itr.edge(Intrinsic_triangulation::prev(t))],
+                                      lengths[itr.edge(Intrinsic_triangulation::next(t))]);
+      const double c = cost[f] + std::log1p(lever / shared) + 1e-3;
+      if(c < cost[g]) { cost[g] = c; pq.emplace(c, t); }
     }
+  };
+  push_neighbours(root);
+  while(!pq.empty()) {
+    const QE top = pq.top(); pq.pop();
+    const Index t = top.second, g = Intrinsic_triangulation::face(t);
+    if(placed[g] || top.first > cost[g]) continue;
+    // in g: t goes from A to B (both placed); corner t is at A, next(t) at B, prev(t) is the apex
+    const Index ca = t, cb = Intrinsic_triangulation::next(t), cc = Intrinsic_triangulation::prev(t);
+    const auto A = wpos[wedge[ca]];
+    const auto B = wpos[wedge[cb]];
+    const double lac = lengths[itr.edge(cc)], lbc = lengths[itr.edge(cb)];
+    double x, y;
+    if(lac <= lbc) { // rotate A->B by the angle at A
+      const double dx = B[0] - A[0], dy = B[1] - A[1], d = std::sqrt(dx * dx + dy * dy);
+      const double ang = tri[g].angle[ca % 3], ux = dx / d, uy = dy / d, co = std::cos(ang), si = std::sin(ang);
+      x = A[0] + lac * (co * ux - si * uy); y = A[1] + lac * (si * ux + co * uy);
+    } else {         // rotate B->A by minus the angle at B
+      const double dx = A[0] - B[0], dy = A[1] - B[1], d = std::sqrt(dx * dx + dy * dy);
+      const double ang = tri[g].angle[cb % 3], ux = dx / d, uy = dy / d, co = std::cos(ang), si = -std::sin(ang);
+      x = B[0] + lbc * (co * ux - si * uy); y = B[1] + lbc * (si * ux + co * uy);
+    }
+    set_w(cc, x, y);
+    placed[g] = 1;
+    ++placed_count;
+    push_neighbours(g);
   }
   if(placed_count != nf) return fail(Status::WRONG_TOPOLOGY, " (the cut surface is not connected)");
   corner_uv.resize(nh);

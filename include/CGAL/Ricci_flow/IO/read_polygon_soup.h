@@ -16,11 +16,13 @@
 /// to build without zlib; `.gz` files are then reported as `Status::UNSUPPORTED_FILE_FORMAT`.
 ///
 /// Implementation note: the four formats are parsed by the small strict parsers below and not by
-/// `CGAL::IO::read_OFF()` / `read_OBJ()` / `read_PLY()` / `read_STL()`. In CGAL 5.5.1 those
-/// readers reject out-of-range face indices (OFF, OBJ) instead of keeping them, cannot read `nan`
-/// or `inf` coordinates (all ASCII formats), split OBJ face entries on spaces only, reject OBJ
-/// files with unknown lines (such as `l`), accept only 32-bit PLY index lists and then print to
-/// `std::cerr` unconditionally, and accept a truncated ASCII STL file as valid.
+/// `CGAL::IO::read_OFF()` / `read_OBJ()` / `read_PLY()` / `read_STL()`, because in CGAL 5.5.1
+/// those readers (tested) reject out-of-range face indices (OFF, OBJ) instead of keeping them,
+/// cannot read `nan` or `inf` coordinates (OFF, ASCII PLY, ASCII STL), mis-read OBJ face entries
+/// separated by tabs, reject OBJ files with `l` lines or without faces, reject PLY index lists
+/// other than 32-bit ones and then print to `std::cerr` even when not verbose, and accept a
+/// truncated ASCII STL file. The file is read into memory (decompressed for `.gz`) and parsed
+/// from there, without `std::istream` and independently of the C locale.
 
 #include <CGAL/Ricci_flow/Polygon_soup.h>
 #include <CGAL/Ricci_flow/Status.h>
@@ -571,15 +573,16 @@ inline Status parse_off(const char* b, const char* e, Polygon_soup& soup, std::s
     c.token_in_line(tb, te);
     if(!parse_count(tb, te, n))
       return fail(Status::FILE_PARSE_ERROR, detail, at_line(c.line(), "expected the number of vertices of face " + std::to_string(i) + ", found " + quote(tb, te)));
-    if(n > bytes)
-      return fail(Status::FILE_PARSE_ERROR, detail, at_line(c.line(), "face " + std::to_string(i) + " declares more vertices than the file can hold"));
-    std::vector<std::size_t> polygon(n);
+    std::vector<std::size_t> polygon;
+    polygon.reserve((std::min)(n, std::size_t(64))); // n is not trusted before the indices are read
     for(std::size_t k = 0; k < n; ++k)
     {
+      std::size_t index = 0;
       if(!c.token_in_line(tb, te))
         return fail(Status::FILE_PARSE_ERROR, detail, at_line(c.line(), "face " + std::to_string(i) + " has fewer than the " + std::to_string(n) + " vertex indices it declares"));
-      if(!parse_index(tb, te, polygon[k]))
+      if(!parse_index(tb, te, index))
         return fail(Status::FILE_PARSE_ERROR, detail, at_line(c.line(), "expected a vertex index, found " + quote(tb, te)));
+      polygon.push_back(index);
     }
     soup.polygons.push_back(std::move(polygon));
     c.skip_line();
@@ -946,10 +949,15 @@ inline Status parse_ply(const char* b, const char* e, Polygon_soup& soup, std::s
       return fail(Status::FILE_PARSE_ERROR, detail, "the PLY vertex element lacks an x, y or z property");
     if(is_face && ii == std::size_t(-1))
       return fail(Status::FILE_PARSE_ERROR, detail, "the PLY face element lacks a vertex_indices list");
+    // the smallest number of bytes an item can take, to reserve no more than the file can hold
+    std::size_t item_bytes = 0;
+    for(const Ply_property& pr : el.properties)
+      item_bytes += (format == 0) ? 2 : ply_size(pr.count_type == Ply_type::NONE ? pr.type : pr.count_type);
+    const std::size_t max_items = (item_bytes == 0) ? el.count : bytes / item_bytes + 1;
     if(is_vertex)
-      soup.points.reserve(soup.points.size() + (std::min)(el.count, bytes / 3 + 1));
+      soup.points.reserve(soup.points.size() + (std::min)(el.count, max_items));
     if(is_face)
-      soup.polygons.reserve(soup.polygons.size() + (std::min)(el.count, bytes / 2 + 1));
+      soup.polygons.reserve(soup.polygons.size() + (std::min)(el.count, max_items));
 
     for(std::size_t item = 0; item < el.count; ++item)
     {
@@ -976,7 +984,7 @@ inline Status parse_ply(const char* b, const char* e, Polygon_soup& soup, std::s
             return fail(Status::FILE_PARSE_ERROR, detail, reader.where(data) + ": file ends early (element '" + el.name + "' " + std::to_string(item) + " of " + std::to_string(el.count) + ")");
           const bool keep = is_face && k == ii;
           if(keep)
-            polygon.reserve(n);
+            polygon.reserve((std::min)(n, std::size_t(64))); // n is not trusted before the items are read
           for(std::size_t j = 0; j < n; ++j)
           {
             if(!reader.read(pr.type, v, error))
@@ -1057,10 +1065,10 @@ inline Status parse_binary_stl(const char* b, const char* e, Polygon_soup& soup,
   for(std::size_t t = 0; t < n; ++t, q += 50)
   {
     std::vector<std::size_t> tri(3);
-    for(int k = 0; k < 3; ++k)
+    for(std::size_t k = 0; k < 3; ++k)
     {
       std::array<double, 3> pt;
-      for(int d = 0; d < 3; ++d)
+      for(std::size_t d = 0; d < 3; ++d)
       {
         const unsigned char* f = q + 12 + 12 * k + 4 * d;
         const std::uint32_t bits = static_cast<std::uint32_t>(f[0]) | (static_cast<std::uint32_t>(f[1]) << 8) |
@@ -1115,7 +1123,7 @@ inline Status parse_ascii_stl(const char* b, const char* e, Polygon_soup& soup, 
         return expected("'facet' or 'endsolid'");
       if(!expect("normal"))
         return expected("'normal'");
-      for(int k = 0; k < 3; ++k)
+      for(std::size_t k = 0; k < 3; ++k)
       {
         double x = 0;
         if(!next() || !parse_double(tb, te, x))
@@ -1133,7 +1141,7 @@ inline Status parse_ascii_stl(const char* b, const char* e, Polygon_soup& soup, 
         if(!token_equals(tb, te, "vertex"))
           return expected("'vertex' or 'endloop'");
         std::array<double, 3> pt;
-        for(int k = 0; k < 3; ++k)
+        for(std::size_t k = 0; k < 3; ++k)
           if(!next() || !parse_double(tb, te, pt[k]))
             return expected("a vertex coordinate");
         polygon.push_back(map.index(pt, soup.points));

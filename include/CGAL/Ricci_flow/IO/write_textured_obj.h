@@ -203,7 +203,7 @@ inline Status write_textured_obj(const std::string& filename,
   for(std::size_t i = 0; i < triangles.size(); ++i)
   {
     out.put('f');
-    for(int k = 0; k < 3; ++k)
+    for(std::size_t k = 0; k < 3; ++k)
     {
       CGAL_precondition(triangles[i][k] < points.size());
       out.put(' ');

@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Installs the Debian packages Ricci_flow needs, only those that are missing.
+set -euo pipefail
+PKGS="g++ make cmake libcgal-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev zlib1g-dev libsuitesparse-dev"
+missing=""
+for p in $PKGS; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
+done
+if [ -z "$missing" ]; then
+  echo "ricci_flow: all dependencies present"
+  exit 0
+fi
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+echo "ricci_flow: installing$missing"
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq $missing

@@ -1,0 +1,22 @@
+# Test suite: a few executables (CGAL templates compile slowly), each a plain main() that prints
+# "N passed, M failed" and returns non-zero on failure. Tests run from the repository root, so the
+# shared corpus is found at ../shared/meshes when it exists (tests that need it skip otherwise).
+set(RICCI_FLOW_TESTS test_io test_input_checks test_flow test_layout)
+foreach(t ${RICCI_FLOW_TESTS})
+  add_executable(${t} ${t}.cpp)
+  target_link_libraries(${t} PRIVATE Ricci_flow_programs)
+  target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_compile_definitions(${t} PRIVATE RICCI_FLOW_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/Ricci_flow/data")
+  add_test(NAME ${t} COMMAND ${t} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endforeach()
+
+# The command-line program, end to end (exit codes, OBJ and REPORT.json contracts)
+if(TARGET ricci_flow)
+  add_executable(test_cli test_cli.cpp)
+  target_link_libraries(test_cli PRIVATE Ricci_flow_programs)
+  target_include_directories(test_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_compile_definitions(test_cli PRIVATE
+    RICCI_FLOW_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/Ricci_flow/data"
+    RICCI_FLOW_PROGRAM="$<TARGET_FILE:ricci_flow>")
+  add_test(NAME test_cli COMMAND test_cli WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()
