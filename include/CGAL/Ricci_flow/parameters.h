@@ -41,7 +41,6 @@ enum edge_length_map_t { edge_length_map };
 enum vertex_uv_map_t { vertex_uv_map };
 enum halfedge_uv_map_t { halfedge_uv_map };
 enum allow_isolated_vertices_t { allow_isolated_vertices };
-enum initial_conformal_factor_map_t { initial_conformal_factor_map };
 } // namespace internal_np
 
 /*!

@@ -18,4 +18,3 @@ CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, edge_length_map_t, edge
 CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, vertex_uv_map_t, vertex_uv_map)
 CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, halfedge_uv_map_t, halfedge_uv_map)
 CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, allow_isolated_vertices_t, allow_isolated_vertices)
-CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, initial_conformal_factor_map_t, initial_conformal_factor_map)

@@ -105,11 +105,15 @@ private:
     Eigen::VectorXd b, d;
     std::vector<double> trial;
     const std::size_t cap = settings_.iteration_cap();
+    int blocked = 0; // consecutive iterations whose step was cut short by an invalid face
     while(true) {
       if(err <= settings_.accuracy) return finish(r, Status::OK, "", u);
       if(!std::isfinite(err)) return finish(r, Status::SOLVER_FAILED, " (non-finite curvature)", u);
       if(r.iterations >= cap) return finish(r, Status::NOT_CONVERGED, "", u);
       if(seconds() > settings_.max_seconds) return finish(r, Status::TIME_LIMIT_REACHED, "", u);
+      if(blocked >= 5)
+        return finish(r, Status::TRIANGLE_INEQUALITY_VIOLATED,
+                      " (5 consecutive Newton steps were cut below 1e-3 by faces about to degenerate)", u);
       metric_.assemble(H_);
       ++r.factorizations;
       if(!solver_.factorize(H_)) return finish(r, Status::SOLVER_FAILED, " (the Hessian is not positive definite)", u);
@@ -126,7 +130,7 @@ private:
       for(int ls = 0; ls < 80 && t > 1e-12; ++ls) {
         add_step(u, d, t, trial);
         ++r.evaluations;
-        if(!metric_.evaluate(trial)) { hit_invalid = true; t *= 0.5; continue; }
+        if(!metric_.evaluate(trial)) { hit_invalid = true; bad_face_ = metric_.first_invalid_face(); t *= 0.5; continue; }
         const double g = directional_derivative(d);
         if(!std::isfinite(g)) { t *= 0.5; continue; }
         if(g <= 0.5 * (-g0)) { accepted = true; break; }
@@ -140,6 +144,7 @@ private:
       }
       u.swap(trial);
       ++r.iterations;
+      blocked = (hit_invalid && t < 1e-3) ? blocked + 1 : 0;
       err = error();
       r.max_curvature_error = err;
       if(!notify_iteration(r.iterations, t, err, u)) return finish(r, Status::INTERRUPTED, "", u);
@@ -176,6 +181,7 @@ private:
         add_step(u, d, t, trial);
         ++r.evaluations;
         if(metric_.evaluate(trial)) { accepted = true; break; }
+        bad_face_ = metric_.first_invalid_face();
         since_factor = 10; // the metric changed a lot: refresh the factor next time
       }
       if(!accepted) { metric_.evaluate(u); return finish(r, Status::TRIANGLE_INEQUALITY_VIOLATED, "", u); }
@@ -204,8 +210,9 @@ private:
   {
     r.status = s;
     r.message = std::string(status_message(s)) + detail;
-    if(s == Status::TRIANGLE_INEQUALITY_VIOLATED && metric_.first_invalid_face() != Intrinsic_triangulation::null())
-      r.message += " [face " + std::to_string(itr_.input_face(metric_.first_invalid_face())) + "]";
+    const Index bad = metric_.first_invalid_face() != Intrinsic_triangulation::null() ? metric_.first_invalid_face() : bad_face_;
+    if(s == Status::TRIANGLE_INEQUALITY_VIOLATED && bad != Intrinsic_triangulation::null())
+      r.message += " [input face " + std::to_string(itr_.input_face(bad)) + "]";
     r.seconds = seconds();
     if(callbacks_.on_finish) callbacks_.on_finish(r);
     return r;
@@ -223,6 +230,7 @@ private:
   Vertex_scaling_metric metric_;
   std::vector<int> free_index_;
   int n_free_ = 0;
+  Index bad_face_ = Intrinsic_triangulation::null(); // last face found invalid by a trial step
   Sparse_cholesky::Matrix H_;
   Sparse_cholesky solver_;
   std::chrono::steady_clock::time_point start_;

@@ -1,0 +1,759 @@
+// Copyright (c) 2026 Ricci_flow contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s): Ricci_flow developers
+//
+// ricci_flow: the command-line program of the Ricci_flow package.
+//
+//   ricci_flow disk INPUT [options]
+//
+// computes the flat conformal map of a topological disk by vertex-scaling Ricci flow and writes
+// it as a textured OBJ file, plus a JSON report (also on failure). Exit codes: 0 success,
+// 1 input refused or flow/layout failed, 2 usage error. See `ricci_flow --help`.
+
+#include <CGAL/Ricci_flow.h>
+#include <CGAL/Ricci_flow/IO/Json_writer.h>
+#include <CGAL/Ricci_flow/IO/read_polygon_soup.h>
+#include <CGAL/Ricci_flow/IO/write_textured_obj.h>
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <deque>
+#include <exception>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <new>
+#include <sstream>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include <sys/stat.h>
+#include <sys/types.h>
+
+namespace RF = CGAL::Ricci_flow;
+
+namespace {
+
+const char* const program_version = "0.1.0";
+const char* const default_output_directory = "ricci_flow_output";
+
+typedef std::chrono::steady_clock Clock;
+
+// ------------------------------------------------------------------------------------------------
+// usage
+
+const char* const usage_text =
+  "usage: ricci_flow disk INPUT [options]\n"
+  "       ricci_flow --help | --version\n"
+  "\n"
+  "Flat conformal map of a topological disk (one component, one boundary loop, genus 0) by\n"
+  "vertex-scaling Ricci flow. INPUT: OFF, OBJ, PLY or STL, optionally gzip-compressed (.gz).\n"
+  "\n"
+  "options:\n"
+  "  --boundary free        boundary condition: free (u = 0 on the boundary; the default and\n"
+  "                         the only value for now)\n"
+  "  --cones FILE           cone singularities: one 'VERTEX_INDEX CURVATURE' per line (0-based\n"
+  "                         input vertex index, interior vertex; curvature 2 pi - angle sum in\n"
+  "                         radians, e.g. 1.5707963 for a 90-degree cone); '#' starts a comment\n"
+  "  --solver newton|gradient\n"
+  "                         Newton's method (default) or the gradient flow\n"
+  "  --tolerance T          stop when max |k - k_target| <= T radians (default 1e-10)\n"
+  "  --max-iterations N     iteration cap (default 100 for newton, 100000 for gradient)\n"
+  "  --time-step DT         time step of the gradient flow (default 0.5)\n"
+  "  --max-seconds S        wall-clock limit of the flow (default none)\n"
+  "  --repair               if the faces are not consistently oriented, re-orient them (the\n"
+  "                         repair is recorded in the report); nothing else is ever repaired\n"
+  "  --reject-unreferenced  refuse vertices used by no face (UNREFERENCED_VERTICES); by default\n"
+  "                         they are kept in the OBJ with 'vt 0 0'\n"
+  "  -o OUT.obj             output mesh (default ricci_flow_output/<stem>.obj)\n"
+  "  --report REPORT.json   report (default: next to OUT.obj as <OUT stem>_report.json, i.e.\n"
+  "                         ricci_flow_output/<stem>_report.json)\n"
+  "  --quiet                no progress and no 'wrote' lines; errors are always printed\n"
+  "  -h, --help             this text\n"
+  "\n"
+  "exit codes: 0 success, 1 input refused or flow/layout failed (the report says why),\n"
+  "            2 usage error\n";
+
+const char* const short_usage =
+  "usage: ricci_flow disk INPUT [--boundary free] [--cones FILE] [--solver newton|gradient]\n"
+  "                  [--tolerance T] [--max-iterations N] [--time-step DT] [--max-seconds S]\n"
+  "                  [--repair] [--reject-unreferenced] [-o OUT.obj] [--report REPORT.json] [--quiet]\n"
+  "       ricci_flow --help | --version\n";
+
+struct Usage_error
+{
+  std::string message;
+};
+
+// ------------------------------------------------------------------------------------------------
+// command line
+
+struct Options
+{
+  std::string input;
+  std::string boundary = "free";
+  std::string cones_file;
+  bool has_cones = false;
+  std::string solver = "newton";
+  double tolerance = 1e-10;
+  std::size_t max_iterations = 0;
+  double time_step = 0.5;
+  double max_seconds = std::numeric_limits<double>::infinity();
+  bool repair = false;
+  bool reject_unreferenced = false;
+  bool quiet = false;
+  std::string output;
+  std::string report;
+};
+
+bool parse_positive_double(const std::string& s, double& value)
+{
+  if(s.empty() || std::isspace(static_cast<unsigned char>(s[0])))
+    return false;
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if(end == s.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(v) || !(v > 0))
+    return false;
+  value = v;
+  return true;
+}
+
+bool parse_positive_integer(const std::string& s, std::size_t& value)
+{
+  if(s.empty() || s.size() > 18)
+    return false;
+  std::size_t v = 0;
+  for(char c : s) {
+    if(c < '0' || c > '9')
+      return false;
+    v = 10 * v + std::size_t(c - '0');
+  }
+  if(v == 0)
+    return false;
+  value = v;
+  return true;
+}
+
+/// parses argv; returns false if the program should stop with exit code 0 (help, version)
+bool parse_command_line(int argc, char** argv, Options& o)
+{
+  if(argc < 2)
+    throw Usage_error{"missing subcommand"};
+  const std::string cmd = argv[1];
+  if(cmd == "-h" || cmd == "--help" || cmd == "help") {
+    std::fputs(usage_text, stdout);
+    return false;
+  }
+  if(cmd == "--version") {
+    std::printf("ricci_flow %s (CGAL Ricci_flow package)\n", program_version);
+    return false;
+  }
+  if(cmd != "disk")
+    throw Usage_error{"unknown subcommand '" + cmd + "' (the only subcommand is 'disk')"};
+
+  bool have_input = false;
+  bool options_done = false;
+  for(int i = 2; i < argc; ++i) {
+    std::string arg = argv[i];
+    if(options_done || arg.empty() || arg[0] != '-' || arg == "-") {
+      if(have_input)
+        throw Usage_error{"more than one INPUT ('" + o.input + "' and '" + arg + "')"};
+      o.input = arg;
+      have_input = true;
+      continue;
+    }
+    if(arg == "--") { options_done = true; continue; }
+    // --name=value
+    std::string name = arg, inline_value;
+    bool has_inline = false;
+    if(arg.compare(0, 2, "--") == 0) {
+      const std::size_t eq = arg.find('=');
+      if(eq != std::string::npos) { name = arg.substr(0, eq); inline_value = arg.substr(eq + 1); has_inline = true; }
+    }
+    auto value = [&]() -> std::string {
+      if(has_inline) return inline_value;
+      if(i + 1 >= argc) throw Usage_error{"option " + name + " needs a value"};
+      return argv[++i];
+    };
+    auto flag = [&]() {
+      if(has_inline) throw Usage_error{"option " + name + " takes no value"};
+    };
+    if(name == "-h" || name == "--help") { flag(); std::fputs(usage_text, stdout); return false; }
+    else if(name == "--boundary") {
+      o.boundary = value();
+      if(o.boundary != "free")
+        throw Usage_error{"unknown --boundary '" + o.boundary + "' (the only value is 'free')"};
+    }
+    else if(name == "--cones") { o.cones_file = value(); o.has_cones = true; }
+    else if(name == "--solver") {
+      o.solver = value();
+      if(o.solver != "newton" && o.solver != "gradient")
+        throw Usage_error{"unknown --solver '" + o.solver + "' (use newton or gradient)"};
+    }
+    else if(name == "--tolerance") {
+      const std::string v = value();
+      if(!parse_positive_double(v, o.tolerance))
+        throw Usage_error{"--tolerance needs a positive finite number, got '" + v + "'"};
+    }
+    else if(name == "--max-iterations") {
+      const std::string v = value();
+      if(!parse_positive_integer(v, o.max_iterations))
+        throw Usage_error{"--max-iterations needs a positive integer, got '" + v + "'"};
+    }
+    else if(name == "--time-step") {
+      const std::string v = value();
+      if(!parse_positive_double(v, o.time_step))
+        throw Usage_error{"--time-step needs a positive finite number, got '" + v + "'"};
+    }
+    else if(name == "--max-seconds") {
+      const std::string v = value();
+      if(!parse_positive_double(v, o.max_seconds))
+        throw Usage_error{"--max-seconds needs a positive finite number, got '" + v + "'"};
+    }
+    else if(name == "--repair") { flag(); o.repair = true; }
+    else if(name == "--reject-unreferenced") { flag(); o.reject_unreferenced = true; }
+    else if(name == "--quiet") { flag(); o.quiet = true; }
+    else if(name == "-o" || name == "--output") {
+      o.output = value();
+      if(o.output.empty()) throw Usage_error{"-o needs a non-empty file name"};
+    }
+    else if(name == "--report") {
+      o.report = value();
+      if(o.report.empty()) throw Usage_error{"--report needs a non-empty file name"};
+    }
+    else
+      throw Usage_error{"unknown option '" + arg + "'"};
+  }
+  if(!have_input)
+    throw Usage_error{"missing INPUT"};
+  return true;
+}
+
+// ------------------------------------------------------------------------------------------------
+// paths
+
+std::string lower(std::string s)
+{
+  for(char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+bool ends_with(const std::string& s, const std::string& suffix)
+{
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+/// the file name of `path` without directories, without `.gz` and without its mesh extension
+std::string stem_of(const std::string& path)
+{
+  std::string name = path;
+  while(!name.empty() && name.back() == '/') name.pop_back();
+  const std::size_t slash = name.rfind('/');
+  if(slash != std::string::npos) name = name.substr(slash + 1);
+  if(ends_with(lower(name), ".gz")) name.resize(name.size() - 3);
+  const std::size_t dot = name.rfind('.');
+  if(dot != std::string::npos && dot > 0) name.resize(dot);
+  if(name.empty() || name == "." || name == "..") name = "mesh";
+  return name;
+}
+
+/// `path` without a final `.obj` (any case)
+std::string without_obj_extension(const std::string& path)
+{
+  if(ends_with(lower(path), ".obj")) return path.substr(0, path.size() - 4);
+  return path;
+}
+
+/// creates `dir` (one level) if it does not exist; false if it cannot be created
+bool make_directory(const std::string& dir, std::string& error)
+{
+  struct stat st;
+  if(stat(dir.c_str(), &st) == 0) {
+    if(S_ISDIR(st.st_mode)) return true;
+    error = "'" + dir + "' exists and is not a directory";
+    return false;
+  }
+  if(mkdir(dir.c_str(), 0777) == 0) return true;
+  error = "cannot create directory '" + dir + "': " + std::strerror(errno);
+  return false;
+}
+
+// ------------------------------------------------------------------------------------------------
+// repair: consistent re-orientation
+
+/// flips faces of `soup` so that neighbouring faces agree, per connected component keeping the
+/// orientation of the majority of its faces. `soup` must have passed the checks up to (not
+/// including) the orientation test and be orientable. Returns the number of flipped faces.
+std::size_t reorient_consistently(RF::Polygon_soup& soup)
+{
+  const std::size_t nf = soup.polygons.size();
+  struct Half { std::size_t a, b, f; int k; };
+  std::vector<Half> he;
+  he.reserve(3 * nf);
+  for(std::size_t f = 0; f < nf; ++f) {
+    const std::vector<std::size_t>& t = soup.polygons[f];
+    for(int k = 0; k < 3; ++k) {
+      const std::size_t a = t[std::size_t(k)], b = t[std::size_t((k + 1) % 3)];
+      he.push_back(Half{(std::min)(a, b), (std::max)(a, b), f, k});
+    }
+  }
+  std::sort(he.begin(), he.end(), [](const Half& x, const Half& y) {
+    return x.a != y.a ? x.a < y.a : (x.b != y.b ? x.b < y.b : x.f < y.f);
+  });
+  // neighbours with "traversed in the same direction" flags
+  std::vector<std::vector<std::pair<std::size_t, bool> > > adj(nf);
+  for(std::size_t i = 0; i < he.size();) {
+    std::size_t j = i + 1;
+    while(j < he.size() && he[j].a == he[i].a && he[j].b == he[i].b) ++j;
+    if(j - i == 2) {
+      const Half& x = he[i];
+      const Half& y = he[i + 1];
+      const bool same = soup.polygons[x.f][std::size_t(x.k)] == soup.polygons[y.f][std::size_t(y.k)];
+      adj[x.f].emplace_back(y.f, same);
+      adj[y.f].emplace_back(x.f, same);
+    }
+    i = j;
+  }
+  std::vector<signed char> flip(nf, -1);
+  std::deque<std::size_t> queue;
+  std::vector<std::size_t> component;
+  std::size_t flipped = 0;
+  for(std::size_t s = 0; s < nf; ++s) {
+    if(flip[s] >= 0) continue;
+    component.clear();
+    flip[s] = 0;
+    queue.push_back(s);
+    while(!queue.empty()) {
+      const std::size_t f = queue.front();
+      queue.pop_front();
+      component.push_back(f);
+      for(const auto& n : adj[f])
+        if(flip[n.first] < 0) {
+          flip[n.first] = static_cast<signed char>(n.second ? 1 - flip[f] : flip[f]);
+          queue.push_back(n.first);
+        }
+    }
+    std::size_t count = 0;
+    for(std::size_t f : component) count += std::size_t(flip[f]);
+    const bool invert = 2 * count > component.size(); // flip the minority
+    for(std::size_t f : component) {
+      const bool do_flip = (flip[f] != 0) != invert;
+      if(do_flip) {
+        std::swap(soup.polygons[f][1], soup.polygons[f][2]);
+        ++flipped;
+      }
+    }
+  }
+  return flipped;
+}
+
+// ------------------------------------------------------------------------------------------------
+// cones file
+
+struct Cone_spec
+{
+  std::size_t input_vertex;
+  double curvature;
+  std::size_t line;
+};
+
+/// reads and validates the cones file against the triangulation; fills the interior curvature
+/// per intrinsic vertex. Returns OK or the status, with a message naming the line.
+RF::Status read_cones(const std::string& filename, const RF::Polygon_soup& soup,
+                      const RF::Intrinsic_triangulation& itr, std::vector<double>& interior,
+                      std::size_t& cone_count, std::string& message)
+{
+  typedef RF::Intrinsic_triangulation::Index Index;
+  const double two_pi = 2 * 3.14159265358979323846;
+  cone_count = 0;
+  std::ifstream in(filename.c_str(), std::ios::binary);
+  if(!in) {
+    message = std::string(RF::status_message(RF::Status::FILE_NOT_READABLE)) + " (cones file '" + filename + "')";
+    return RF::Status::FILE_NOT_READABLE;
+  }
+  auto invalid = [&](std::size_t line, const std::string& what) {
+    message = std::string(RF::status_message(RF::Status::INVALID_PARAMETER)) + " (cones file '" + filename +
+              "' line " + std::to_string(line) + ": " + what + ")";
+    return RF::Status::INVALID_PARAMETER;
+  };
+  // input vertex -> intrinsic vertex
+  std::vector<Index> intrinsic(soup.points.size(), RF::Intrinsic_triangulation::null());
+  for(Index v = 0; v < Index(itr.number_of_vertices()); ++v) intrinsic[itr.input_vertex(v)] = v;
+  interior.assign(itr.number_of_vertices(), 0.0);
+  std::vector<std::size_t> seen_on_line(soup.points.size(), 0);
+  std::string text;
+  std::size_t line = 0;
+  while(std::getline(in, text)) {
+    ++line;
+    const std::size_t hash = text.find('#');
+    if(hash != std::string::npos) text.resize(hash);
+    std::istringstream tokens(text);
+    std::vector<std::string> tok;
+    std::string t;
+    while(tokens >> t) tok.push_back(t);
+    if(tok.empty()) continue;
+    if(tok.size() != 2)
+      return invalid(line, "expected 'VERTEX_INDEX CURVATURE', found " + std::to_string(tok.size()) + " fields");
+    std::size_t vi = 0;
+    {
+      const std::string& s = tok[0];
+      bool ok = !s.empty() && s.size() <= 18;
+      for(char c : s) ok = ok && c >= '0' && c <= '9';
+      if(!ok) return invalid(line, "'" + s + "' is not a vertex index (a non-negative integer)");
+      for(char c : s) vi = 10 * vi + std::size_t(c - '0');
+    }
+    double k = 0;
+    {
+      const std::string& s = tok[1];
+      errno = 0;
+      char* end = nullptr;
+      k = std::strtod(s.c_str(), &end);
+      if(end == s.c_str() || *end != '\0')
+        return invalid(line, "'" + s + "' is not a number");
+    }
+    if(vi >= soup.points.size())
+      return invalid(line, "vertex " + std::to_string(vi) + " does not exist (the mesh has " +
+                           std::to_string(soup.points.size()) + " vertices)");
+    if(intrinsic[vi] == RF::Intrinsic_triangulation::null())
+      return invalid(line, "vertex " + std::to_string(vi) + " is not used by any face");
+    if(itr.is_boundary_vertex(intrinsic[vi]))
+      return invalid(line, "vertex " + std::to_string(vi) + " is on the boundary (cones must be interior vertices)");
+    if(seen_on_line[vi] != 0)
+      return invalid(line, "vertex " + std::to_string(vi) + " already has a cone (line " + std::to_string(seen_on_line[vi]) + ")");
+    seen_on_line[vi] = line;
+    if(!std::isfinite(k) || !(k < two_pi)) {
+      message = std::string(RF::status_message(RF::Status::TARGET_CURVATURE_OUT_OF_BOUNDS)) + " (cones file '" + filename +
+                "' line " + std::to_string(line) + ": vertex " + std::to_string(vi) + ": curvature " + tok[1] +
+                " is not below 2 pi)";
+      return RF::Status::TARGET_CURVATURE_OUT_OF_BOUNDS;
+    }
+    interior[intrinsic[vi]] = k;
+    if(k != 0.0) ++cone_count;
+  }
+  if(in.bad()) {
+    message = std::string(RF::status_message(RF::Status::FILE_NOT_READABLE)) + " (cones file '" + filename + "': read error)";
+    return RF::Status::FILE_NOT_READABLE;
+  }
+  return RF::Status::OK;
+}
+
+// ------------------------------------------------------------------------------------------------
+// report
+
+struct Run_state
+{
+  Clock::time_point start = Clock::now();
+  Options options;
+  bool report_enabled = false;     // paths resolved: the report can be written
+  std::string report_path;
+  std::string output_path;
+
+  std::string status = "OK";
+  std::string message;
+  bool have_soup = false;
+  std::size_t vertices = 0, faces = 0, unreferenced = 0;
+  int genus = -1;
+  bool have_boundaries = false;
+  std::size_t boundaries = 0;
+  RF::Flow_result flow;
+  bool layout_done = false;
+  RF::Layout_result layout;
+  std::size_t cones = 0;
+  std::vector<std::string> repairs;
+  bool output_written = false;
+};
+
+double seconds_since(Clock::time_point t)
+{
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+std::string report_text(const Run_state& s)
+{
+  using RF::IO::Json_object;
+  const char* const applied_marker = "@@ricci_flow_repair_applied@@";
+  Json_object o;
+  o.set("schema_version", 1);
+  o.set("status", s.status);
+  o.set("message", s.message);
+  o.set("input", s.options.input);
+  if(s.have_soup) { o.set("vertices", s.vertices); o.set("faces", s.faces); }
+  else { o.set_null("vertices"); o.set_null("faces"); }
+  if(s.genus >= 0) o.set("genus", s.genus); else o.set_null("genus");
+  if(s.have_boundaries) o.set("boundaries", s.boundaries); else o.set_null("boundaries");
+  o.set("scheme", "vertex_scaling");
+  o.set("solver", s.options.solver);
+  o.set("iterations", s.flow.iterations);
+  o.set("factorizations", s.flow.factorizations);
+  o.set("linear_solves", s.flow.linear_solves);
+  o.set("max_curvature_error", s.flow.max_curvature_error); // NaN (not computed) -> null
+  o.set("seconds_total", seconds_since(s.start));
+  o.set("seconds_flow", s.flow.seconds);
+  o.set("layout_injective", s.layout_done && s.layout.injective);
+  o.set("layout_per_vertex", s.layout_done && s.layout.per_vertex);
+  if(s.layout_done) {
+    o.set("flipped_faces", s.layout.flipped_faces);
+    o.set("max_relative_length_error", s.layout.max_relative_length_error);
+  } else {
+    o.set_null("flipped_faces");
+    o.set_null("max_relative_length_error");
+  }
+  o.set("cones", s.cones);
+  if(s.have_soup) o.set("unreferenced_vertices", s.unreferenced); else o.set_null("unreferenced_vertices");
+  Json_object repair;
+  repair.set("requested", s.options.repair);
+  repair.set("applied", applied_marker); // replaced by an array of strings below
+  o.set("repair", repair);
+  if(s.output_written) o.set("output", s.output_path); else o.set_null("output");
+
+  std::string text = o.str(2);
+  std::string list = "[";
+  for(std::size_t i = 0; i < s.repairs.size(); ++i) {
+    if(i > 0) list += ", ";
+    list += Json_object::quote(s.repairs[i]);
+  }
+  list += "]";
+  // the marker is a string value of the key "applied"; a quote inside any other string value
+  // is escaped, so this pattern cannot occur elsewhere
+  const std::string pattern = std::string("\"applied\": ") + Json_object::quote(applied_marker);
+  const std::size_t at = text.find(pattern);
+  if(at != std::string::npos)
+    text.replace(at, pattern.size(), "\"applied\": " + list);
+  return text + "\n";
+}
+
+/// writes the report; prints an error and returns false if it cannot be written
+bool write_report(const Run_state& s)
+{
+  if(!s.report_enabled) return false;
+  const std::string text = report_text(s);
+  std::FILE* f = std::fopen(s.report_path.c_str(), "wb");
+  bool ok = (f != nullptr);
+  const int open_errno = errno;
+  if(ok) {
+    ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+    ok = (std::fclose(f) == 0) && ok;
+    if(!ok) std::remove(s.report_path.c_str());
+  }
+  if(!ok) {
+    std::fprintf(stderr, "ricci_flow: %s: %s (report '%s'%s%s)\n", RF::status_name(RF::Status::FILE_NOT_WRITABLE),
+                 RF::status_message(RF::Status::FILE_NOT_WRITABLE), s.report_path.c_str(),
+                 f == nullptr ? ": " : "", f == nullptr ? std::strerror(open_errno) : "");
+    return false;
+  }
+  if(!s.options.quiet) std::printf("wrote %s\n", s.report_path.c_str());
+  return true;
+}
+
+/// records a failure, prints it, writes the report; returns the exit code 1
+int fail(Run_state& s, RF::Status status, const std::string& message)
+{
+  s.status = RF::status_name(status);
+  s.message = message.empty() ? std::string(RF::status_message(status)) : message;
+  std::fprintf(stderr, "ricci_flow: %s: %s\n", s.status.c_str(), s.message.c_str());
+  std::fflush(stderr);
+  write_report(s);
+  return 1;
+}
+
+// ------------------------------------------------------------------------------------------------
+// the disk map
+
+/// true for the statuses after which `check_polygon_soup()` has counted the boundary loops
+bool boundary_loops_known(RF::Status s)
+{
+  return s == RF::Status::OK || s == RF::Status::UNREFERENCED_VERTICES || s == RF::Status::MULTIPLE_COMPONENTS ||
+         s == RF::Status::ZERO_LENGTH_EDGE || s == RF::Status::DEGENERATE_TRIANGLE;
+}
+
+int run_disk(Run_state& s)
+{
+  const Options& o = s.options;
+
+  // output paths
+  std::string stem = stem_of(o.input);
+  if(o.output.empty() || o.report.empty()) {
+    const bool need_default_dir = o.output.empty();
+    if(need_default_dir) {
+      std::string error;
+      s.output_path = std::string(default_output_directory) + "/" + stem + ".obj";
+      if(o.report.empty()) s.report_path = std::string(default_output_directory) + "/" + stem + "_report.json";
+      else s.report_path = o.report;
+      if(!make_directory(default_output_directory, error)) {
+        if(!o.report.empty()) s.report_enabled = true;
+        return fail(s, RF::Status::FILE_NOT_WRITABLE, std::string(RF::status_message(RF::Status::FILE_NOT_WRITABLE)) + " (" + error + ")");
+      }
+    } else {
+      s.output_path = o.output;
+      s.report_path = without_obj_extension(o.output) + "_report.json";
+    }
+  } else {
+    s.output_path = o.output;
+    s.report_path = o.report;
+  }
+  s.report_enabled = true;
+
+  // read
+  RF::Polygon_soup soup;
+  {
+    std::string detail;
+    const RF::Status rs = RF::IO::read_polygon_soup(o.input, soup, &detail);
+    if(rs != RF::Status::OK)
+      return fail(s, rs, std::string(RF::status_message(rs)) + " (" + o.input + (detail.empty() ? "" : ": " + detail) + ")");
+  }
+  s.have_soup = true;
+  s.vertices = soup.points.size();
+  s.faces = soup.polygons.size();
+  {
+    std::vector<char> used(soup.points.size(), 0);
+    for(const auto& p : soup.polygons)
+      for(std::size_t v : p) if(v < used.size()) used[v] = 1;
+    s.unreferenced = std::size_t(std::count(used.begin(), used.end(), char(0)));
+  }
+
+  // check and build
+  RF::Input_check_options check_options;
+  check_options.allow_unreferenced_vertices = !o.reject_unreferenced;
+  check_options.allow_multiple_components = false;
+  RF::Intrinsic_triangulation itr;
+  RF::Input_report in = RF::make_intrinsic_triangulation(soup, itr, check_options);
+  if(o.repair && in.status == RF::Status::INCONSISTENT_ORIENTATION) {
+    const std::size_t n = reorient_consistently(soup);
+    s.repairs.push_back("reorient " + std::to_string(n) + " faces");
+    if(!o.quiet) std::fprintf(stderr, "ricci_flow: repair: reoriented %zu faces\n", n);
+    in = RF::make_intrinsic_triangulation(soup, itr, check_options);
+  }
+  if(in.genus >= 0) s.genus = in.genus;
+  if(boundary_loops_known(in.status)) { s.have_boundaries = true; s.boundaries = in.boundary_loops; }
+  if(!in)
+    return fail(s, in.status, in.message);
+
+  // target
+  std::vector<double> interior;
+  if(o.has_cones) {
+    std::string message;
+    const RF::Status cs = read_cones(o.cones_file, soup, itr, interior, s.cones, message);
+    if(cs != RF::Status::OK)
+      return fail(s, cs, message);
+  }
+  const RF::Flow_target target = RF::make_free_boundary_target(itr, interior);
+
+  // settings and progress
+  RF::Flow_settings settings;
+  settings.method = (o.solver == "gradient") ? RF::Flow_method::GRADIENT_FLOW : RF::Flow_method::NEWTON;
+  settings.accuracy = o.tolerance;
+  settings.max_iterations = o.max_iterations;
+  settings.max_seconds = o.max_seconds;
+  settings.time_step = o.time_step;
+  RF::Flow_callbacks callbacks;
+  bool printed_progress = false;
+  Clock::time_point last_print = s.start;
+  std::size_t last_iteration = 0;
+  double last_error = 0, last_step = 0;
+  if(!o.quiet) {
+    callbacks.on_iteration = [&](const RF::Flow_state& st) {
+      last_iteration = st.iteration; last_error = st.max_curvature_error; last_step = st.step;
+      const Clock::time_point now = Clock::now();
+      if(std::chrono::duration<double>(now - s.start).count() > 1.0 &&
+         (!printed_progress || std::chrono::duration<double>(now - last_print).count() >= 0.25)) {
+        std::fprintf(stderr, "iteration %zu  max|k-k*| = %.2g  step %.3g\n", st.iteration, st.max_curvature_error, st.step);
+        std::fflush(stderr);
+        printed_progress = true;
+        last_print = now;
+      }
+      return true;
+    };
+    callbacks.on_finish = [&](const RF::Flow_result& r) {
+      if(printed_progress && r.iterations != 0 && last_iteration == r.iterations)
+        std::fprintf(stderr, "iteration %zu  max|k-k*| = %.2g  step %.3g  (%s)\n", last_iteration, last_error, last_step,
+                     RF::status_name(r.status));
+    };
+  }
+
+  // flow, cut, layout
+  const RF::Parameterization_result pr = RF::ricci_flow_parameterization(itr, target, settings, callbacks);
+  s.flow = pr.flow;
+  if(pr.flow.status == RF::Status::OK && pr.corner_uv.size() == itr.number_of_halfedges()) {
+    s.layout_done = true;
+    s.layout = pr.layout;
+    s.cones = pr.cones.size();
+  }
+  if(!pr)
+    return fail(s, pr.status, pr.message);
+
+  // OBJ: input vertices and faces in input order
+  typedef RF::Intrinsic_triangulation::Index Index;
+  std::vector<std::array<std::size_t, 3> > triangles(soup.polygons.size());
+  for(std::size_t f = 0; f < soup.polygons.size(); ++f)
+    for(int k = 0; k < 3; ++k) triangles[f][std::size_t(k)] = soup.polygons[f][std::size_t(k)];
+  const std::string header = std::string("ricci_flow ") + program_version + ": flat conformal map (vertex-scaling Ricci flow, " +
+                             o.solver + ")\ninput: " + o.input;
+  RF::Status ws;
+  if(pr.layout.per_vertex) {
+    std::vector<std::array<double, 2> > vertex_uv(soup.points.size(), std::array<double, 2>{{0.0, 0.0}});
+    for(Index c = 0; c < Index(itr.number_of_halfedges()); ++c)
+      vertex_uv[itr.input_vertex(itr.origin(c))] = pr.corner_uv[c];
+    ws = RF::IO::write_textured_obj(s.output_path, soup.points, triangles, vertex_uv, header);
+  } else {
+    std::vector<std::array<std::size_t, 3> > uv_index(soup.polygons.size());
+    for(Index f = 0; f < Index(itr.number_of_faces()); ++f)
+      for(int k = 0; k < 3; ++k) uv_index[itr.input_face(f)][std::size_t(k)] = std::size_t(3 * f + Index(k));
+    // intrinsic corner 3f+k is corner k of input face input_face(f)
+    ws = RF::IO::write_textured_obj(s.output_path, soup.points, triangles, pr.corner_uv, uv_index, header);
+  }
+  if(ws != RF::Status::OK)
+    return fail(s, ws, std::string(RF::status_message(ws)) + " (" + s.output_path + ")");
+  s.output_written = true;
+  if(!o.quiet) std::printf("wrote %s\n", s.output_path.c_str());
+  s.status = "OK";
+  s.message = RF::status_message(RF::Status::OK);
+  if(!write_report(s)) return 1;
+  return 0;
+}
+
+int run(int argc, char** argv, Run_state& s)
+{
+  try {
+    if(!parse_command_line(argc, argv, s.options)) return 0;
+  } catch(const Usage_error& e) {
+    std::fprintf(stderr, "ricci_flow: %s\n%s", e.message.c_str(), short_usage);
+    return 2;
+  }
+  return run_disk(s);
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::unique_ptr<Run_state> state;
+  auto report_exception = [&state](const char* status, const std::string& message) {
+    std::fprintf(stderr, "ricci_flow: %s: %s\n", status, message.c_str());
+    if(state) {
+      try { state->status = status; state->message = message; write_report(*state); } catch(...) {}
+    }
+  };
+  try {
+    state.reset(new Run_state());
+    const int code = run(argc, argv, *state);
+    std::fflush(stdout);
+    return code;
+  } catch(const std::bad_alloc&) {
+    report_exception("OUT_OF_MEMORY", "not enough memory");
+  } catch(const std::exception& e) {
+    report_exception("INTERNAL_ERROR", e.what());
+  } catch(...) {
+    report_exception("INTERNAL_ERROR", "unknown exception");
+  }
+  return 1;
+}
