@@ -2,18 +2,27 @@ cmake_minimum_required(VERSION 3.16)
 project(Ricci_flow VERSION 0.1.0 LANGUAGES CXX)
 
 # Header-only CGAL-style package: one INTERFACE target, examples/tests/benchmarks as options.
-option(RICCI_FLOW_BUILD_EXAMPLES "Build the example programs and the ricci_flow program" ON)
-option(RICCI_FLOW_BUILD_TESTS "Build the test suite (ctest)" ON)
+# Examples and tests are built by default only when this is the top-level project (not when a
+# user's project pulls the package in with add_subdirectory).
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(RICCI_FLOW_TOP_LEVEL ON)
+else()
+  set(RICCI_FLOW_TOP_LEVEL OFF)
+endif()
+option(RICCI_FLOW_BUILD_EXAMPLES "Build the example programs and the ricci_flow program" ${RICCI_FLOW_TOP_LEVEL})
+option(RICCI_FLOW_BUILD_TESTS "Build the test suite (ctest)" ${RICCI_FLOW_TOP_LEVEL})
 option(RICCI_FLOW_BUILD_BENCHMARKS "Build the benchmark programs" OFF)
 option(RICCI_FLOW_USE_CHOLMOD "Use CHOLMOD (SuiteSparse) when it is found" ON)
 
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+if(RICCI_FLOW_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+if(RICCI_FLOW_TOP_LEVEL)
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+endif()
 
 find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

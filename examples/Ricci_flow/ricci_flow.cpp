@@ -189,6 +189,11 @@ bool parse_command_line(int argc, char** argv, Options& o)
       if(has_inline) throw Usage_error{"option " + name + " takes no value"};
     };
     if(name == "-h" || name == "--help") { flag(); std::fputs(usage_text, stdout); return false; }
+    else if(name == "--version") {
+      flag();
+      std::printf("ricci_flow %s (CGAL Ricci_flow package)\n", program_version);
+      return false;
+    }
     else if(name == "--boundary") {
       o.boundary = value();
       if(o.boundary != "free")
@@ -267,25 +272,42 @@ std::string stem_of(const std::string& path)
   return name;
 }
 
-/// `path` without a final `.obj` (any case)
-std::string without_obj_extension(const std::string& path)
+/// `path` without the extension of its file name (`out/map.obj` -> `out/map`; `out.d/map` stays)
+std::string without_extension(const std::string& path)
 {
-  if(ends_with(lower(path), ".obj")) return path.substr(0, path.size() - 4);
+  const std::size_t slash = path.rfind('/');
+  const std::size_t name = (slash == std::string::npos) ? 0 : slash + 1;
+  const std::size_t dot = path.rfind('.');
+  if(dot != std::string::npos && dot > name) return path.substr(0, dot);
   return path;
 }
 
-/// creates `dir` (one level) if it does not exist; false if it cannot be created
-bool make_directory(const std::string& dir, std::string& error)
+/// creates the directories leading to the file `path` (like `mkdir -p`); false, with `error` set,
+/// if one of them cannot be created (for example a component is a regular file)
+bool make_parent_directories(const std::string& path, std::string& error)
 {
-  struct stat st;
-  if(stat(dir.c_str(), &st) == 0) {
-    if(S_ISDIR(st.st_mode)) return true;
-    error = "'" + dir + "' exists and is not a directory";
-    return false;
+  const std::size_t slash = path.rfind('/');
+  if(slash == std::string::npos || slash == 0) return true; // the current directory, or "/"
+  const std::string dir = path.substr(0, slash);
+  // every prefix ending before a '/', and the directory itself
+  for(std::size_t at = 1; at <= dir.size(); ++at) {
+    if(at < dir.size() && dir[at] != '/') continue;
+    if(dir[at - 1] == '/') continue; // repeated slashes
+    const std::string prefix = dir.substr(0, at);
+    struct stat st;
+    if(stat(prefix.c_str(), &st) == 0) {
+      if(S_ISDIR(st.st_mode)) continue;
+      error = "cannot create directory '" + dir + "': '" + prefix + "' exists and is not a directory";
+      return false;
+    }
+    if(mkdir(prefix.c_str(), 0777) != 0) {
+      const int e = errno;
+      if(e == EEXIST && stat(prefix.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) continue; // made meanwhile
+      error = "cannot create directory '" + prefix + "': " + std::strerror(e);
+      return false;
+    }
   }
-  if(mkdir(dir.c_str(), 0777) == 0) return true;
-  error = "cannot create directory '" + dir + "': " + std::strerror(errno);
-  return false;
+  return true;
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -585,23 +607,29 @@ int run_disk(Run_state& s)
   if(o.output.empty() || o.report.empty()) {
     const bool need_default_dir = o.output.empty();
     if(need_default_dir) {
-      std::string error;
       s.output_path = std::string(default_output_directory) + "/" + stem + ".obj";
       if(o.report.empty()) s.report_path = std::string(default_output_directory) + "/" + stem + "_report.json";
       else s.report_path = o.report;
-      if(!make_directory(default_output_directory, error)) {
-        if(!o.report.empty()) s.report_enabled = true;
-        return fail(s, RF::Status::FILE_NOT_WRITABLE, std::string(RF::status_message(RF::Status::FILE_NOT_WRITABLE)) + " (" + error + ")");
-      }
     } else {
       s.output_path = o.output;
-      s.report_path = without_obj_extension(o.output) + "_report.json";
+      s.report_path = without_extension(o.output) + "_report.json";
     }
   } else {
     s.output_path = o.output;
     s.report_path = o.report;
   }
-  s.report_enabled = true;
+  // missing parent directories of the report and of OUT.obj are created (mkdir -p); the report's
+  // first, so that it can tell when OUT.obj's directory cannot be made
+  {
+    std::string error;
+    if(!make_parent_directories(s.report_path, error))
+      return fail(s, RF::Status::FILE_NOT_WRITABLE, std::string(RF::status_message(RF::Status::FILE_NOT_WRITABLE)) +
+                                                      " (report '" + s.report_path + "': " + error + ")");
+    s.report_enabled = true;
+    if(!make_parent_directories(s.output_path, error))
+      return fail(s, RF::Status::FILE_NOT_WRITABLE, std::string(RF::status_message(RF::Status::FILE_NOT_WRITABLE)) +
+                                                      " (output '" + s.output_path + "': " + error + ")");
+  }
 
   // read
   RF::Polygon_soup soup;

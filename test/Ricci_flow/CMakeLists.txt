@@ -23,3 +23,12 @@ if(TARGET ricci_flow AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.cpp)
     RICCI_FLOW_PROGRAM="$<TARGET_FILE:ricci_flow>")
   add_test(NAME test_cli COMMAND test_cli WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
+
+# The package as a user's project sees it: find_package after cmake --install, and add_subdirectory
+foreach(mode find_package add_subdirectory)
+  add_test(NAME test_consumer_${mode}
+    COMMAND ${CMAKE_COMMAND} -DMODE=${mode} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_${mode}
+            -DMESH=${PROJECT_SOURCE_DIR}/examples/Ricci_flow/data/nefertiti.off
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+endforeach()

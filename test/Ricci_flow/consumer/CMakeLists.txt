@@ -1,0 +1,10 @@
+# A user's project, built by the test `test_consumer_find_package` / `test_consumer_add_subdirectory`.
+cmake_minimum_required(VERSION 3.16)
+project(Ricci_flow_consumer CXX)
+if(RICCI_FLOW_SOURCE_DIR)
+  add_subdirectory(${RICCI_FLOW_SOURCE_DIR} ricci_flow)
+else()
+  find_package(Ricci_flow 0.1 REQUIRED)
+endif()
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE Ricci_flow::Ricci_flow)
