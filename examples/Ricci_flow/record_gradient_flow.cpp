@@ -12,7 +12,7 @@
 // every metric, not only the final one), and that the visitor's per-vertex curvature agrees
 // with the max error the flow reports.
 //
-// Usage: record_gradient_flow [mesh.off [N]]      (default: data/mushroom.off, N = 5)
+// Usage: record_gradient_flow [mesh.off [N [DT]]]   (default: data/mushroom.off, N = 5, DT = 10)
 // Output: record_gradient_flow.csv in the current directory.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -87,9 +87,10 @@ int main(int argc, char* argv[])
 {
   const std::string filename = (argc > 1) ? argv[1] : RICCI_FLOW_DATA_DIR "/mushroom.off";
   const std::size_t every = (argc > 2) ? std::size_t(std::strtoul(argv[2], nullptr, 10)) : 5;
-  if(every == 0)
+  const double dt = (argc > 3) ? std::strtod(argv[3], nullptr) : 10.0;
+  if(every == 0 || !(dt > 0))
   {
-    std::cerr << "Error: N must be a positive integer" << std::endl;
+    std::cerr << "Error: N must be a positive integer and DT a positive number" << std::endl;
     return 1;
   }
 
@@ -100,15 +101,17 @@ int main(int argc, char* argv[])
     return 1;
   }
 
-  // The gradient flow with a large time step: the steps are implicit, so any dt > 0 is stable,
-  // and a larger dt reaches the fixed point in fewer steps (dt -> infinity would be Newton).
-  // The accuracy is looser than Newton's default 1e-10: the gradient flow converges linearly.
+  // The gradient flow with a time step of 10 (the default is 0.5): the steps are implicit, so
+  // any dt > 0 is stable, and a larger dt reaches the fixed point in fewer steps (dt -> infinity
+  // would be Newton's method). The accuracy is looser than Newton's default 1e-10 because the
+  // gradient flow converges only linearly; the iteration cap ends a run that is too slow with
+  // NOT_CONVERGED. The visitor is passed with std::ref so that its records survive the call.
   Flow_recorder recorder(every);
   const RF::Flow_result result =
     RF::compute_ricci_flow(mesh, RF::parameters::flow_method(RF::Flow_method::GRADIENT_FLOW)
-                                                .time_step(2.0)
+                                                .time_step(dt)
                                                 .accuracy(1e-8)
-                                                .number_of_iterations(2000)
+                                                .number_of_iterations(5000)
                                                 .visitor(std::ref(recorder)));
 
   std::cout << "status: " << RF::status_name(result.status) << " (" << result.message << ")" << std::endl;
@@ -170,9 +173,12 @@ int main(int argc, char* argv[])
   {
     const Record& a = recorder.records[recorder.records.size() / 2];
     if(final_state.iteration > a.iteration && a.max_error > 0 && final_state.max_error > 0)
-      std::cout << "mean error ratio per step over the second half: "
-                << std::pow(final_state.max_error / a.max_error, 1.0 / double(final_state.iteration - a.iteration))
+    {
+      const double ratio = std::pow(final_state.max_error / a.max_error, 1.0 / double(final_state.iteration - a.iteration));
+      std::cout << "mean error ratio per step over the second half: " << ratio
+                << " (implied smallest Hessian eigenvalue (1/ratio - 1)/dt = " << (1 / ratio - 1) / dt << ")"
                 << std::endl;
+    }
   }
   std::cout << "Gauss-Bonnet |sum k - 2 pi chi| over the recorded states: at most " << worst_gauss_bonnet << std::endl;
   std::cout << "visitor curvature vs reported error: differ by at most " << worst_error_mismatch << std::endl;

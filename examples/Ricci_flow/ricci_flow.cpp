@@ -21,6 +21,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstddef>
 #include <cstdio>
 #include <cstdlib>
@@ -77,6 +78,8 @@ const char* const usage_text =
   "  -o OUT.obj             output mesh (default ricci_flow_output/<stem>.obj)\n"
   "  --report REPORT.json   report (default: next to OUT.obj as <OUT stem>_report.json, i.e.\n"
   "                         ricci_flow_output/<stem>_report.json)\n"
+  "                         missing directories of OUT.obj and REPORT.json are created; neither\n"
+  "                         may be the input file\n"
   "  --quiet                no progress and no 'wrote' lines; errors are always printed\n"
   "  -h, --help             this text\n"
   "\n"
@@ -280,6 +283,14 @@ std::string without_extension(const std::string& path)
   const std::size_t dot = path.rfind('.');
   if(dot != std::string::npos && dot > name) return path.substr(0, dot);
   return path;
+}
+
+/// true if `a` and `b` name the same file: equal strings, or both exist and are one inode
+bool same_file(const std::string& a, const std::string& b)
+{
+  if(a == b) return true;
+  struct stat sa, sb;
+  return stat(a.c_str(), &sa) == 0 && stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }
 
 /// creates the directories leading to the file `path` (like `mkdir -p`); false, with `error` set,
@@ -618,6 +629,10 @@ int run_disk(Run_state& s)
     s.output_path = o.output;
     s.report_path = o.report;
   }
+  // the outputs must not overwrite the input, nor each other
+  if(same_file(s.report_path, o.input))
+    return fail(s, RF::Status::FILE_NOT_WRITABLE, std::string(RF::status_message(RF::Status::FILE_NOT_WRITABLE)) +
+                                                    " (the report '" + s.report_path + "' would overwrite the input)");
   // missing parent directories of the report and of OUT.obj are created (mkdir -p); the report's
   // first, so that it can tell when OUT.obj's directory cannot be made
   {
@@ -626,6 +641,10 @@ int run_disk(Run_state& s)
       return fail(s, RF::Status::FILE_NOT_WRITABLE, std::string(RF::status_message(RF::Status::FILE_NOT_WRITABLE)) +
                                                       " (report '" + s.report_path + "': " + error + ")");
     s.report_enabled = true;
+    if(same_file(s.output_path, o.input) || same_file(s.output_path, s.report_path))
+      return fail(s, RF::Status::FILE_NOT_WRITABLE, std::string(RF::status_message(RF::Status::FILE_NOT_WRITABLE)) +
+                                                      " (the output '" + s.output_path + "' would overwrite the " +
+                                                      (same_file(s.output_path, o.input) ? "input" : "report") + ")");
     if(!make_parent_directories(s.output_path, error))
       return fail(s, RF::Status::FILE_NOT_WRITABLE, std::string(RF::status_message(RF::Status::FILE_NOT_WRITABLE)) +
                                                       " (output '" + s.output_path + "': " + error + ")");
@@ -745,7 +764,11 @@ int run_disk(Run_state& s)
   if(!o.quiet) std::printf("wrote %s\n", s.output_path.c_str());
   s.status = "OK";
   s.message = RF::status_message(RF::Status::OK);
-  if(!write_report(s)) return 1;
+  if(!write_report(s)) {
+    // a run without its report is a failed run: do not leave a result that looks like a success
+    std::remove(s.output_path.c_str());
+    return 1;
+  }
   return 0;
 }
 
@@ -764,6 +787,10 @@ int run(int argc, char** argv, Run_state& s)
 
 int main(int argc, char** argv)
 {
+#ifdef SIGPIPE
+  // output to a closed pipe (`ricci_flow ... | head -1`) fails the write instead of killing the program
+  std::signal(SIGPIPE, SIG_IGN);
+#endif
   std::unique_ptr<Run_state> state;
   auto report_exception = [&state](const char* status, const std::string& message) {
     std::fprintf(stderr, "ricci_flow: %s: %s\n", status, message.c_str());
@@ -777,11 +804,12 @@ int main(int argc, char** argv)
     std::fflush(stdout);
     return code;
   } catch(const std::bad_alloc&) {
-    report_exception("OUT_OF_MEMORY", "not enough memory");
+    report_exception(RF::status_name(RF::Status::OUT_OF_MEMORY), RF::status_message(RF::Status::OUT_OF_MEMORY));
   } catch(const std::exception& e) {
-    report_exception("INTERNAL_ERROR", e.what());
+    report_exception(RF::status_name(RF::Status::INTERNAL_ERROR),
+                     std::string(RF::status_message(RF::Status::INTERNAL_ERROR)) + " (" + e.what() + ")");
   } catch(...) {
-    report_exception("INTERNAL_ERROR", "unknown exception");
+    report_exception(RF::status_name(RF::Status::INTERNAL_ERROR), RF::status_message(RF::Status::INTERNAL_ERROR));
   }
   return 1;
 }

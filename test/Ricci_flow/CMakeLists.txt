@@ -3,9 +3,6 @@
 # shared corpus is found at ../shared/meshes when it exists (tests that need it skip otherwise).
 set(RICCI_FLOW_TESTS test_io test_input_checks test_flow test_layout)
 foreach(t ${RICCI_FLOW_TESTS})
-  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)
-    continue()
-  endif()
   add_executable(${t} ${t}.cpp)
   target_link_libraries(${t} PRIVATE Ricci_flow_programs)
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -14,7 +11,7 @@ foreach(t ${RICCI_FLOW_TESTS})
 endforeach()
 
 # The command-line program, end to end (exit codes, OBJ and REPORT.json contracts)
-if(TARGET ricci_flow AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.cpp)
+if(TARGET ricci_flow)
   add_executable(test_cli test_cli.cpp)
   target_link_libraries(test_cli PRIVATE Ricci_flow_programs)
   target_include_directories(test_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)

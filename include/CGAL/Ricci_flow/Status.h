@@ -49,6 +49,7 @@ enum class Status
   NOT_CONVERGED,                   ///< the iteration cap was reached before the accuracy
   TIME_LIMIT_REACHED,              ///< the `maximum_running_time` was reached before the accuracy
   INTERRUPTED,                     ///< the visitor asked to stop
+  OUT_OF_MEMORY,                   ///< memory could not be allocated (`std::bad_alloc` was caught)
   // ---- layouts ----
   LAYOUT_NOT_INJECTIVE,            ///< a laid-out face is not positively oriented (exact test)
   LAYOUT_BOUNDARY_NOT_SIMPLE,      ///< the boundary polygon of the layout self-intersects (exact test)
@@ -56,7 +57,8 @@ enum class Status
   FILE_NOT_READABLE,               ///< the file does not exist or cannot be opened
   FILE_PARSE_ERROR,                ///< the file is not a valid mesh file of its format (truncated, corrupt)
   UNSUPPORTED_FILE_FORMAT,         ///< the file extension names no supported format
-  FILE_NOT_WRITABLE                ///< an output file cannot be written
+  FILE_NOT_WRITABLE,               ///< an output file cannot be written
+  INTERNAL_ERROR                   ///< an unexpected exception was caught: a bug, please report it
 };
 
 /*!
@@ -92,12 +94,14 @@ inline const char* status_name(Status s)
     case Status::NOT_CONVERGED: return "NOT_CONVERGED";
     case Status::TIME_LIMIT_REACHED: return "TIME_LIMIT_REACHED";
     case Status::INTERRUPTED: return "INTERRUPTED";
+    case Status::OUT_OF_MEMORY: return "OUT_OF_MEMORY";
     case Status::LAYOUT_NOT_INJECTIVE: return "LAYOUT_NOT_INJECTIVE";
     case Status::LAYOUT_BOUNDARY_NOT_SIMPLE: return "LAYOUT_BOUNDARY_NOT_SIMPLE";
     case Status::FILE_NOT_READABLE: return "FILE_NOT_READABLE";
     case Status::FILE_PARSE_ERROR: return "FILE_PARSE_ERROR";
     case Status::UNSUPPORTED_FILE_FORMAT: return "UNSUPPORTED_FILE_FORMAT";
     case Status::FILE_NOT_WRITABLE: return "FILE_NOT_WRITABLE";
+    case Status::INTERNAL_ERROR: return "INTERNAL_ERROR";
   }
   return "UNKNOWN_STATUS"; // not reached for valid enumerators
 }
@@ -134,12 +138,14 @@ inline const char* status_message(Status s)
     case Status::NOT_CONVERGED: return "the iteration limit was reached before the requested accuracy";
     case Status::TIME_LIMIT_REACHED: return "the time limit was reached before the requested accuracy";
     case Status::INTERRUPTED: return "the visitor interrupted the computation";
+    case Status::OUT_OF_MEMORY: return "not enough memory";
     case Status::LAYOUT_NOT_INJECTIVE: return "a face of the layout is flipped or degenerate (exact orientation test)";
     case Status::LAYOUT_BOUNDARY_NOT_SIMPLE: return "the boundary of the layout intersects itself (exact test)";
     case Status::FILE_NOT_READABLE: return "the file cannot be opened for reading";
     case Status::FILE_PARSE_ERROR: return "the file is not a valid mesh file (corrupt or truncated)";
     case Status::UNSUPPORTED_FILE_FORMAT: return "the file format is not supported (use OFF, OBJ, PLY, STL, optionally .gz)";
     case Status::FILE_NOT_WRITABLE: return "an output file cannot be written";
+    case Status::INTERNAL_ERROR: return "internal error (an unexpected exception; please report it)";
   }
   return "unknown status"; // not reached for valid enumerators
 }

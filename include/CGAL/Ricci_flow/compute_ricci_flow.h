@@ -18,7 +18,9 @@
 #include <CGAL/Ricci_flow/parameters.h>
 #include <CGAL/Ricci_flow/internal/vertex_scaling_flow.h>
 
+#include <cmath>
 #include <functional>
+#include <new>
 #include <type_traits>
 #include <vector>
 
@@ -34,8 +36,10 @@ are l0) until max |k - k_target| <= `settings.accuracy` over the vertices with a
 `u` is the starting point on input (resized to the number of vertices and zero-filled if its size
 differs) and the result on output; vertices with a `SCALE` target keep their prescribed value.
 When no vertex has a `SCALE` target the Hessian has the constant vector as kernel: Newton keeps
-the first vertex with a curvature target at its starting value (the gauge). On success
-`final_lengths` (if given) receives the edge lengths of the final metric.
+the first vertex with a curvature target at its starting value (the gauge). Once the flow has
+started, `final_lengths` (if given) receives the edge lengths of the metric of the returned `u`
+(the solution on success, the last accepted iterate on failure); it is left untouched when the
+call fails before the flow starts (parameter or target checks, `OUT_OF_MEMORY`).
 
 Newton: the Hessian is the cotangent Laplacian of the current metric (exact for vertex scaling),
 assembled into a pattern analysed once; the line search accepts a step when the directional
@@ -46,7 +50,8 @@ a triangle inequality (exact test). The gradient flow takes linearly implicit st
 
 Fails with `check_target()`'s statuses, `TRIANGLE_INEQUALITY_VIOLATED` (the solution lies outside
 the metrics of this triangulation: it needs edge flips), `LINE_SEARCH_FAILED`, `SOLVER_FAILED`,
-`NOT_CONVERGED`, `TIME_LIMIT_REACHED` or `INTERRUPTED`; `u` then holds the last accepted iterate.
+`NOT_CONVERGED`, `TIME_LIMIT_REACHED`, `INTERRUPTED` or `OUT_OF_MEMORY`; `u` then holds the last
+accepted iterate.
 */
 inline Flow_result compute_ricci_flow(const Intrinsic_triangulation& itr, const Flow_target& target,
                                       std::vector<double>& u, const Flow_settings& settings = Flow_settings(),
@@ -55,16 +60,27 @@ inline Flow_result compute_ricci_flow(const Intrinsic_triangulation& itr, const 
 {
   Flow_result r;
   std::string msg;
-  if(!(settings.accuracy > 0) || !(settings.max_seconds > 0)) {
+  if(!(settings.accuracy > 0) || !std::isfinite(settings.accuracy) || !(settings.max_seconds > 0)) {
     r.status = Status::INVALID_PARAMETER;
-    r.message = std::string(status_message(r.status)) + " (accuracy and time limit must be positive)";
+    r.message = std::string(status_message(r.status)) + " (the accuracy must be positive and finite, the time limit positive)";
+    return r;
+  }
+  if(settings.method == Flow_method::GRADIENT_FLOW && !(settings.time_step > 0 && std::isfinite(settings.time_step))) {
+    r.status = Status::INVALID_PARAMETER;
+    r.message = std::string(status_message(r.status)) + " (the time step must be positive and finite)";
     return r;
   }
   const Status ts = check_target(itr, target, 0.5 * settings.accuracy, &msg);
   if(ts != Status::OK) { r.status = ts; r.message = msg; return r; }
-  internal::Vertex_scaling_flow flow(itr, target, settings, callbacks);
-  r = flow.run(u);
-  if(final_lengths) *final_lengths = flow.metric().lengths();
+  try {
+    internal::Vertex_scaling_flow flow(itr, target, settings, callbacks);
+    r = flow.run(u);
+    if(final_lengths) *final_lengths = flow.metric().lengths();
+  } catch(const std::bad_alloc&) {
+    r = Flow_result();
+    r.status = Status::OUT_OF_MEMORY;
+    r.message = status_message(Status::OUT_OF_MEMORY);
+  }
   return r;
 }
 

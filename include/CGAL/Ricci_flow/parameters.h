@@ -24,13 +24,15 @@
 namespace CGAL {
 namespace Ricci_flow {
 
-/// how the boundary is treated by the mesh-level functions
+/// \ingroup PkgRicciFlowRef
+/// how the boundary is treated by the mesh-level functions (named parameter `boundary_condition`)
 enum class Boundary_condition
 {
   FREE,                 ///< u = 0 on the boundary: boundary lengths are kept, the boundary shape is free (default)
   PRESCRIBED_CURVATURE  ///< the target curvature map gives the boundary geodesic curvature too
 };
 
+/// \cond SKIP_IN_MANUAL
 namespace internal_np {
 enum target_curvature_map_t { target_curvature_map };
 enum boundary_condition_t { boundary_condition };
@@ -42,20 +44,32 @@ enum vertex_uv_map_t { vertex_uv_map };
 enum halfedge_uv_map_t { halfedge_uv_map };
 enum allow_isolated_vertices_t { allow_isolated_vertices };
 } // namespace internal_np
+/// \endcond
 
 /*!
 \ingroup PkgRicciFlowRef
 The chainable named-parameter pack of the package. Users build it with the free functions of
 `CGAL::Ricci_flow::parameters` and chain further names with member calls.
+
+Each name below is both a free function of `CGAL::Ricci_flow::parameters` and a member function
+of this pack, taking the value by const reference and returning the extended pack: CGAL's own
+names `vertex_point_map`, `vertex_index_map`, `number_of_iterations`, `accuracy`,
+`maximum_running_time` and `visitor` (the same tags as CGAL's, so that plain CGAL packs work
+too), and the package's names `target_curvature_map`, `boundary_condition`, `flow_method`,
+`time_step`, `vertex_conformal_factor_map`, `edge_length_map`, `vertex_uv_map`,
+`halfedge_uv_map` and `allow_isolated_vertices`. Which function reads which name, with the types,
+defaults and units, is documented with each function.
 */
 template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
 struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
 {
-  typedef CGAL::Named_function_parameters<T, Tag, Base> Cgal_base;
-  typedef Named_parameters<T, Tag, Base> self;
-  Named_parameters() : Cgal_base() {}
-  Named_parameters(const T& v) : Cgal_base(v) {}
-  Named_parameters(const T& v, const Base& b) : Cgal_base(v, b) {}
+  typedef CGAL::Named_function_parameters<T, Tag, Base> Cgal_base; ///< the CGAL pack this one extends
+  typedef Named_parameters<T, Tag, Base> self;                      ///< this type
+  Named_parameters() : Cgal_base() {}                                ///< an empty pack
+  Named_parameters(const T& v) : Cgal_base(v) {}                     ///< a pack holding `v` under `Tag`
+  Named_parameters(const T& v, const Base& b) : Cgal_base(v, b) {}   ///< `v` under `Tag`, chained in front of `b`
+
+  /// \cond SKIP_IN_MANUAL
 
 #define CGAL_RICCI_FLOW_PARAMETER(TAGNS, TAG, NAME)                         \
   template <typename K>                                                     \
@@ -63,8 +77,11 @@ struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   { return Named_parameters<K, TAGNS::TAG, self>(k, *this); }
 #include <CGAL/Ricci_flow/internal/parameters_list.h>
 #undef CGAL_RICCI_FLOW_PARAMETER
+  /// \endcond
 };
 
+/// The free functions that start a pack of named parameters, one per name listed with
+/// `Named_parameters`, and `default_values()`.
 namespace parameters {
 
 /// the type of an empty pack (CGAL's)
@@ -74,12 +91,14 @@ typedef CGAL::parameters::Default_named_parameters Default_named_parameters;
 inline Named_parameters<bool, CGAL::internal_np::all_default_t> default_values()
 { return Named_parameters<bool, CGAL::internal_np::all_default_t>(); }
 
+/// \cond SKIP_IN_MANUAL
 #define CGAL_RICCI_FLOW_PARAMETER(TAGNS, TAG, NAME)                         \
   template <typename K>                                                     \
   Named_parameters<K, TAGNS::TAG> NAME(const K& k)                          \
   { return Named_parameters<K, TAGNS::TAG>(k); }
 #include <CGAL/Ricci_flow/internal/parameters_list.h>
 #undef CGAL_RICCI_FLOW_PARAMETER
+/// \endcond
 
 } // namespace parameters
 } // namespace Ricci_flow

@@ -19,6 +19,7 @@
 #include <chrono>
 #include <cmath>
 #include <string>
+#include <new>
 #include <vector>
 
 namespace CGAL {
@@ -72,9 +73,14 @@ inline Parameterization_result ricci_flow_parameterization(const Intrinsic_trian
   for(Index v = 0; v < Index(itr.number_of_vertices()); ++v)
     if(!itr.is_boundary_vertex(v) && target.kind[v] == Flow_target::Kind::CURVATURE && target.value[v] != 0.0)
       r.cones.push_back(v);
-  std::vector<char> cut;
-  if(!r.cones.empty()) cut = cut_cones_to_boundary(itr, r.lengths, r.cones);
-  r.layout = layout_planar(itr, r.lengths, r.corner_uv, cut);
+  try {
+    std::vector<char> cut;
+    if(!r.cones.empty()) cut = cut_cones_to_boundary(itr, r.lengths, r.cones);
+    r.layout = layout_planar(itr, r.lengths, r.corner_uv, cut);
+  } catch(const std::bad_alloc&) {
+    r.corner_uv.clear();
+    return fail(Status::OUT_OF_MEMORY, status_message(Status::OUT_OF_MEMORY));
+  }
   if(!r.layout) return fail(r.layout.status, r.layout.message);
   r.status = Status::OK;
   r.message = status_message(Status::OK);

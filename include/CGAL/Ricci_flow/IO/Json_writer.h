@@ -32,8 +32,9 @@ A JSON object whose members keep their insertion order.
 
 Setting a key that exists replaces its value in place (the key keeps its position). Doubles are
 written with 17 significant digits (like `"%.17g"`, but independent of the C locale), a
-non-finite double as `null`; integers as integers; strings with `"` and `\` escaped and control
-characters written as `\u00XX`. Other bytes, including UTF-8 sequences, are copied unchanged.
+non-finite double as `null`; integers as integers; strings with double quotes and backslashes
+escaped by a backslash and control characters written as `\u00XX`. Other bytes, including UTF-8
+sequences, are copied unchanged.
 
 \code
 Json_object o;

@@ -1,0 +1,1598 @@
+// Copyright (c) 2026 Ricci_flow contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s): Ricci_flow developers
+
+// End-to-end tests of the command-line program `ricci_flow` (RICCI_FLOW_PROGRAM): exit codes and
+// usage errors, the OBJ contract (input vertices and faces in input order, per-vertex or
+// per-corner texture coordinates, positively oriented uv triangles, free boundary keeping the
+// boundary lengths, a conformal (vertex-scaling) change of the metric), the REPORT.json contract
+// (parsed by a small strict JSON parser below; also on failure; no non-finite numbers), default
+// output locations, created output directories, cones, every input Status from a file, the file
+// formats, the robustness meshes of ../shared/meshes/robustness (skipped when absent),
+// determinism and that the input file is never modified.
+//
+// The program runs in a child process (fork + exec) in a fresh directory under /tmp, with stdout
+// and stderr captured to files; a run that ends by a signal or exceeds its time limit fails.
+
+#include "ricci_flow_test.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#ifdef CGAL_RICCI_FLOW_HAS_ZLIB
+#include <zlib.h>
+#endif
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <dirent.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#ifndef RICCI_FLOW_PROGRAM
+#error "RICCI_FLOW_PROGRAM must name the ricci_flow program"
+#endif
+#ifndef RICCI_FLOW_DATA_DIR
+#define RICCI_FLOW_DATA_DIR "examples/Ricci_flow/data"
+#endif
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef std::array<double, 3> P3;
+typedef std::array<double, 2> P2;
+typedef std::array<std::size_t, 3> Tri;
+
+namespace {
+
+const double pi = 3.14159265358979323846;
+
+std::string tmp_root; // the fresh temporary directory of this run
+
+std::string tmp(const std::string& name) { return tmp_root + "/" + name; }
+
+// ------------------------------------------------------------------------------------------------
+// files
+
+bool exists(const std::string& path)
+{
+  struct stat st;
+  return stat(path.c_str(), &st) == 0;
+}
+
+std::string read_bytes(const std::string& path)
+{
+  std::ifstream f(path.c_str(), std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+void write_bytes(const std::string& path, const std::string& data)
+{
+  std::ofstream f(path.c_str(), std::ios::binary);
+  f.write(data.data(), std::streamsize(data.size()));
+}
+
+void make_dir(const std::string& path) { mkdir(path.c_str(), 0777); }
+
+std::vector<std::string> list_directory(const std::string& dir)
+{
+  std::vector<std::string> names;
+  if(DIR* d = opendir(dir.c_str())) {
+    while(dirent* e = readdir(d)) {
+      const std::string n = e->d_name;
+      if(n != "." && n != "..") names.push_back(n);
+    }
+    closedir(d);
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+/// `path` without its last 4 characters (`.obj`)
+std::string without_obj(const std::string& path) { return path.substr(0, path.size() - 4); }
+
+/// `%.17g`: reads back to the same double
+std::string num(double x)
+{
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.17g", x);
+  return buf;
+}
+
+// ------------------------------------------------------------------------------------------------
+// running the program
+
+struct Run
+{
+  bool exited = false;     // ended by exit(), not by a signal, within the time limit
+  int code = -1;           // exit status if exited
+  int signal = 0;          // the signal if killed
+  bool timed_out = false;
+  double seconds = 0;
+  std::string out, err;
+};
+
+std::string describe(const Run& r)
+{
+  std::string s = r.exited ? "exit " + std::to_string(r.code) : (r.timed_out ? "timed out" : "signal " + std::to_string(r.signal));
+  return s + "; stderr: " + r.err.substr(0, 400);
+}
+
+/// runs RICCI_FLOW_PROGRAM with `args` in the directory `cwd`; killed after `limit` seconds.
+/// With `broken_stdout`, its stdout is a pipe that nobody reads (closed read end).
+Run run_in(const std::string& cwd, const std::vector<std::string>& args, double limit = 120, bool broken_stdout = false)
+{
+  Run r;
+  const std::string out_file = tmp("stdout.txt"), err_file = tmp("stderr.txt");
+  std::vector<std::string> all;
+  all.push_back(RICCI_FLOW_PROGRAM);
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for(std::string& a : all) argv.push_back(&a[0]);
+  argv.push_back(nullptr);
+  std::fflush(stdout);
+  std::fflush(stderr);
+  const auto start = std::chrono::steady_clock::now();
+  const pid_t pid = fork();
+  if(pid < 0) { r.err = "fork failed"; return r; }
+  if(pid == 0) {
+    const int fo = open(out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
+    const int fe = open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
+    if(fo < 0 || fe < 0 || dup2(fo, 1) < 0 || dup2(fe, 2) < 0 || chdir(cwd.c_str()) != 0) _exit(126);
+    if(broken_stdout) {
+      int fds[2];
+      if(pipe(fds) != 0 || close(fds[0]) != 0 || dup2(fds[1], 1) < 0) _exit(126);
+    }
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  for(;;) {
+    const pid_t w = waitpid(pid, &status, WNOHANG);
+    if(w == pid) break;
+    if(w < 0) { r.err = "waitpid failed"; return r; }
+    if(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > limit) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      r.timed_out = true;
+      break;
+    }
+    usleep(1000);
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if(!r.timed_out) {
+    if(WIFEXITED(status)) { r.exited = true; r.code = WEXITSTATUS(status); }
+    else if(WIFSIGNALED(status)) r.signal = WTERMSIG(status);
+  }
+  r.out = read_bytes(out_file);
+  r.err = read_bytes(err_file);
+  return r;
+}
+
+Run run(const std::vector<std::string>& args, double limit = 120, bool broken_stdout = false)
+{
+  return run_in(tmp_root, args, limit, broken_stdout);
+}
+
+// ------------------------------------------------------------------------------------------------
+// a strict JSON parser (RFC 8259 grammar: no NaN, no Infinity, no trailing commas)
+
+struct Json
+{
+  enum Type { NUL, BOOL, NUMBER, STRING, ARRAY, OBJECT };
+  Type type = NUL;
+  bool boolean = false;
+  double number = 0;
+  bool integer = false; // a number without fraction or exponent
+  std::string text;     // string value
+  std::vector<Json> items;
+  std::vector<std::pair<std::string, Json> > members;
+
+  const Json* get(const std::string& key) const
+  {
+    for(const auto& m : members) if(m.first == key) return &m.second;
+    return nullptr;
+  }
+};
+
+class Json_parser
+{
+public:
+  explicit Json_parser(const std::string& s) : s_(s) {}
+
+  bool parse(Json& out)
+  {
+    i_ = 0;
+    if(!value(out, 0)) return false;
+    ws();
+    return i_ == s_.size();
+  }
+
+private:
+  const std::string& s_;
+  std::size_t i_ = 0;
+
+  void ws() { while(i_ < s_.size() && (s_[i_] == ' ' || s_[i_] == '\t' || s_[i_] == '\n' || s_[i_] == '\r')) ++i_; }
+  bool literal(const char* w)
+  {
+    const std::size_t n = std::strlen(w);
+    if(s_.compare(i_, n, w) != 0) return false;
+    i_ += n;
+    return true;
+  }
+  bool value(Json& v, int depth)
+  {
+    if(depth > 64) return false;
+    ws();
+    if(i_ >= s_.size()) return false;
+    const char c = s_[i_];
+    if(c == '{') return object(v, depth);
+    if(c == '[') return array(v, depth);
+    if(c == '"') { v.type = Json::STRING; return string(v.text); }
+    if(c == 't') { v.type = Json::BOOL; v.boolean = true; return literal("true"); }
+    if(c == 'f') { v.type = Json::BOOL; v.boolean = false; return literal("false"); }
+    if(c == 'n') { v.type = Json::NUL; return literal("null"); }
+    return number(v);
+  }
+  bool object(Json& v, int depth)
+  {
+    v.type = Json::OBJECT;
+    ++i_;
+    ws();
+    if(i_ < s_.size() && s_[i_] == '}') { ++i_; return true; }
+    for(;;) {
+      ws();
+      std::string key;
+      if(i_ >= s_.size() || s_[i_] != '"' || !string(key)) return false;
+      ws();
+      if(i_ >= s_.size() || s_[i_] != ':') return false;
+      ++i_;
+      Json member;
+      if(!value(member, depth + 1)) return false;
+      v.members.emplace_back(key, member);
+      ws();
+      if(i_ >= s_.size()) return false;
+      if(s_[i_] == ',') { ++i_; continue; }
+      if(s_[i_] == '}') { ++i_; return true; }
+      return false;
+    }
+  }
+  bool array(Json& v, int depth)
+  {
+    v.type = Json::ARRAY;
+    ++i_;
+    ws();
+    if(i_ < s_.size() && s_[i_] == ']') { ++i_; return true; }
+    for(;;) {
+      Json item;
+      if(!value(item, depth + 1)) return false;
+      v.items.push_back(item);
+      ws();
+      if(i_ >= s_.size()) return false;
+      if(s_[i_] == ',') { ++i_; continue; }
+      if(s_[i_] == ']') { ++i_; return true; }
+      return false;
+    }
+  }
+  bool string(std::string& out)
+  {
+    ++i_; // opening quote
+    out.clear();
+    while(i_ < s_.size()) {
+      const char c = s_[i_++];
+      if(c == '"') return true;
+      if(static_cast<unsigned char>(c) < 0x20) return false; // control characters must be escaped
+      if(c != '\\') { out += c; continue; }
+      if(i_ >= s_.size()) return false;
+      const char e = s_[i_++];
+      switch(e) {
+        case '"': out += '"'; break;
+        case '\\': out += '\\'; break;
+        case '/': out += '/'; break;
+        case 'b': out += '\b'; break;
+        case 'f': out += '\f'; break;
+        case 'n': out += '\n'; break;
+        case 'r': out += '\r'; break;
+        case 't': out += '\t'; break;
+        case 'u': {
+          if(i_ + 4 > s_.size()) return false;
+          unsigned code = 0;
+          for(int k = 0; k < 4; ++k) {
+            const char h = s_[i_++];
+            code *= 16;
+            if(h >= '0' && h <= '9') code += unsigned(h - '0');
+            else if(h >= 'a' && h <= 'f') code += unsigned(h - 'a' + 10);
+            else if(h >= 'A' && h <= 'F') code += unsigned(h - 'A' + 10);
+            else return false;
+          }
+          out += code < 0x80 ? char(code) : '?';
+          break;
+        }
+        default: return false;
+      }
+    }
+    return false;
+  }
+  bool number(Json& v)
+  {
+    const std::size_t b = i_;
+    auto digit = [&]() { return i_ < s_.size() && s_[i_] >= '0' && s_[i_] <= '9'; };
+    if(i_ < s_.size() && s_[i_] == '-') ++i_;
+    if(!digit()) return false;
+    if(s_[i_] == '0') ++i_;
+    else while(digit()) ++i_;
+    bool integer = true;
+    if(i_ < s_.size() && s_[i_] == '.') {
+      ++i_;
+      integer = false;
+      if(!digit()) return false;
+      while(digit()) ++i_;
+    }
+    if(i_ < s_.size() && (s_[i_] == 'e' || s_[i_] == 'E')) {
+      ++i_;
+      integer = false;
+      if(i_ < s_.size() && (s_[i_] == '+' || s_[i_] == '-')) ++i_;
+      if(!digit()) return false;
+      while(digit()) ++i_;
+    }
+    v.type = Json::NUMBER;
+    v.integer = integer;
+    v.number = std::strtod(s_.substr(b, i_ - b).c_str(), nullptr);
+    return std::isfinite(v.number);
+  }
+};
+
+/// true if `text`, outside string literals, contains a word other than true, false, null
+/// (for example nan, inf, NaN, Infinity)
+bool has_bare_words(const std::string& text)
+{
+  bool in_string = false;
+  for(std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if(in_string) {
+      if(c == '\\') ++i;
+      else if(c == '"') in_string = false;
+      continue;
+    }
+    if(c == '"') { in_string = true; continue; }
+    if(std::isalpha(static_cast<unsigned char>(c))) {
+      std::size_t j = i;
+      while(j < text.size() && std::isalpha(static_cast<unsigned char>(text[j]))) ++j;
+      const std::string w = text.substr(i, j - i);
+      // an exponent marker directly after a digit is part of a number
+      const bool exponent = (w == "e" || w == "E") && i > 0 && std::isdigit(static_cast<unsigned char>(text[i - 1]));
+      if(w != "true" && w != "false" && w != "null" && !exponent) return true;
+      i = j - 1;
+    }
+  }
+  return false;
+}
+
+const char* const all_status_names[] = {
+  "OK", "EMPTY_MESH", "INVALID_FACE_INDEX", "NOT_TRIANGLE_MESH", "REPEATED_FACE_VERTEX",
+  "NON_FINITE_COORDINATES", "NOT_MANIFOLD_EDGE", "NOT_MANIFOLD_VERTEX", "INCONSISTENT_ORIENTATION",
+  "NOT_ORIENTABLE", "MULTIPLE_COMPONENTS", "UNREFERENCED_VERTICES", "ZERO_LENGTH_EDGE",
+  "DEGENERATE_TRIANGLE", "WRONG_TOPOLOGY", "GAUSS_BONNET_VIOLATED", "TARGET_CURVATURE_OUT_OF_BOUNDS",
+  "INVALID_PARAMETER", "TRIANGLE_INEQUALITY_VIOLATED", "LINE_SEARCH_FAILED", "SOLVER_FAILED",
+  "NOT_CONVERGED", "TIME_LIMIT_REACHED", "INTERRUPTED", "LAYOUT_NOT_INJECTIVE",
+  "LAYOUT_BOUNDARY_NOT_SIMPLE", "FILE_NOT_READABLE", "FILE_PARSE_ERROR", "UNSUPPORTED_FILE_FORMAT",
+  "FILE_NOT_WRITABLE"};
+
+bool is_status_name(const std::string& s)
+{
+  for(const char* n : all_status_names) if(s == n) return true;
+  return false;
+}
+
+bool is_count(const Json* j) { return j && j->type == Json::NUMBER && j->integer && j->number >= 0; }
+bool is_count_or_null(const Json* j) { return j && (j->type == Json::NUL || is_count(j)); }
+bool is_nonneg_or_null(const Json* j) { return j && (j->type == Json::NUL || (j->type == Json::NUMBER && j->number >= 0)); }
+
+/// reads and parses the report at `path`; checks the contract keys and their types; `ok` is false
+/// if the file is missing or not valid JSON
+Json load_report(const std::string& path, bool& ok, const std::string& context)
+{
+  Json j;
+  ok = false;
+  if(!exists(path)) { RF_CHECK_MSG(exists(path), context + ": no report " + path); return j; }
+  const std::string text = read_bytes(path);
+  RF_CHECK_MSG(!has_bare_words(text), context + ": non-JSON words (nan/inf?) in the report");
+  Json_parser p(text);
+  const bool parsed = p.parse(j);
+  RF_CHECK_MSG(parsed, context + ": the report is not valid JSON");
+  if(!parsed || j.type != Json::OBJECT) { RF_CHECK_MSG(j.type == Json::OBJECT, context); return Json(); }
+  ok = true;
+  const Json* sv = j.get("schema_version");
+  RF_CHECK_MSG(sv && sv->type == Json::NUMBER && sv->integer && sv->number == 1, context + ": schema_version");
+  const Json* st = j.get("status");
+  RF_CHECK_MSG(st && st->type == Json::STRING && is_status_name(st->text), context + ": status");
+  const Json* msg = j.get("message");
+  RF_CHECK_MSG(msg && msg->type == Json::STRING && !msg->text.empty(), context + ": message");
+  RF_CHECK_MSG(is_count_or_null(j.get("vertices")), context + ": vertices");
+  RF_CHECK_MSG(is_count_or_null(j.get("faces")), context + ": faces");
+  const Json* genus = j.get("genus");
+  RF_CHECK_MSG(genus && (genus->type == Json::NUL || (genus->type == Json::NUMBER && genus->integer)), context + ": genus");
+  RF_CHECK_MSG(is_count_or_null(j.get("boundaries")), context + ": boundaries");
+  const Json* scheme = j.get("scheme");
+  RF_CHECK_MSG(scheme && scheme->type == Json::STRING && scheme->text == "vertex_scaling", context + ": scheme");
+  RF_CHECK_MSG(is_count(j.get("iterations")), context + ": iterations");
+  RF_CHECK_MSG(is_count(j.get("factorizations")), context + ": factorizations");
+  RF_CHECK_MSG(is_nonneg_or_null(j.get("max_curvature_error")), context + ": max_curvature_error");
+  const Json* total = j.get("seconds_total");
+  RF_CHECK_MSG(total && total->type == Json::NUMBER && total->number >= 0, context + ": seconds_total");
+  RF_CHECK_MSG(is_nonneg_or_null(j.get("seconds_flow")), context + ": seconds_flow");
+  const Json* repair = j.get("repair");
+  RF_CHECK_MSG(repair && repair->type == Json::OBJECT && repair->get("requested") &&
+               repair->get("requested")->type == Json::BOOL && repair->get("applied") &&
+               repair->get("applied")->type == Json::ARRAY, context + ": repair");
+  return j;
+}
+
+std::string str_of(const Json& j, const std::string& key)
+{
+  const Json* v = j.get(key);
+  return (v && v->type == Json::STRING) ? v->text : std::string("<not a string>");
+}
+
+double num_of(const Json& j, const std::string& key)
+{
+  const Json* v = j.get(key);
+  return (v && v->type == Json::NUMBER) ? v->number : std::nan("");
+}
+
+bool is_null(const Json& j, const std::string& key)
+{
+  const Json* v = j.get(key);
+  return v && v->type == Json::NUL;
+}
+
+// ------------------------------------------------------------------------------------------------
+// meshes
+
+struct Mesh
+{
+  std::vector<P3> points;
+  std::vector<Tri> faces;
+};
+
+/// a minimal OFF reader (for the test's own files and the bundled data)
+bool read_off(const std::string& path, Mesh& m)
+{
+  std::ifstream in(path.c_str());
+  std::string word;
+  std::size_t nv = 0, nf = 0, ne = 0;
+  if(!(in >> word) || word != "OFF" || !(in >> nv >> nf >> ne)) return false;
+  m.points.resize(nv);
+  for(P3& p : m.points)
+    for(double& x : p) {
+      std::string t;
+      if(!(in >> t)) return false;
+      x = std::strtod(t.c_str(), nullptr);
+    }
+  m.faces.resize(nf);
+  for(Tri& f : m.faces) {
+    std::size_t n = 0;
+    if(!(in >> n) || n != 3 || !(in >> f[0] >> f[1] >> f[2])) return false;
+  }
+  return true;
+}
+
+std::string off_text(const Mesh& m)
+{
+  std::string s = "OFF\n" + std::to_string(m.points.size()) + " " + std::to_string(m.faces.size()) + " 0\n";
+  for(const P3& p : m.points) s += num(p[0]) + " " + num(p[1]) + " " + num(p[2]) + "\n";
+  for(const Tri& f : m.faces) s += "3 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) + "\n";
+  return s;
+}
+
+/// the OBJ file the program writes
+struct Obj
+{
+  bool parsed = false;
+  bool textured_faces = true; // every face entry is `a/t`
+  std::vector<P3> v;
+  std::vector<P2> vt;
+  std::vector<Tri> f, ft;     // 0-based vertex and texture indices
+};
+
+Obj read_obj(const std::string& path)
+{
+  Obj o;
+  std::ifstream in(path.c_str());
+  if(!in) return o;
+  std::string line;
+  while(std::getline(in, line)) {
+    std::istringstream ls(line);
+    std::string key;
+    if(!(ls >> key) || key[0] == '#') continue;
+    if(key == "v") {
+      P3 p; std::string t[3];
+      if(!(ls >> t[0] >> t[1] >> t[2])) return o;
+      for(int k = 0; k < 3; ++k) p[std::size_t(k)] = std::strtod(t[k].c_str(), nullptr);
+      o.v.push_back(p);
+    } else if(key == "vt") {
+      P2 p; std::string t[2];
+      if(!(ls >> t[0] >> t[1])) return o;
+      for(int k = 0; k < 2; ++k) p[std::size_t(k)] = std::strtod(t[k].c_str(), nullptr);
+      o.vt.push_back(p);
+    } else if(key == "f") {
+      Tri a{}, b{};
+      std::string t;
+      int k = 0;
+      while(ls >> t) {
+        if(k == 3) return o;
+        const std::size_t slash = t.find('/');
+        if(slash == std::string::npos || t.find('/', slash + 1) != std::string::npos) o.textured_faces = false;
+        const long vi = std::strtol(t.c_str(), nullptr, 10);
+        const long ti = slash == std::string::npos ? 0 : std::strtol(t.c_str() + slash + 1, nullptr, 10);
+        if(vi < 1 || ti < 1) o.textured_faces = false;
+        a[std::size_t(k)] = std::size_t(vi - 1);
+        b[std::size_t(k)] = std::size_t(ti - 1);
+        ++k;
+      }
+      if(k != 3) return o;
+      o.f.push_back(a);
+      o.ft.push_back(b);
+    } else
+      return o; // the program writes nothing else
+  }
+  for(const Tri& t : o.f) for(std::size_t i : t) if(i >= o.v.size()) return o;
+  for(const Tri& t : o.ft) for(std::size_t i : t) if(i >= o.vt.size()) return o;
+  o.parsed = true;
+  return o;
+}
+
+double dist3(const P3& a, const P3& b) { return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2])); }
+double dist2(const P2& a, const P2& b) { return std::hypot(a[0] - b[0], a[1] - b[1]); }
+
+/// undirected edges with their face counts
+std::map<std::pair<std::size_t, std::size_t>, int> edge_faces(const std::vector<Tri>& faces)
+{
+  std::map<std::pair<std::size_t, std::size_t>, int> e;
+  for(const Tri& t : faces)
+    for(int k = 0; k < 3; ++k) {
+      const std::size_t a = t[std::size_t(k)], b = t[std::size_t((k + 1) % 3)];
+      ++e[std::make_pair((std::min)(a, b), (std::max)(a, b))];
+    }
+  return e;
+}
+
+std::vector<char> boundary_vertices(const Mesh& m)
+{
+  std::vector<char> b(m.points.size(), 0);
+  for(const auto& e : edge_faces(m.faces)) if(e.second == 1) b[e.first.first] = b[e.first.second] = 1;
+  return b;
+}
+
+/// checks an OBJ written by the program against the input `m`: vertices in order, faces in order,
+/// positively oriented uv triangles (exact), boundary lengths kept, and a conformal change of the
+/// metric: per face, u_i = w_ij + w_ik - w_jk with w = log(uv length / 3D length) must give the same
+/// u_i in every face around vertex i, and u = 0 on the boundary (free boundary: u fixed to 0)
+void check_obj_against(const Obj& o, const Mesh& m, bool per_vertex, const std::string& context,
+                       double length_tolerance = 1e-9, double conformal_tolerance = 1e-7)
+{
+  RF_CHECK_MSG(o.parsed, context + ": the OBJ does not parse");
+  if(!o.parsed) return;
+  RF_CHECK_MSG(o.textured_faces, context + ": faces are not all 'f a/t b/t c/t'");
+  RF_CHECK_MSG(o.v.size() == m.points.size(), context + ": number of v lines");
+  bool same_points = o.v.size() == m.points.size();
+  for(std::size_t i = 0; same_points && i < o.v.size(); ++i) same_points = (o.v[i] == m.points[i]);
+  RF_CHECK_MSG(same_points, context + ": v lines differ from the input vertices");
+  RF_CHECK_MSG(o.f == m.faces, context + ": faces differ from the input faces (indices or order)");
+  if(per_vertex) {
+    RF_CHECK_MSG(o.vt.size() == o.v.size(), context + ": per-vertex vt count");
+    RF_CHECK_MSG(o.ft == o.f, context + ": per-vertex faces are not f a/a b/b c/c");
+  }
+  if(o.f != m.faces || o.ft.size() != o.f.size()) return;
+  std::size_t bad_orientation = 0;
+  for(const Tri& t : o.ft)
+    if(CGAL::orientation(K::Point_2(o.vt[t[0]][0], o.vt[t[0]][1]), K::Point_2(o.vt[t[1]][0], o.vt[t[1]][1]),
+                         K::Point_2(o.vt[t[2]][0], o.vt[t[2]][1])) != CGAL::POSITIVE)
+      ++bad_orientation;
+  RF_CHECK_MSG(bad_orientation == 0, context + ": " + std::to_string(bad_orientation) + " uv triangles not positively oriented");
+  // boundary edges keep their length
+  const auto ef = edge_faces(m.faces);
+  double worst_boundary = 0;
+  std::vector<double> u_sum(m.points.size(), 0), u_min(m.points.size(), 1e300), u_max(m.points.size(), -1e300);
+  for(std::size_t f = 0; f < m.faces.size(); ++f) {
+    double w[3];
+    for(int k = 0; k < 3; ++k) {
+      const std::size_t a = m.faces[f][std::size_t(k)], b = m.faces[f][std::size_t((k + 1) % 3)];
+      const double l3 = dist3(m.points[a], m.points[b]);
+      const double l2 = dist2(o.vt[o.ft[f][std::size_t(k)]], o.vt[o.ft[f][std::size_t((k + 1) % 3)]]);
+      w[k] = std::log(l2 / l3);
+      if(ef.at(std::make_pair((std::min)(a, b), (std::max)(a, b))) == 1)
+        worst_boundary = (std::max)(worst_boundary, std::abs(l2 - l3) / l3);
+    }
+    // edge k joins corners k and k+1: u_k = w_k + w_{k+2} - w_{k+1}
+    for(int k = 0; k < 3; ++k) {
+      const double u = w[k] + w[(k + 2) % 3] - w[(k + 1) % 3];
+      const std::size_t v = m.faces[f][std::size_t(k)];
+      u_min[v] = (std::min)(u_min[v], u);
+      u_max[v] = (std::max)(u_max[v], u);
+      u_sum[v] = u;
+    }
+  }
+  RF_CHECK_MSG(worst_boundary <= length_tolerance, context + ": boundary length relative error " + num(worst_boundary));
+  const std::vector<char> on_boundary = boundary_vertices(m);
+  double worst_spread = 0, worst_boundary_u = 0;
+  for(std::size_t v = 0; v < m.points.size(); ++v) {
+    if(u_min[v] > u_max[v]) continue; // unreferenced
+    worst_spread = (std::max)(worst_spread, u_max[v] - u_min[v]);
+    if(on_boundary[v]) worst_boundary_u = (std::max)(worst_boundary_u, std::abs(u_sum[v]));
+  }
+  RF_CHECK_MSG(worst_spread <= conformal_tolerance, context + ": not a vertex scaling of the input metric, u spread " + num(worst_spread));
+  RF_CHECK_MSG(worst_boundary_u <= conformal_tolerance, context + ": u on the boundary not 0: " + num(worst_boundary_u));
+}
+
+/// the corner angle of uv triangle (a, b, c) at a
+double uv_angle(const P2& a, const P2& b, const P2& c)
+{
+  const double x1 = b[0] - a[0], y1 = b[1] - a[1], x2 = c[0] - a[0], y2 = c[1] - a[1];
+  return std::atan2(std::abs(x1 * y2 - y1 * x2), x1 * x2 + y1 * y2);
+}
+
+/// the per-vertex uv of an OBJ with per-vertex texture coordinates (vt i belongs to v i)
+double max_uv_difference(const Obj& a, const Obj& b)
+{
+  if(!a.parsed || !b.parsed || a.vt.size() != b.vt.size()) return 1e300;
+  double d = 0;
+  for(std::size_t i = 0; i < a.vt.size(); ++i) d = (std::max)(d, dist2(a.vt[i], b.vt[i]));
+  return d;
+}
+
+// small soups
+
+/// a hexagonal fan: centre 0 lifted to height h, ring 1..6 on the unit circle (side 1)
+Mesh hexagon_fan(double h)
+{
+  Mesh m;
+  m.points.push_back(P3{{0, 0, h}});
+  for(int i = 0; i < 6; ++i) m.points.push_back(P3{{std::cos(i * pi / 3), std::sin(i * pi / 3), 0}});
+  for(std::size_t i = 0; i < 6; ++i) m.faces.push_back(Tri{{0, 1 + i, 1 + (i + 1) % 6}});
+  return m;
+}
+
+std::string soup_off(const std::vector<P3>& pts, const std::vector<std::vector<long> >& faces)
+{
+  std::string s = "OFF\n" + std::to_string(pts.size()) + " " + std::to_string(faces.size()) + " 0\n";
+  for(const P3& p : pts) s += num(p[0]) + " " + num(p[1]) + " " + num(p[2]) + "\n";
+  for(const auto& f : faces) {
+    s += std::to_string(f.size());
+    for(long i : f) s += " " + std::to_string(i);
+    s += "\n";
+  }
+  return s;
+}
+
+std::vector<std::vector<long> > faces_of(const Mesh& m)
+{
+  std::vector<std::vector<long> > f;
+  for(const Tri& t : m.faces) f.push_back({long(t[0]), long(t[1]), long(t[2])});
+  return f;
+}
+
+// ------------------------------------------------------------------------------------------------
+// tests
+
+const std::string data_dir = RICCI_FLOW_DATA_DIR;
+const std::string nefertiti = data_dir + "/nefertiti.off";
+
+bool has_usage(const Run& r) { return r.err.find("usage:") != std::string::npos; }
+
+void test_usage_errors()
+{
+  const std::string usage_dir = tmp("usage");
+  make_dir(usage_dir);
+  const std::vector<std::vector<std::string> > bad = {
+    {},
+    {"frobnicate"},
+    {"frobnicate", nefertiti},
+    {"disk"},
+    {"disk", "--solver", "newton"},
+    {"disk", nefertiti, "--frobnicate"},
+    {"disk", nefertiti, "-x"},
+    {"disk", nefertiti, "--solver", "bogus"},
+    {"disk", nefertiti, "--solver", ""},
+    {"disk", nefertiti, "--boundary", "fixed"},
+    {"disk", nefertiti, "--tolerance", "-1"},
+    {"disk", nefertiti, "--tolerance", "abc"},
+    {"disk", nefertiti, "--tolerance", "nan"},
+    {"disk", nefertiti, "--tolerance", "inf"},
+    {"disk", nefertiti, "--tolerance", "0"},
+    {"disk", nefertiti, "--tolerance", "1e-8x"},
+    {"disk", nefertiti, "--tolerance", ""},
+    {"disk", nefertiti, "--tolerance"},
+    {"disk", nefertiti, "--solver"},
+    {"disk", nefertiti, "--boundary"},
+    {"disk", nefertiti, "--cones"},
+    {"disk", nefertiti, "-o"},
+    {"disk", nefertiti, "--report"},
+    {"disk", nefertiti, "--max-iterations"},
+    {"disk", nefertiti, "--max-iterations", "0"},
+    {"disk", nefertiti, "--max-iterations", "-3"},
+    {"disk", nefertiti, "--max-iterations", "1.5"},
+    {"disk", nefertiti, "--max-seconds", "-1"},
+    {"disk", nefertiti, "--time-step", "0"},
+    {"disk", nefertiti, "-o", ""},
+    {"disk", nefertiti, nefertiti},
+    {"disk", nefertiti, "--repair=yes"},
+  };
+  for(const auto& args : bad) {
+    std::string line;
+    for(const std::string& a : args) line += " '" + a + "'";
+    const Run r = run_in(usage_dir, args);
+    RF_CHECK_MSG(r.exited && r.code == 2, "usage error expected for" + line + ": " + describe(r));
+    RF_CHECK_MSG(has_usage(r), "usage text on stderr for" + line);
+  }
+  // a usage error writes nothing
+  RF_CHECK_MSG(list_directory(usage_dir).empty(), "files written on usage errors");
+
+  for(const std::vector<std::string>& args : {std::vector<std::string>{"--help"}, std::vector<std::string>{"-h"},
+                                             std::vector<std::string>{"disk", "--help"}}) {
+    const Run r = run_in(usage_dir, args);
+    RF_CHECK_MSG(r.exited && r.code == 0, "--help: " + describe(r));
+    RF_CHECK_MSG(r.out.find("usage:") != std::string::npos && r.out.find("--cones") != std::string::npos &&
+                 r.out.find("--solver") != std::string::npos, "--help prints the usage with the options");
+  }
+  for(const std::vector<std::string>& args : {std::vector<std::string>{"--version"},
+                                             std::vector<std::string>{"disk", nefertiti, "--version"}}) {
+    const Run r = run_in(usage_dir, args);
+    RF_CHECK_MSG(r.exited && r.code == 0, "--version: " + describe(r));
+    RF_CHECK_MSG(r.out.find("ricci_flow") != std::string::npos && r.out.find_first_of("0123456789") != std::string::npos,
+                 "--version prints a version");
+  }
+  RF_CHECK_MSG(list_directory(usage_dir).empty(), "files written by --help or --version");
+  // stdout a pipe nobody reads: the program must not die of SIGPIPE
+  {
+    const Run r = run_in(usage_dir, {"--help"}, 120, true);
+    RF_CHECK_MSG(r.exited, "--help into a closed pipe: " + describe(r));
+    const Run d = run({"disk", nefertiti, "-o", tmp("pipe/out.obj")}, 120, true);
+    RF_CHECK_MSG(d.exited && (d.code == 0 || d.code == 1), "a run with stdout a closed pipe: " + describe(d));
+    RF_CHECK(exists(tmp("pipe/out.obj")));
+  }
+  // --name=value is accepted
+  const Run r = run({"disk", nefertiti, "--tolerance=1e-9", "--solver=newton", "--quiet", "-o", tmp("inline/out.obj")});
+  RF_CHECK_MSG(r.exited && r.code == 0, "--tolerance=1e-9: " + describe(r));
+  RF_CHECK_MSG(r.out.empty(), "--quiet prints nothing on stdout");
+}
+
+/// one successful run on nefertiti with `solver`; returns its OBJ
+Obj test_nefertiti(const Mesh& nef, const std::string& solver, const std::string& tolerance)
+{
+  const std::string out = tmp("nef_" + solver + "/map.obj"), rep = tmp("nef_" + solver + "/report.json");
+  const Run r = run({"disk", nefertiti, "--solver", solver, "--tolerance", tolerance, "-o", out, "--report", rep});
+  const std::string ctx = "nefertiti " + solver;
+  RF_CHECK_MSG(r.exited && r.code == 0, ctx + ": " + describe(r));
+  RF_CHECK_MSG(r.out.find("wrote") != std::string::npos, ctx + ": 'wrote' lines without --quiet");
+  const Obj o = read_obj(out);
+  check_obj_against(o, nef, true, ctx);
+  bool ok = false;
+  const Json j = load_report(rep, ok, ctx);
+  if(ok) {
+    RF_CHECK_MSG(str_of(j, "status") == "OK", ctx + ": status " + str_of(j, "status"));
+    RF_CHECK(num_of(j, "vertices") == double(nef.points.size()));
+    RF_CHECK(num_of(j, "faces") == double(nef.faces.size()));
+    RF_CHECK(num_of(j, "genus") == 0);
+    RF_CHECK(num_of(j, "boundaries") == 1);
+    RF_CHECK(num_of(j, "iterations") >= 1);
+    RF_CHECK(num_of(j, "factorizations") >= 1);
+    RF_CHECK_MSG(num_of(j, "max_curvature_error") <= std::strtod(tolerance.c_str(), nullptr),
+                 ctx + ": max_curvature_error " + num(num_of(j, "max_curvature_error")));
+    RF_CHECK(num_of(j, "seconds_flow") <= num_of(j, "seconds_total"));
+    RF_CHECK(str_of(j, "solver") == solver);
+    RF_CHECK(num_of(j, "cones") == 0);
+    const Json* repair = j.get("repair");
+    RF_CHECK(repair && repair->get("requested") && !repair->get("requested")->boolean &&
+             repair->get("applied") && repair->get("applied")->items.empty());
+  }
+  return o;
+}
+
+void test_success(const Mesh& nef)
+{
+  const Obj newton = test_nefertiti(nef, "newton", "1e-10");
+  // the layout error grows like (number of vertices) x (curvature error): 1e-12 keeps the boundary
+  // lengths within 1e-9
+  const Obj gradient = test_nefertiti(nef, "gradient", "1e-12");
+  // the two solvers reach the same flat metric (the unique minimiser), and the layout is built
+  // the same way, so the uv agree up to the accuracy
+  RF_CHECK_MSG(max_uv_difference(newton, gradient) < 1e-6, "newton vs gradient uv: " + num(max_uv_difference(newton, gradient)));
+
+  // a curved hexagonal fan: the flat free-boundary metric keeps the ring (side 1) and makes the
+  // spokes 1 too (the only flat metric with u = 0 on the ring is the regular hexagon)
+  const Mesh fan = hexagon_fan(0.6);
+  write_bytes(tmp("fan.off"), off_text(fan));
+  const Run r = run({"disk", tmp("fan.off"), "-o", tmp("fan/fan.obj"), "--quiet"});
+  RF_CHECK_MSG(r.exited && r.code == 0, "fan: " + describe(r));
+  const Obj o = read_obj(tmp("fan/fan.obj"));
+  check_obj_against(o, fan, true, "fan");
+  if(o.parsed && o.vt.size() == 7) {
+    double worst = 0;
+    for(std::size_t i = 1; i <= 6; ++i) {
+      worst = (std::max)(worst, std::abs(dist2(o.vt[0], o.vt[i]) - 1));
+      worst = (std::max)(worst, std::abs(dist2(o.vt[i], o.vt[1 + i % 6]) - 1));
+    }
+    RF_CHECK_MSG(worst < 1e-9, "fan: not the regular hexagon, error " + num(worst));
+  }
+  bool ok = false;
+  const Json j = load_report(tmp("fan/fan_report.json"), ok, "fan");
+  if(ok) RF_CHECK(str_of(j, "status") == "OK");
+
+  // determinism: two runs give byte-identical OBJ files
+  for(const std::string solver : {"newton", "gradient"}) {
+    const Run a = run({"disk", nefertiti, "--solver", solver, "-o", tmp("det/a.obj"), "--quiet"});
+    const Run b = run({"disk", nefertiti, "--solver", solver, "-o", tmp("det/b.obj"), "--quiet"});
+    RF_CHECK(a.exited && a.code == 0 && b.exited && b.code == 0);
+    const std::string ta = read_bytes(tmp("det/a.obj")), tb = read_bytes(tmp("det/b.obj"));
+    RF_CHECK_MSG(!ta.empty() && ta == tb, "two " + solver + " runs give different OBJ files");
+  }
+}
+
+void test_output_locations()
+{
+  // defaults: ricci_flow_output/<stem>.obj and <stem>_report.json in the working directory
+  const std::string cwd = tmp("defaults");
+  make_dir(cwd);
+  Run r = run_in(cwd, {"disk", nefertiti, "--quiet"});
+  RF_CHECK_MSG(r.exited && r.code == 0, "default outputs: " + describe(r));
+  RF_CHECK(exists(cwd + "/ricci_flow_output/nefertiti.obj"));
+  RF_CHECK(exists(cwd + "/ricci_flow_output/nefertiti_report.json"));
+  RF_CHECK(list_directory(cwd).size() == 1 && list_directory(cwd + "/ricci_flow_output").size() == 2);
+  bool ok = false;
+  Json j = load_report(cwd + "/ricci_flow_output/nefertiti_report.json", ok, "default report");
+  if(ok) RF_CHECK(str_of(j, "status") == "OK");
+
+  // -o without --report: the report is next to OUT as <OUT stem>_report.json; missing
+  // directories are created
+  r = run({"disk", nefertiti, "--quiet", "-o", tmp("new1/new2/map.obj")});
+  RF_CHECK_MSG(r.exited && r.code == 0, "-o in new directories: " + describe(r));
+  RF_CHECK(exists(tmp("new1/new2/map.obj")));
+  RF_CHECK(exists(tmp("new1/new2/map_report.json")));
+  // relative paths against the working directory, with "./" and a repeated slash
+  r = run_in(cwd, {"disk", nefertiti, "--quiet", "-o", "./rel//a/map.obj", "--report", "rep/b/r.json"});
+  RF_CHECK_MSG(r.exited && r.code == 0, "relative -o and --report: " + describe(r));
+  RF_CHECK(exists(cwd + "/rel/a/map.obj"));
+  RF_CHECK(exists(cwd + "/rep/b/r.json"));
+  RF_CHECK(!exists(cwd + "/rel/a/map_report.json"));
+  // --report alone: the OBJ in the default place
+  r = run_in(cwd, {"disk", nefertiti, "--quiet", "--report", "only/r.json"});
+  RF_CHECK_MSG(r.exited && r.code == 0, "--report alone: " + describe(r));
+  RF_CHECK(exists(cwd + "/only/r.json"));
+  RF_CHECK(exists(cwd + "/ricci_flow_output/nefertiti.obj"));
+}
+
+/// a run that must fail with exit 1 and `status`: message on stderr, report with that status and
+/// no OBJ; returns the report (type NUL if missing)
+Json expect_failure(const std::vector<std::string>& args_without_outputs, const std::string& name, const std::string& status)
+{
+  const std::string out = tmp("fail/" + name + ".obj"), rep = tmp("fail/" + name + "_report.json");
+  std::vector<std::string> args = args_without_outputs;
+  args.insert(args.end(), {"-o", out, "--report", rep});
+  const Run r = run(args);
+  RF_CHECK_MSG(r.exited && r.code == 1, name + ": exit 1 expected: " + describe(r));
+  RF_CHECK_MSG(r.err.find(status) != std::string::npos, name + ": stderr does not name " + status + ": " + r.err.substr(0, 300));
+  RF_CHECK_MSG(!exists(out), name + ": an OBJ was written on failure");
+  bool ok = false;
+  Json j = load_report(rep, ok, name);
+  if(!ok) return Json();
+  RF_CHECK_MSG(str_of(j, "status") == status, name + ": report status " + str_of(j, "status") + ", expected " + status);
+  RF_CHECK_MSG(str_of(j, "message").size() > 5, name + ": report message");
+  RF_CHECK_MSG(is_null(j, "output"), name + ": report names an output");
+  return j;
+}
+
+/// an input refused by the checks: counts as in the soup (or null), no flow
+void expect_input_failure(const std::string& file, const std::string& status, long vertices, long faces,
+                          const std::vector<std::string>& extra = {})
+{
+  const std::size_t slash = file.rfind('/');
+  const std::string name = file.substr(slash + 1);
+  std::vector<std::string> args = {"disk", file};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const Json j = expect_failure(args, name, status);
+  if(j.type != Json::OBJECT) return;
+  if(vertices < 0) {
+    RF_CHECK_MSG(is_null(j, "vertices") && is_null(j, "faces"), name + ": vertices/faces must be null");
+    RF_CHECK_MSG(is_null(j, "genus") && is_null(j, "boundaries"), name + ": genus/boundaries must be null");
+  } else {
+    RF_CHECK_MSG(is_null(j, "vertices") || num_of(j, "vertices") == double(vertices), name + ": vertices");
+    RF_CHECK_MSG(is_null(j, "faces") || num_of(j, "faces") == double(faces), name + ": faces");
+  }
+  RF_CHECK_MSG(num_of(j, "iterations") == 0, name + ": iterations");
+  RF_CHECK_MSG(is_null(j, "max_curvature_error"), name + ": max_curvature_error must be null (no flow ran)");
+}
+
+void test_input_statuses()
+{
+  const Mesh fan = hexagon_fan(0.5);
+  const std::vector<P3>& fp = fan.points;
+  const auto ff = faces_of(fan);
+
+  expect_input_failure(tmp("does_not_exist.off"), "FILE_NOT_READABLE", -1, -1);
+  {
+    // a file name that needs escaping in JSON
+    const std::string odd = tmp("we\"ird\\ na\nme.off");
+    const Run r = run({"disk", odd, "-o", tmp("odd/odd.obj")});
+    RF_CHECK_MSG(r.exited && r.code == 1, "odd file name: " + describe(r));
+    bool ok = false;
+    const Json j = load_report(tmp("odd/odd_report.json"), ok, "odd file name");
+    if(ok) {
+      RF_CHECK(str_of(j, "status") == "FILE_NOT_READABLE");
+      RF_CHECK_MSG(str_of(j, "input") == odd, "the report's input is not the file name");
+    }
+  }
+  write_bytes(tmp("truncated.off"), "OFF\n7 6 0\n0 0 0\n1 0 0\n");
+  expect_input_failure(tmp("truncated.off"), "FILE_PARSE_ERROR", -1, -1);
+  write_bytes(tmp("garbage.ply"), "ply\nformat ascii 1.0\nelement vertex 3\nproperty double x\nend_header\n1 2 3\n");
+  expect_input_failure(tmp("garbage.ply"), "FILE_PARSE_ERROR", -1, -1);
+  write_bytes(tmp("points.xyz"), "0 0 0\n1 0 0\n0 1 0\n");
+  expect_input_failure(tmp("points.xyz"), "UNSUPPORTED_FILE_FORMAT", -1, -1);
+  write_bytes(tmp("empty.off"), "OFF\n0 0 0\n");
+  expect_input_failure(tmp("empty.off"), "EMPTY_MESH", 0, 0);
+  write_bytes(tmp("points_only.off"), soup_off(fp, {}));
+  expect_input_failure(tmp("points_only.off"), "EMPTY_MESH", 7, 0);
+  {
+    auto f = ff;
+    f[3] = {0, 4, 9};
+    write_bytes(tmp("bad_index.off"), soup_off(fp, f));
+    expect_input_failure(tmp("bad_index.off"), "INVALID_FACE_INDEX", 7, 6);
+  }
+  {
+    // the last two triangles replaced by one quad
+    auto f = ff;
+    f.pop_back();
+    f.pop_back();
+    f.push_back({0, 5, 6, 1});
+    write_bytes(tmp("quad.off"), soup_off(fp, f));
+    expect_input_failure(tmp("quad.off"), "NOT_TRIANGLE_MESH", 7, 5);
+  }
+  {
+    auto f = ff;
+    f[2] = {0, 3, 3};
+    write_bytes(tmp("repeated.off"), soup_off(fp, f));
+    expect_input_failure(tmp("repeated.off"), "REPEATED_FACE_VERTEX", 7, 6);
+  }
+  for(const char* bad : {"nan", "inf", "-inf"}) {
+    // one coordinate of vertex 4 replaced by a non-finite value
+    std::string t = "OFF\n7 6 0\n";
+    for(std::size_t i = 0; i < 7; ++i) t += num(fp[i][0]) + " " + num(fp[i][1]) + " " + (i == 4 ? std::string(bad) : num(fp[i][2])) + "\n";
+    for(const auto& f : ff) t += "3 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) + "\n";
+    const std::string file = tmp(std::string("non_finite_") + (bad[0] == '-' ? "minus_inf" : bad) + ".off");
+    write_bytes(file, t);
+    expect_input_failure(file, "NON_FINITE_COORDINATES", 7, 6);
+  }
+  {
+    // a fin: a third face on the spoke 0-1
+    auto p = fp;
+    p.push_back(P3{{0.5, 0, 1}});
+    auto f = ff;
+    f.push_back({0, 1, 7});
+    write_bytes(tmp("fin.off"), soup_off(p, f));
+    expect_input_failure(tmp("fin.off"), "NOT_MANIFOLD_EDGE", 8, 7);
+    // a duplicate face
+    f = ff;
+    f.push_back(ff[0]);
+    write_bytes(tmp("duplicate.off"), soup_off(fp, f));
+    expect_input_failure(tmp("duplicate.off"), "NOT_MANIFOLD_EDGE", 7, 7);
+  }
+  {
+    // a bowtie: two triangles sharing only vertex 0
+    const std::vector<P3> p = {P3{{0, 0, 0}}, P3{{1, 0, 0}}, P3{{1, 1, 0}}, P3{{-1, 0, 0}}, P3{{-1, -1, 0}}};
+    write_bytes(tmp("bowtie.off"), soup_off(p, {{0, 1, 2}, {0, 3, 4}}));
+    expect_input_failure(tmp("bowtie.off"), "NOT_MANIFOLD_VERTEX", 5, 2);
+  }
+  {
+    // one face of the fan flipped
+    auto f = ff;
+    std::swap(f[2][1], f[2][2]);
+    write_bytes(tmp("flipped.off"), soup_off(fp, f));
+    const std::string before = read_bytes(tmp("flipped.off"));
+    expect_input_failure(tmp("flipped.off"), "INCONSISTENT_ORIENTATION", 7, 6);
+    // --repair re-orients it and records it
+    const Run r = run({"disk", tmp("flipped.off"), "--repair", "--quiet", "-o", tmp("repair/flipped.obj")});
+    RF_CHECK_MSG(r.exited && r.code == 0, "--repair: " + describe(r));
+    bool ok = false;
+    const Json j = load_report(tmp("repair/flipped_report.json"), ok, "--repair");
+    if(ok) {
+      RF_CHECK(str_of(j, "status") == "OK");
+      const Json* rep = j.get("repair");
+      RF_CHECK(rep && rep->get("requested") && rep->get("requested")->boolean);
+      const Json* applied = rep ? rep->get("applied") : nullptr;
+      RF_CHECK_MSG(applied && applied->items.size() == 1 && applied->items[0].type == Json::STRING &&
+                   applied->items[0].text.find("reorient") != std::string::npos &&
+                   applied->items[0].text.find('1') != std::string::npos, "--repair: repair.applied lists the re-orientation of 1 face");
+    }
+    // the OBJ has the input vertices; the faces are the repaired ones (the majority orientation)
+    const Obj o = read_obj(tmp("repair/flipped.obj"));
+    Mesh repaired;
+    repaired.points = fp;
+    repaired.faces = fan.faces;
+    check_obj_against(o, repaired, true, "--repair");
+    RF_CHECK_MSG(read_bytes(tmp("flipped.off")) == before, "--repair modified the input file");
+    // --repair on a consistent mesh: nothing applied
+    const Run r2 = run({"disk", tmp("fan.off"), "--repair", "--quiet", "-o", tmp("repair/fan.obj")});
+    RF_CHECK(r2.exited && r2.code == 0);
+    const Json j2 = load_report(tmp("repair/fan_report.json"), ok, "--repair (consistent)");
+    if(ok) {
+      const Json* rep = j2.get("repair");
+      RF_CHECK(rep && rep->get("requested") && rep->get("requested")->boolean && rep->get("applied")->items.empty());
+    }
+  }
+  {
+    // a Moebius strip of 6 quads (12 triangles)
+    std::vector<P3> p;
+    const int n = 6;
+    for(int i = 0; i < n; ++i) {
+      const double t = 2 * pi * i / n;
+      for(int s = -1; s <= 1; s += 2) {
+        const double w = 0.3 * s;
+        p.push_back(P3{{(1 + w * std::cos(t / 2)) * std::cos(t), (1 + w * std::cos(t / 2)) * std::sin(t), w * std::sin(t / 2)}});
+      }
+    }
+    std::vector<std::vector<long> > f;
+    for(int i = 0; i < n; ++i) {
+      const long a = 2 * i, b = 2 * i + 1;
+      long c = 2 * ((i + 1) % n), d = 2 * ((i + 1) % n) + 1;
+      if(i == n - 1) std::swap(c, d); // the half twist
+      f.push_back({a, b, d});
+      f.push_back({a, d, c});
+    }
+    write_bytes(tmp("moebius.off"), soup_off(p, f));
+    expect_input_failure(tmp("moebius.off"), "NOT_ORIENTABLE", 12, 12);
+    expect_input_failure(tmp("moebius.off"), "NOT_ORIENTABLE", 12, 12, {"--repair"});
+  }
+  {
+    // two separate triangles
+    const std::vector<P3> p = {P3{{0, 0, 0}}, P3{{1, 0, 0}}, P3{{0, 1, 0}}, P3{{5, 0, 0}}, P3{{6, 0, 0}}, P3{{5, 1, 0}}};
+    write_bytes(tmp("two.off"), soup_off(p, {{0, 1, 2}, {3, 4, 5}}));
+    expect_input_failure(tmp("two.off"), "MULTIPLE_COMPONENTS", 6, 2);
+  }
+  {
+    // an unreferenced vertex (index 3 of 8): kept with vt 0 0 by default, refused on request
+    std::vector<P3> p = fp;
+    p.insert(p.begin() + 3, P3{{7, 8, 9}});
+    Mesh m;
+    m.points = p;
+    for(const Tri& t : fan.faces) {
+      Tri u = t;
+      for(std::size_t& i : u) if(i >= 3) ++i;
+      m.faces.push_back(u);
+    }
+    write_bytes(tmp("unreferenced.off"), off_text(m));
+    expect_input_failure(tmp("unreferenced.off"), "UNREFERENCED_VERTICES", 8, 6, {"--reject-unreferenced"});
+    const Run r = run({"disk", tmp("unreferenced.off"), "--quiet", "-o", tmp("unref/u.obj")});
+    RF_CHECK_MSG(r.exited && r.code == 0, "unreferenced vertex kept: " + describe(r));
+    const Obj o = read_obj(tmp("unref/u.obj"));
+    check_obj_against(o, m, true, "unreferenced");
+    RF_CHECK(o.parsed && o.vt.size() == 8 && o.vt[3] == (P2{{0.0, 0.0}}));
+    bool ok = false;
+    const Json j = load_report(tmp("unref/u_report.json"), ok, "unreferenced");
+    if(ok) {
+      RF_CHECK(str_of(j, "status") == "OK");
+      RF_CHECK(num_of(j, "vertices") == 8);
+      RF_CHECK(num_of(j, "unreferenced_vertices") == 1);
+    }
+  }
+  {
+    auto p = fp;
+    p[4] = p[3];
+    write_bytes(tmp("zero_edge.off"), soup_off(p, ff));
+    expect_input_failure(tmp("zero_edge.off"), "ZERO_LENGTH_EDGE", 7, 6);
+  }
+  {
+    // a disk of three faces around vertex 0, one of them (1, 0, 2) flat: 0 is the midpoint of
+    // 1 and 2 (exactly collinear, no coinciding points)
+    const std::vector<P3> p = {P3{{0.5, 0, 0}}, P3{{0, 0, 0}}, P3{{1, 0, 0}}, P3{{0.5, 1, 0}}};
+    write_bytes(tmp("degenerate.off"), soup_off(p, {{1, 3, 0}, {0, 3, 2}, {1, 0, 2}}));
+    expect_input_failure(tmp("degenerate.off"), "DEGENERATE_TRIANGLE", 4, 3);
+  }
+  {
+    // closed tetrahedron
+    const std::vector<P3> p = {P3{{0, 0, 0}}, P3{{1, 0, 0}}, P3{{0, 1, 0}}, P3{{0, 0, 1}}};
+    write_bytes(tmp("tetrahedron.off"), soup_off(p, {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}}));
+    const Json j = expect_failure({"disk", tmp("tetrahedron.off")}, "tetrahedron", "WRONG_TOPOLOGY");
+    if(j.type == Json::OBJECT) {
+      RF_CHECK(num_of(j, "genus") == 0);
+      RF_CHECK(num_of(j, "boundaries") == 0);
+      RF_CHECK(num_of(j, "vertices") == 4 && num_of(j, "faces") == 4);
+      RF_CHECK(is_null(j, "max_curvature_error"));
+    }
+  }
+  {
+    // an annulus: two hexagons, 12 triangles
+    std::vector<P3> p;
+    for(int i = 0; i < 6; ++i) p.push_back(P3{{std::cos(i * pi / 3), std::sin(i * pi / 3), 0}});
+    for(int i = 0; i < 6; ++i) p.push_back(P3{{2 * std::cos(i * pi / 3), 2 * std::sin(i * pi / 3), 0.3}});
+    std::vector<std::vector<long> > f;
+    for(long i = 0; i < 6; ++i) {
+      const long j = (i + 1) % 6;
+      f.push_back({i, 6 + i, 6 + j});
+      f.push_back({i, 6 + j, j});
+    }
+    write_bytes(tmp("annulus.off"), soup_off(p, f));
+    const Json j = expect_failure({"disk", tmp("annulus.off")}, "annulus", "WRONG_TOPOLOGY");
+    if(j.type == Json::OBJECT) {
+      RF_CHECK(num_of(j, "genus") == 0);
+      RF_CHECK(num_of(j, "boundaries") == 2);
+    }
+  }
+}
+
+void test_flow_failures(const Mesh& nef)
+{
+  Json j = expect_failure({"disk", nefertiti, "--max-iterations", "1"}, "max_iterations_1", "NOT_CONVERGED");
+  if(j.type == Json::OBJECT) {
+    RF_CHECK(num_of(j, "iterations") == 1);
+    RF_CHECK_MSG(num_of(j, "max_curvature_error") > 1e-10, "NOT_CONVERGED: the error is above the tolerance");
+    RF_CHECK(num_of(j, "vertices") == double(nef.points.size()));
+    RF_CHECK(num_of(j, "genus") == 0 && num_of(j, "boundaries") == 1);
+  }
+  j = expect_failure({"disk", nefertiti, "--solver", "gradient", "--max-iterations", "3"}, "gradient_3", "NOT_CONVERGED");
+  if(j.type == Json::OBJECT) RF_CHECK(num_of(j, "iterations") == 3);
+  j = expect_failure({"disk", nefertiti, "--max-seconds", "1e-9"}, "max_seconds", "TIME_LIMIT_REACHED");
+  // a progress line on long runs (the gradient flow with a tiny step runs for its 1.5 s limit)
+  const Run r = run({"disk", nefertiti, "--solver", "gradient", "--time-step", "1e-5", "--max-seconds", "1.5",
+                     "--max-iterations", "1000000000",
+                     "-o", tmp("progress/p.obj")});
+  RF_CHECK_MSG(r.exited && r.code == 1, "progress run: " + describe(r));
+  RF_CHECK_MSG(r.err.find("iteration") != std::string::npos, "no progress line on a long run");
+  RF_CHECK_MSG(r.err.find("TIME_LIMIT_REACHED") != std::string::npos, "progress run: " + r.err.substr(0, 200));
+  RF_CHECK(!exists(tmp("progress/p.obj")) && exists(tmp("progress/p_report.json")));
+}
+
+void test_not_writable()
+{
+  write_bytes(tmp("plain_file"), "not a directory\n");
+  // -o under a regular file used as a directory: refused before the flow, report written
+  Json j;
+  for(const std::string out : {"plain_file/out.obj", "plain_file/sub/out.obj"}) {
+    const Run r = run({"disk", nefertiti, "-o", tmp(out), "--report", tmp("nw/r2.json")});
+    RF_CHECK_MSG(r.exited && r.code == 1, "-o under a file: " + describe(r));
+    RF_CHECK(r.err.find("FILE_NOT_WRITABLE") != std::string::npos);
+    bool ok = false;
+    j = load_report(tmp("nw/r2.json"), ok, "-o under a file");
+    if(ok) {
+      RF_CHECK(str_of(j, "status") == "FILE_NOT_WRITABLE");
+      RF_CHECK(is_null(j, "output"));
+    }
+  }
+  // the same without --report: the report cannot be written either; still exit 1 and a message
+  {
+    const Run r = run({"disk", nefertiti, "-o", tmp("plain_file/out.obj")});
+    RF_CHECK_MSG(r.exited && r.code == 1, "-o under a file, no report: " + describe(r));
+    RF_CHECK(r.err.find("FILE_NOT_WRITABLE") != std::string::npos);
+  }
+  // --report under a file: refused before anything is written
+  {
+    const Run r = run({"disk", nefertiti, "--report", tmp("plain_file/r.json"), "-o", tmp("nw/never.obj")});
+    RF_CHECK_MSG(r.exited && r.code == 1, "--report under a file: " + describe(r));
+    RF_CHECK(r.err.find("FILE_NOT_WRITABLE") != std::string::npos);
+    RF_CHECK(!exists(tmp("nw/never.obj")));
+  }
+  // /proc: a directory cannot be made there, and a file cannot be created there (after the flow)
+  {
+    const Run r = run({"disk", nefertiti, "-o", "/proc/ricci_flow_test_dir/out.obj", "--report", tmp("nw/proc1.json")});
+    RF_CHECK_MSG(r.exited && r.code == 1, "-o in /proc/x/: " + describe(r));
+    bool ok = false;
+    j = load_report(tmp("nw/proc1.json"), ok, "/proc dir");
+    if(ok) RF_CHECK(str_of(j, "status") == "FILE_NOT_WRITABLE");
+    RF_CHECK(!exists("/proc/ricci_flow_test_dir"));
+  }
+  {
+    const Run r = run({"disk", nefertiti, "-o", "/proc/ricci_flow_test.obj", "--report", tmp("nw/proc2.json")});
+    RF_CHECK_MSG(r.exited && r.code == 1, "-o /proc/x.obj: " + describe(r));
+    bool ok = false;
+    j = load_report(tmp("nw/proc2.json"), ok, "/proc file");
+    if(ok) {
+      RF_CHECK(str_of(j, "status") == "FILE_NOT_WRITABLE");
+      RF_CHECK(num_of(j, "iterations") >= 1); // the flow ran; writing failed
+      RF_CHECK(is_null(j, "output"));
+    }
+  }
+  // an output or the report naming the input file: refused, the input untouched
+  {
+    write_bytes(tmp("self.obj"), read_bytes(tmp("fan/fan.obj")));
+    const std::string before = read_bytes(tmp("self.obj"));
+    RF_CHECK(!before.empty());
+    Run r = run({"disk", tmp("self.obj"), "-o", tmp("self.obj"), "--report", tmp("nw/self_report.json")});
+    RF_CHECK_MSG(r.exited && r.code == 1, "-o INPUT: " + describe(r));
+    bool ok = false;
+    j = load_report(tmp("nw/self_report.json"), ok, "-o INPUT");
+    if(ok) RF_CHECK(str_of(j, "status") == "FILE_NOT_WRITABLE");
+    r = run({"disk", tmp("self.obj"), "--report", tmp("self.obj"), "-o", tmp("nw/self2.obj")});
+    RF_CHECK_MSG(r.exited && r.code == 1, "--report INPUT: " + describe(r));
+    RF_CHECK(r.err.find("FILE_NOT_WRITABLE") != std::string::npos);
+    RF_CHECK(!exists(tmp("nw/self2.obj")));
+    // the same file through another path
+    r = run_in(tmp_root, {"disk", "./self.obj", "-o", tmp("nw/../self.obj")});
+    RF_CHECK_MSG(r.exited && r.code == 1, "-o INPUT by another path: " + describe(r));
+    RF_CHECK_MSG(read_bytes(tmp("self.obj")) == before, "the input was overwritten by an output");
+    r = run({"disk", nefertiti, "-o", tmp("nw/same.x"), "--report", tmp("nw/same.x")});
+    RF_CHECK_MSG(r.exited && r.code == 1, "-o and --report the same file: " + describe(r));
+  }
+  // the default output directory name taken by a regular file
+  {
+    const std::string cwd = tmp("taken");
+    make_dir(cwd);
+    write_bytes(cwd + "/ricci_flow_output", "x");
+    const Run r = run_in(cwd, {"disk", nefertiti});
+    RF_CHECK_MSG(r.exited && r.code == 1, "ricci_flow_output is a file: " + describe(r));
+    RF_CHECK(r.err.find("FILE_NOT_WRITABLE") != std::string::npos);
+    RF_CHECK(read_bytes(cwd + "/ricci_flow_output") == "x");
+  }
+}
+
+/// BFS distance (in edges) of every vertex from the boundary
+std::vector<int> depth_from_boundary(const Mesh& m)
+{
+  std::vector<std::vector<std::size_t> > adj(m.points.size());
+  for(const auto& e : edge_faces(m.faces)) { adj[e.first.first].push_back(e.first.second); adj[e.first.second].push_back(e.first.first); }
+  std::vector<int> d(m.points.size(), -1);
+  std::vector<std::size_t> q;
+  const std::vector<char> b = boundary_vertices(m);
+  for(std::size_t v = 0; v < b.size(); ++v) if(b[v]) { d[v] = 0; q.push_back(v); }
+  for(std::size_t i = 0; i < q.size(); ++i)
+    for(std::size_t w : adj[q[i]]) if(d[w] < 0) { d[w] = d[q[i]] + 1; q.push_back(w); }
+  return d;
+}
+
+void test_cones(const Mesh& nef)
+{
+  const std::vector<int> depth = depth_from_boundary(nef);
+  std::vector<std::size_t> deep;
+  for(std::size_t v = 0; v < depth.size(); ++v) if(depth[v] >= 2) deep.push_back(v);
+  RF_CHECK(deep.size() >= 8);
+  if(deep.size() < 8) return;
+  std::vector<std::size_t> cones;
+  const auto ef = edge_faces(nef.faces);
+  for(std::size_t q = 1; q <= 7 && cones.size() < 4; q += 2) {
+    // the candidate at q/8 of the list, or the next one not adjacent to a chosen cone
+    for(std::size_t i = q * deep.size() / 8; i < deep.size(); ++i) {
+      bool adjacent = false;
+      for(std::size_t c : cones) adjacent = adjacent || c == deep[i] || ef.count(std::make_pair((std::min)(c, deep[i]), (std::max)(c, deep[i])));
+      if(!adjacent) { cones.push_back(deep[i]); break; }
+    }
+  }
+  RF_CHECK(cones.size() == 4);
+  std::string text = "# four cones of 90 degrees\n";
+  for(std::size_t c : cones) text += std::to_string(c) + " 1.5707963267948966\n";
+  text += "\n";
+  write_bytes(tmp("cones.txt"), text);
+  const Run r = run({"disk", nefertiti, "--cones", tmp("cones.txt"), "--quiet", "-o", tmp("cones/map.obj")});
+  RF_CHECK_MSG(r.exited && r.code == 0, "cones: " + describe(r));
+  const Obj o = read_obj(tmp("cones/map.obj"));
+  check_obj_against(o, nef, false, "cones");
+  if(o.parsed) {
+    RF_CHECK_MSG(o.vt.size() == 3 * nef.faces.size(), "cones: per-corner vt: " + std::to_string(o.vt.size()));
+    std::set<std::size_t> corners;
+    for(const Tri& t : o.ft) corners.insert(t.begin(), t.end());
+    RF_CHECK_MSG(corners.size() == 3 * nef.faces.size(), "cones: face uv indices are not distinct per corner");
+    // flat everywhere but at the cones, whose angle sum is 2 pi - pi/2
+    if(o.ft.size() == nef.faces.size()) {
+      std::vector<double> angle_sum(nef.points.size(), 0);
+      for(std::size_t f = 0; f < nef.faces.size(); ++f)
+        for(int k = 0; k < 3; ++k)
+          angle_sum[nef.faces[f][std::size_t(k)]] += uv_angle(o.vt[o.ft[f][std::size_t(k)]], o.vt[o.ft[f][std::size_t((k + 1) % 3)]],
+                                                              o.vt[o.ft[f][std::size_t((k + 2) % 3)]]);
+      const std::vector<char> b = boundary_vertices(nef);
+      double worst_flat = 0, worst_cone = 0;
+      for(std::size_t v = 0; v < nef.points.size(); ++v) {
+        if(b[v]) continue;
+        const bool cone = std::find(cones.begin(), cones.end(), v) != cones.end();
+        const double e = std::abs(angle_sum[v] - (cone ? 1.5 * pi : 2 * pi));
+        (cone ? worst_cone : worst_flat) = (std::max)(cone ? worst_cone : worst_flat, e);
+      }
+      RF_CHECK_MSG(worst_flat < 1e-8, "cones: angle sums of flat vertices off by " + num(worst_flat));
+      RF_CHECK_MSG(worst_cone < 1e-8, "cones: angle sums at the cones off by " + num(worst_cone));
+    }
+  }
+  bool ok = false;
+  const Json j = load_report(tmp("cones/map_report.json"), ok, "cones");
+  if(ok) {
+    RF_CHECK(str_of(j, "status") == "OK");
+    RF_CHECK(num_of(j, "cones") == 4);
+    RF_CHECK(num_of(j, "max_curvature_error") <= 1e-10);
+  }
+
+  // cones file errors
+  std::size_t boundary_vertex = 0;
+  {
+    const std::vector<char> b = boundary_vertices(nef);
+    while(!b[boundary_vertex]) ++boundary_vertex;
+  }
+  const std::string c0 = std::to_string(cones[0]);
+  const std::vector<std::pair<std::string, std::string> > bad = {
+    {std::to_string(boundary_vertex) + " 0.5\n", "INVALID_PARAMETER"},
+    {std::to_string(nef.points.size()) + " 0.5\n", "INVALID_PARAMETER"},
+    {"12345678901234567890 0.5\n", "INVALID_PARAMETER"},
+    {"-1 0.5\n", "INVALID_PARAMETER"},
+    {c0 + " abc\n", "INVALID_PARAMETER"},
+    {c0 + "\n", "INVALID_PARAMETER"},
+    {c0 + " 0.5 7\n", "INVALID_PARAMETER"},
+    {"x 0.5\n", "INVALID_PARAMETER"},
+    {c0 + " 0.5\n" + c0 + " 0.25\n", "INVALID_PARAMETER"},
+    {c0 + " 6.283185307179586477\n", "TARGET_CURVATURE_OUT_OF_BOUNDS"},
+    {c0 + " 7\n", "TARGET_CURVATURE_OUT_OF_BOUNDS"},
+    {c0 + " inf\n", "TARGET_CURVATURE_OUT_OF_BOUNDS"},
+    {c0 + " nan\n", "TARGET_CURVATURE_OUT_OF_BOUNDS"},
+  };
+  for(std::size_t i = 0; i < bad.size(); ++i) {
+    const std::string file = tmp("bad_cones_" + std::to_string(i) + ".txt");
+    write_bytes(file, "# a comment\n" + bad[i].first);
+    const Json jb = expect_failure({"disk", nefertiti, "--cones", file}, "bad_cones_" + std::to_string(i), bad[i].second);
+    if(jb.type == Json::OBJECT) RF_CHECK(is_null(jb, "max_curvature_error") && num_of(jb, "iterations") == 0);
+  }
+  expect_failure({"disk", nefertiti, "--cones", tmp("no_such_cones.txt")}, "missing_cones", "FILE_NOT_READABLE");
+  // a cone just below 2 pi is accepted by the parser (the flow may or may not reach it)
+  write_bytes(tmp("big_cone.txt"), c0 + " 6.28\n");
+  const Run rb = run({"disk", nefertiti, "--cones", tmp("big_cone.txt"), "--quiet", "-o", tmp("cones/big.obj"), "--max-seconds", "20"});
+  RF_CHECK_MSG(rb.exited && (rb.code == 0 || rb.code == 1), "big cone: " + describe(rb));
+  if(rb.exited && rb.code == 1) RF_CHECK(rb.err.find("TARGET_CURVATURE_OUT_OF_BOUNDS") == std::string::npos);
+}
+
+// ------------------------------------------------------------------------------------------------
+// formats
+
+/// `x` rounded to float. Through a volatile: GCC 12.2 at -O2/-O3 vectorises a run of
+/// `double(float(x))` conversions (SLP) and drops the rounding of some lanes.
+double float_precision(double x)
+{
+  volatile float f = float(x);
+  return double(f);
+}
+
+void put_u32(std::string& s, std::uint32_t x) { for(int k = 0; k < 4; ++k) s += char((x >> (8 * k)) & 0xff); }
+void put_f32(std::string& s, float f) { std::uint32_t b; std::memcpy(&b, &f, 4); put_u32(s, b); }
+void put_f64(std::string& s, double d) { std::uint64_t b; std::memcpy(&b, &d, 8); for(int k = 0; k < 8; ++k) s += char((b >> (8 * k)) & 0xff); }
+
+#ifdef CGAL_RICCI_FLOW_HAS_ZLIB
+bool write_gz(const std::string& path, const std::string& data)
+{
+  gzFile f = gzopen(path.c_str(), "wb");
+  if(f == nullptr) return false;
+  const bool ok = gzwrite(f, data.data(), unsigned(data.size())) == int(data.size());
+  return gzclose(f) == Z_OK && ok;
+}
+#endif
+
+void test_formats(const Mesh& nef)
+{
+  // the disk used here: nefertiti with its coordinates rounded to float (so binary STL and
+  // float PLY store them exactly) and its vertices renumbered in order of first use by the faces
+  // (the order in which an STL reader that welds equal points creates them)
+  Mesh d;
+  {
+    std::vector<std::size_t> new_index(nef.points.size(), std::size_t(-1));
+    for(const Tri& t : nef.faces) {
+      Tri u;
+      for(int k = 0; k < 3; ++k) {
+        std::size_t& n = new_index[t[std::size_t(k)]];
+        if(n == std::size_t(-1)) {
+          n = d.points.size();
+          const P3& p = nef.points[t[std::size_t(k)]];
+          d.points.push_back(P3{{float_precision(p[0]), float_precision(p[1]), float_precision(p[2])}});
+        }
+        u[std::size_t(k)] = n;
+      }
+      d.faces.push_back(u);
+    }
+    std::set<P3> distinct(d.points.begin(), d.points.end());
+    RF_CHECK_MSG(distinct.size() == d.points.size(), "rounding to float merged vertices");
+  }
+  const std::size_t nv = d.points.size(), nf = d.faces.size();
+  const std::string off = off_text(d);
+  write_bytes(tmp("formats/fdisk.off"), off);
+  {
+    std::string s = "# fdisk\n";
+    for(const P3& p : d.points) s += "v " + num(p[0]) + " " + num(p[1]) + " " + num(p[2]) + "\n";
+    for(const Tri& t : d.faces) s += "f " + std::to_string(t[0] + 1) + " " + std::to_string(t[1] + 1) + " " + std::to_string(t[2] + 1) + "\n";
+    write_bytes(tmp("formats/fdisk.obj"), s);
+  }
+  {
+    std::string s = "ply\nformat ascii 1.0\nelement vertex " + std::to_string(nv) +
+                    "\nproperty double x\nproperty double y\nproperty double z\nelement face " + std::to_string(nf) +
+                    "\nproperty list uchar int vertex_indices\nend_header\n";
+    for(const P3& p : d.points) s += num(p[0]) + " " + num(p[1]) + " " + num(p[2]) + "\n";
+    for(const Tri& t : d.faces) s += "3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) + "\n";
+    write_bytes(tmp("formats/fdisk_ascii.ply"), s);
+  }
+  for(const bool use_double : {false, true}) {
+    const std::string type = use_double ? "double" : "float";
+    std::string s = "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(nv) + "\nproperty " + type +
+                    " x\nproperty " + type + " y\nproperty " + type + " z\nelement face " + std::to_string(nf) +
+                    "\nproperty list uchar int vertex_indices\nend_header\n";
+    for(const P3& p : d.points)
+      for(double x : p) { if(use_double) put_f64(s, x); else put_f32(s, float(x)); }
+    for(const Tri& t : d.faces) { s += char(3); for(std::size_t i : t) put_u32(s, std::uint32_t(i)); }
+    write_bytes(tmp("formats/fdisk_binary_" + type + ".ply"), s);
+  }
+  {
+    std::string s = "solid fdisk\n";
+    for(const Tri& t : d.faces) {
+      s += "  facet normal 0 0 0\n    outer loop\n";
+      for(std::size_t i : t) s += "      vertex " + num(d.points[i][0]) + " " + num(d.points[i][1]) + " " + num(d.points[i][2]) + "\n";
+      s += "    endloop\n  endfacet\n";
+    }
+    s += "endsolid fdisk\n";
+    write_bytes(tmp("formats/fdisk_ascii.stl"), s);
+  }
+  std::string binary_stl(80, ' ');
+  binary_stl.replace(0, 24, "binary STL of the test  ");
+  put_u32(binary_stl, std::uint32_t(nf));
+  for(const Tri& t : d.faces) {
+    for(int k = 0; k < 3; ++k) put_f32(binary_stl, 0.0f);
+    for(std::size_t i : t) for(double x : d.points[i]) put_f32(binary_stl, float(x));
+    binary_stl += std::string(2, '\0');
+  }
+  write_bytes(tmp("formats/fdisk_binary.stl"), binary_stl);
+
+  std::vector<std::string> files = {"fdisk.obj", "fdisk_ascii.ply", "fdisk_binary_float.ply", "fdisk_binary_double.ply",
+                                    "fdisk_ascii.stl", "fdisk_binary.stl"};
+#ifdef CGAL_RICCI_FLOW_HAS_ZLIB
+  RF_CHECK(write_gz(tmp("formats/fdisk_gz.off.gz"), off));
+  RF_CHECK(write_gz(tmp("formats/fdisk_gz.stl.gz"), binary_stl));
+  files.push_back("fdisk_gz.off.gz");
+  files.push_back("fdisk_gz.stl.gz");
+#else
+  ricci_flow_test::skip("formats: .gz inputs (built without zlib)");
+#endif
+
+  const Run r0 = run({"disk", tmp("formats/fdisk.off"), "--quiet", "-o", tmp("formats/out/fdisk_off.obj")});
+  RF_CHECK_MSG(r0.exited && r0.code == 0, "formats: OFF: " + describe(r0));
+  const Obj reference = read_obj(tmp("formats/out/fdisk_off.obj"));
+  check_obj_against(reference, d, true, "formats: OFF");
+  for(const std::string& f : files) {
+    const std::string out = tmp("formats/out/" + f + ".obj");
+    const Run r = run({"disk", tmp("formats/" + f), "--quiet", "-o", out});
+    RF_CHECK_MSG(r.exited && r.code == 0, "formats: " + f + ": " + describe(r));
+    const Obj o = read_obj(out);
+    check_obj_against(o, d, true, "formats: " + f);
+    RF_CHECK_MSG(max_uv_difference(o, reference) <= 1e-12, "formats: " + f + ": uv differ from the OFF run by " + num(max_uv_difference(o, reference)));
+    bool ok = false;
+    const Json j = load_report(without_obj(out) + "_report.json", ok, "formats: " + f);
+    if(ok) {
+      RF_CHECK(str_of(j, "status") == "OK");
+      RF_CHECK(num_of(j, "vertices") == double(nv) && num_of(j, "faces") == double(nf));
+    }
+  }
+#ifdef CGAL_RICCI_FLOW_HAS_ZLIB
+  // the stem of a .gz input drops both extensions
+  const std::string cwd = tmp("formats/gzdefault");
+  make_dir(cwd);
+  const Run rg = run_in(cwd, {"disk", tmp("formats/fdisk_gz.off.gz"), "--quiet"});
+  RF_CHECK(rg.exited && rg.code == 0);
+  RF_CHECK(exists(cwd + "/ricci_flow_output/fdisk_gz.obj") && exists(cwd + "/ricci_flow_output/fdisk_gz_report.json"));
+  // a corrupt gzip stream
+  write_bytes(tmp("corrupt.off.gz"), std::string("\x1f\x8b\x08\x00garbage garbage garbage", 27));
+  expect_input_failure(tmp("corrupt.off.gz"), "FILE_PARSE_ERROR", -1, -1);
+#endif
+}
+
+// ------------------------------------------------------------------------------------------------
+// robustness corpus
+
+void test_robustness()
+{
+  const std::string shared = ricci_flow_test::shared_meshes();
+  if(shared.empty() || !exists(shared + "/robustness")) {
+    ricci_flow_test::skip("robustness meshes (../shared/meshes/robustness not found)");
+    return;
+  }
+  const std::string dir = shared + "/robustness";
+  const std::vector<std::string> names = list_directory(dir);
+  RF_CHECK(!names.empty());
+  const std::vector<std::string> flow_failures = {"NOT_CONVERGED", "LINE_SEARCH_FAILED", "TRIANGLE_INEQUALITY_VIOLATED",
+                                                  "SOLVER_FAILED", "TIME_LIMIT_REACHED", "LAYOUT_NOT_INJECTIVE",
+                                                  "LAYOUT_BOUNDARY_NOT_SIMPLE"};
+  for(const std::string& name : names) {
+    std::string path = dir + "/" + name;
+    if(path.compare(0, 1, "/") != 0) { char buf[4096]; if(getcwd(buf, sizeof(buf))) path = std::string(buf) + "/" + path; }
+    const std::string before = read_bytes(path);
+    for(const bool repair : {false, true}) {
+      const std::string tag = name + (repair ? " --repair" : "");
+      const std::string out = tmp("robustness/" + name + (repair ? "_repair" : "") + ".obj");
+      std::vector<std::string> args = {"disk", path, "--quiet", "--max-seconds", "30", "-o", out};
+      if(repair) args.push_back("--repair");
+      const Run r = run(args, 120);
+      RF_CHECK_MSG(r.exited && (r.code == 0 || r.code == 1), tag + ": " + describe(r));
+      bool ok = false;
+      const Json j = load_report(without_obj(out) + "_report.json", ok, tag);
+      if(!ok) continue;
+      const std::string status = str_of(j, "status");
+      RF_CHECK_MSG((r.code == 0) == (status == "OK"), tag + ": exit code " + std::to_string(r.code) + " with status " + status);
+      RF_CHECK_MSG(exists(out) == (status == "OK"), tag + ": OBJ written iff OK");
+      if(status != "OK") RF_CHECK_MSG(r.err.find(status) != std::string::npos, tag + ": stderr names the status");
+      if(status == "OK") {
+        // what succeeded must be a valid map of the input
+        Mesh m;
+        const Obj o = read_obj(out);
+        RF_CHECK_MSG(o.parsed && o.textured_faces, tag + ": OBJ");
+        std::size_t bad = 0;
+        for(const Tri& t : o.ft)
+          if(CGAL::orientation(K::Point_2(o.vt[t[0]][0], o.vt[t[0]][1]), K::Point_2(o.vt[t[1]][0], o.vt[t[1]][1]),
+                               K::Point_2(o.vt[t[2]][0], o.vt[t[2]][1])) != CGAL::POSITIVE) ++bad;
+        RF_CHECK_MSG(bad == 0, tag + ": flipped uv triangles in a successful map");
+        if(name.size() > 4 && name.compare(name.size() - 4, 4, ".off") == 0 && read_off(path, m) && !repair)
+          check_obj_against(o, m, true, tag, 1e-8, 1e-6);
+      }
+      if(name == "synthetic_needle_fan.off" || name == "synthetic_sliver_strip.off")
+        RF_CHECK_MSG(status == "OK" || std::find(flow_failures.begin(), flow_failures.end(), status) != flow_failures.end(),
+                     tag + ": a valid disk must succeed or fail in the flow, got " + status);
+      if(repair) {
+        const Json* rep = j.get("repair");
+        RF_CHECK(rep && rep->get("requested") && rep->get("requested")->boolean);
+        RF_CHECK_MSG(status != "INCONSISTENT_ORIENTATION", tag + ": --repair left the orientation inconsistent");
+      }
+    }
+    RF_CHECK_MSG(read_bytes(path) == before, name + ": the input file changed");
+  }
+}
+
+} // namespace
+
+int main()
+{
+  const auto start = std::chrono::steady_clock::now();
+  char templ[] = "/tmp/ricci_flow_test_cli_XXXXXX";
+  if(mkdtemp(templ) == nullptr) {
+    std::fprintf(stderr, "cannot create a temporary directory\n");
+    return 1;
+  }
+  tmp_root = templ;
+  make_dir(tmp("formats"));
+  std::printf("temporary directory %s\n", tmp_root.c_str());
+
+  Mesh nef;
+  const bool have_nefertiti = read_off(nefertiti, nef);
+  RF_CHECK_MSG(have_nefertiti, "cannot read " + nefertiti);
+  if(!have_nefertiti) return ricci_flow_test::finish();
+  const std::string nefertiti_bytes = read_bytes(nefertiti);
+
+  struct Step { const char* name; std::function<void()> f; };
+  const std::vector<Step> steps = {
+    {"usage errors", [] { test_usage_errors(); }},
+    {"successful runs", [&] { test_success(nef); }},
+    {"output locations", [] { test_output_locations(); }},
+    {"input statuses", [] { test_input_statuses(); }},
+    {"flow failures", [&] { test_flow_failures(nef); }},
+    {"not writable", [] { test_not_writable(); }},
+    {"cones", [&] { test_cones(nef); }},
+    {"formats", [&] { test_formats(nef); }},
+    {"robustness meshes", [] { test_robustness(); }},
+  };
+  for(const Step& s : steps) {
+    const auto t0 = std::chrono::steady_clock::now();
+    s.f();
+    std::printf("%-20s %6.2f s\n", s.name, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  RF_CHECK_MSG(read_bytes(nefertiti) == nefertiti_bytes, "the input file " + nefertiti + " changed");
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("total %.2f s\n", total);
+  if(ricci_flow_test::counters().failed == 0) {
+    const std::string cmd = "rm -rf '" + tmp_root + "'";
+    if(std::system(cmd.c_str()) != 0) std::printf("could not remove %s\n", tmp_root.c_str());
+  } else
+    std::printf("outputs kept in %s\n", tmp_root.c_str());
+  return ricci_flow_test::finish();
+}

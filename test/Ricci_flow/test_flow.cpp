@@ -1,0 +1,1436 @@
+// Copyright (c) 2026 Ricci_flow contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s): Ricci_flow developers
+
+// Tests of the vertex-scaling Ricci flow (compute_ricci_flow, mesh-independent and mesh-level, and
+// the flow stage of ricci_flow_parameterization) on CGAL::Surface_mesh and CGAL::Polyhedron_3:
+//  - the assembled Hessian against central finite differences of k(u), its sign, symmetry,
+//    kernel and definiteness;
+//  - Gauss-Bonnet at u = 0 and at the flow's result (curvature recomputed here from lengths);
+//  - targets reached (free boundary, cones, prescribed boundary curvature, Moebius oracle);
+//  - planar meshes keep their shape; the gradient flow; the visitor; every documented named
+//    parameter; bit-identical results across mesh types and runs; nothing written on failure;
+//  - the disk corpus (../shared/meshes/disk, skipped when absent), with one table line per mesh.
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
+#include <CGAL/boost/graph/properties_Polyhedron_3.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+
+#include <CGAL/Ricci_flow.h>
+#include <CGAL/Ricci_flow/IO/read_polygon_soup.h>
+#include <CGAL/Ricci_flow/internal/Vertex_scaling_metric.h>
+
+#include <boost/property_map/property_map.hpp>
+
+#include <Eigen/Dense>
+
+#include "ricci_flow_test.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <functional>
+#include <limits>
+#include <map>
+#include <random>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace RF = CGAL::Ricci_flow;
+using RF::Status;
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_2                                          Point_2;
+typedef K::Point_3                                          Point_3;
+typedef CGAL::Surface_mesh<Point_3>                         Surface_mesh;
+typedef CGAL::Polyhedron_3<K>                               Polyhedron;
+typedef RF::Intrinsic_triangulation                         Itr;
+typedef Itr::Index                                          Index;
+
+static const double PI = 3.14159265358979323846;
+static const double SENTINEL = -12345.0;
+
+static std::string str(double x)
+{
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.3e", x);
+  return buf;
+}
+
+// =============================================================================================
+// meshes
+
+static RF::Polygon_soup read_soup(const std::string& path)
+{
+  RF::Polygon_soup soup;
+  std::string detail;
+  const Status s = RF::IO::read_polygon_soup(path, soup, &detail);
+  RF_CHECK_MSG(s == Status::OK, path + ": " + detail);
+  return soup;
+}
+
+static std::string bundled(const std::string& name) { return std::string(RICCI_FLOW_DATA_DIR) + "/" + name; }
+
+template <class Mesh>
+static void soup_to_mesh(const RF::Polygon_soup& soup, Mesh& mesh)
+{
+  std::vector<Point_3> points;
+  for(const auto& p : soup.points) points.emplace_back(p[0], p[1], p[2]);
+  std::vector<std::vector<std::size_t> > polygons = soup.polygons;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+}
+
+static Itr soup_to_itr(const RF::Polygon_soup& soup)
+{
+  Itr itr;
+  const RF::Input_report r = RF::make_intrinsic_triangulation(soup, itr);
+  RF_CHECK_MSG(bool(r), r.message);
+  return itr;
+}
+
+/// an n x n grid on [-0.5, 0.5]^2 with jittered vertices and random diagonals, mapped to 3D by `embed`
+template <class Embed>
+static RF::Polygon_soup make_grid_disk(int n, unsigned seed, Embed embed)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.15, 0.15);
+  std::uniform_int_distribution<int> coin(0, 1);
+  const double h = 1.0 / (n - 1);
+  RF::Polygon_soup soup;
+  for(int j = 0; j < n; ++j)
+    for(int i = 0; i < n; ++i) {
+      double x = -0.5 + i * h, y = -0.5 + j * h;
+      if(i > 0 && i < n - 1) x += jitter(rng) * h;
+      if(j > 0 && j < n - 1) y += jitter(rng) * h;
+      soup.points.push_back(embed(x, y));
+    }
+  auto id = [n](int i, int j) { return std::size_t(j * n + i); };
+  for(int j = 0; j + 1 < n; ++j)
+    for(int i = 0; i + 1 < n; ++i) {
+      const std::size_t a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
+      if(coin(rng)) { soup.polygons.push_back({a, b, c}); soup.polygons.push_back({a, c, d}); }
+      else { soup.polygons.push_back({a, b, d}); soup.polygons.push_back({b, c, d}); }
+    }
+  return soup;
+}
+
+static RF::Polygon_soup make_bumpy_disk(int n, unsigned seed)
+{
+  return make_grid_disk(n, seed, [](double x, double y) {
+    return std::array<double, 3>{{ x, y, 0.3 * std::cos(2.5 * x) * std::cos(1.7 * y + 0.3) + 0.2 * x * y }};
+  });
+}
+
+/// a closed genus-1 surface: an n x m torus grid with jittered parameters and random diagonals
+static RF::Polygon_soup make_torus(int n, int m, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.15, 0.15);
+  std::uniform_int_distribution<int> coin(0, 1);
+  RF::Polygon_soup soup;
+  for(int j = 0; j < m; ++j)
+    for(int i = 0; i < n; ++i) {
+      const double a = 2 * PI * (i + jitter(rng)) / n, b = 2 * PI * (j + jitter(rng)) / m;
+      const double R = 1.0, r = 0.45;
+      soup.points.push_back({{ (R + r * std::cos(b)) * std::cos(a), (R + r * std::cos(b)) * std::sin(a), r * std::sin(b) }});
+    }
+  auto id = [n, m](int i, int j) { return std::size_t(((j + m) % m) * n + (i + n) % n); };
+  for(int j = 0; j < m; ++j)
+    for(int i = 0; i < n; ++i) {
+      const std::size_t a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
+      if(coin(rng)) { soup.polygons.push_back({a, b, c}); soup.polygons.push_back({a, c, d}); }
+      else { soup.polygons.push_back({a, b, d}); soup.polygons.push_back({b, c, d}); }
+    }
+  return soup;
+}
+
+// =============================================================================================
+// curvature recomputed here, independently of the package: law of cosines for the cosine,
+// Heron (Kahan's ordering) for the sine, so that small angles stay accurate
+
+static bool triangle_angles(double a, double b, double c, double out[3]) // out[k] opposite side k
+{
+  const double l[3] = { a, b, c };
+  double s[3] = { a, b, c };
+  std::sort(s, s + 3); // s[2] >= s[1] >= s[0]
+  const double x = s[2], y = s[1], z = s[0];
+  const double f = (x + (y + z)) * (z - (x - y)) * (z + (x - y)) * (x + (y - z));
+  if(!(f > 0) || !std::isfinite(f)) return false;
+  const double four_area = std::sqrt(f);
+  for(int k = 0; k < 3; ++k) {
+    const double p = l[(k + 1) % 3], q = l[(k + 2) % 3], o = l[k];
+    out[k] = std::atan2(four_area, p * p + q * q - o * o); // tan = 4A / (2 p q cos)
+  }
+  return true;
+}
+
+/// curvature per intrinsic vertex from per-edge lengths; false if a face is not a triangle
+static bool curvature_from_lengths(const Itr& itr, const std::vector<double>& lengths, std::vector<double>& k)
+{
+  const std::size_t nv = itr.number_of_vertices();
+  std::vector<long double> sum(nv, 0.0L);
+  for(Index f = 0; f < Index(itr.number_of_faces()); ++f) {
+    double l[3], ang[3];
+    for(int c = 0; c < 3; ++c) l[c] = lengths[itr.edge(Itr::next(3 * f + Index(c)))]; // opposite corner c
+    if(!triangle_angles(l[0], l[1], l[2], ang)) return false;
+    for(int c = 0; c < 3; ++c) sum[itr.origin(3 * f + Index(c))] += ang[c];
+  }
+  k.resize(nv);
+  for(Index v = 0; v < Index(nv); ++v) k[v] = double((itr.is_boundary_vertex(v) ? PI : 2 * PI) - sum[v]);
+  return true;
+}
+
+static std::vector<double> lengths_from_u(const Itr& itr, const std::vector<double>& u)
+{
+  std::vector<double> l(itr.number_of_edges());
+  for(Index e = 0; e < Index(l.size()); ++e) {
+    const Index h = itr.edge_halfedge(e);
+    l[e] = std::exp(0.5 * (u[itr.origin(h)] + u[itr.target(h)])) * itr.length(e);
+  }
+  return l;
+}
+
+static double gauss_bonnet_defect(const Itr& itr, const std::vector<double>& k)
+{
+  long double s = 0;
+  for(double x : k) s += x;
+  return double(std::abs(s - 2.0L * PI * itr.euler_characteristic()));
+}
+
+static double gauss_bonnet_tolerance(const Itr& itr) { return 1e-11 + 3e-15 * double(itr.number_of_faces()); }
+
+static double max_target_error(const RF::Flow_target& t, const std::vector<double>& k)
+{
+  double e = 0;
+  for(std::size_t v = 0; v < k.size(); ++v)
+    if(t.kind[v] == RF::Flow_target::Kind::CURVATURE) e = (std::max)(e, std::abs(k[v] - t.value[v]));
+  return e;
+}
+
+/// graph distance (in edges) of every vertex to the boundary
+static std::vector<int> distance_to_boundary(const Itr& itr)
+{
+  std::vector<int> d(itr.number_of_vertices(), -1);
+  std::deque<Index> q;
+  for(Index v = 0; v < Index(d.size()); ++v) if(itr.is_boundary_vertex(v)) { d[v] = 0; q.push_back(v); }
+  while(!q.empty()) {
+    const Index v = q.front(); q.pop_front();
+    itr.for_each_outgoing(v, [&](Index h) {
+      for(Index w : { itr.target(h), itr.apex(h) })
+        if(d[w] < 0) { d[w] = d[v] + 1; q.push_back(w); }
+    });
+  }
+  return d;
+}
+
+/// `count` interior vertices spread out by farthest-point sampling on the graph distance
+static std::vector<Index> spread_interior_vertices(const Itr& itr, int count)
+{
+  std::vector<int> d = distance_to_boundary(itr);
+  std::vector<Index> chosen;
+  for(int c = 0; c < count; ++c) {
+    Index best = 0;
+    for(Index v = 0; v < Index(d.size()); ++v) if(d[v] > d[best]) best = v;
+    chosen.push_back(best);
+    // distance to the boundary or to the chosen vertices
+    std::deque<Index> q; q.push_back(best);
+    std::vector<int> e(d.size(), -1); e[best] = 0;
+    while(!q.empty()) {
+      const Index v = q.front(); q.pop_front();
+      itr.for_each_outgoing(v, [&](Index h) {
+        for(Index w : { itr.target(h), itr.apex(h) })
+          if(e[w] < 0) { e[w] = e[v] + 1; q.push_back(w); }
+      });
+    }
+    for(std::size_t v = 0; v < d.size(); ++v) d[v] = (std::min)(d[v], e[v]);
+  }
+  return chosen;
+}
+
+// =============================================================================================
+// a visitor that records everything (a model of RicciFlowVisitor, not derived from the default)
+
+struct Recorder
+{
+  // optional: the target per intrinsic vertex, to recompute the error from the curvature seen
+  std::vector<char> has_target;
+  std::vector<double> target;
+  std::size_t nv = 0, ne = 0;  // expected array sizes
+  std::size_t stop_after = 0;  // on_iteration returns false at this iteration (0: never)
+
+  int starts = 0, finishes = 0;
+  bool start_iteration_zero = true, sizes_ok = true, calls_after_finish = false;
+  double worst_error_mismatch = 0;
+  std::vector<std::size_t> iterations;
+  std::vector<double> errors, steps;
+  std::vector<double> first_curvature, last_u, last_lengths;
+  RF::Flow_result finish_result;
+
+  void record(const RF::Flow_state& s)
+  {
+    if(finishes > 0) calls_after_finish = true;
+    if(s.u == nullptr || s.lengths == nullptr || s.curvature == nullptr) { sizes_ok = false; return; }
+    if((nv && (s.u->size() != nv || s.curvature->size() != nv)) || (ne && s.lengths->size() != ne)) sizes_ok = false;
+    if(!has_target.empty() && s.curvature->size() == has_target.size()) {
+      double e = 0;
+      for(std::size_t v = 0; v < has_target.size(); ++v)
+        if(has_target[v]) e = (std::max)(e, std::abs((*s.curvature)[v] - target[v]));
+      worst_error_mismatch = (std::max)(worst_error_mismatch, std::abs(e - s.max_curvature_error));
+    }
+    last_u = *s.u;
+    last_lengths = *s.lengths;
+  }
+  void on_start(const RF::Flow_state& s)
+  {
+    ++starts;
+    if(s.iteration != 0) start_iteration_zero = false;
+    if(s.curvature) first_curvature = *s.curvature;
+    errors.push_back(s.max_curvature_error);
+    record(s);
+  }
+  bool on_iteration(const RF::Flow_state& s)
+  {
+    iterations.push_back(s.iteration);
+    errors.push_back(s.max_curvature_error);
+    steps.push_back(s.step);
+    record(s);
+    return stop_after == 0 || s.iteration < stop_after;
+  }
+  void on_finish(const RF::Flow_result& r) { ++finishes; finish_result = r; }
+
+  void set_target(const RF::Flow_target& t)
+  {
+    has_target.assign(t.kind.size(), 0);
+    for(std::size_t v = 0; v < t.kind.size(); ++v) has_target[v] = (t.kind[v] == RF::Flow_target::Kind::CURVATURE);
+    target = t.value;
+  }
+  bool iterations_in_order() const
+  {
+    for(std::size_t i = 0; i < iterations.size(); ++i) if(iterations[i] != i + 1) return false;
+    return true;
+  }
+};
+
+// the visitor sees the flow's arrays read-only
+static_assert(std::is_same<decltype(RF::Flow_state::u), const std::vector<double>*>::value, "read-only u");
+static_assert(std::is_same<decltype(RF::Flow_state::lengths), const std::vector<double>*>::value, "read-only lengths");
+static_assert(std::is_same<decltype(RF::Flow_state::curvature), const std::vector<double>*>::value, "read-only curvature");
+
+static RF::Flow_callbacks callbacks_of(Recorder& rec) { return RF::internal::make_callbacks(rec); }
+
+// =============================================================================================
+// 1. Hessian against central finite differences
+
+static Eigen::MatrixXd dense_from_lower(const RF::internal::Vertex_scaling_metric::Matrix& H, bool& lower_only)
+{
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(H.rows(), H.cols());
+  lower_only = true;
+  for(int c = 0; c < H.outerSize(); ++c)
+    for(RF::internal::Vertex_scaling_metric::Matrix::InnerIterator it(H, c); it; ++it) {
+      if(it.row() < it.col()) lower_only = false;
+      A(it.row(), it.col()) = it.value();
+      A(it.col(), it.row()) = it.value();
+    }
+  return A;
+}
+
+static void test_hessian(const std::string& name, const Itr& itr, double amplitude, unsigned seed)
+{
+  typedef RF::internal::Vertex_scaling_metric Metric;
+  const int n = int(itr.number_of_vertices());
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> U(-amplitude, amplitude);
+  std::vector<double> u(static_cast<std::size_t>(n));
+  for(double& x : u) x = U(rng);
+
+  Metric m(itr);
+  RF_CHECK_MSG(m.evaluate(u), name + ": the random u must give a valid metric");
+  const std::vector<double> k0 = m.curvature();
+  std::vector<int> all(static_cast<std::size_t>(n));
+  for(int i = 0; i < n; ++i) all[std::size_t(i)] = i;
+  Metric::Matrix H;
+  m.build_pattern(all, n, H);
+  m.assemble(H);
+  bool lower_only = false;
+  const Eigen::MatrixXd A = dense_from_lower(H, lower_only);
+  RF_CHECK_MSG(lower_only, name + ": the pattern is lower triangular");
+  std::vector<std::vector<char> > in_pattern(std::size_t(n), std::vector<char>(std::size_t(n), 0));
+  for(int c = 0; c < H.outerSize(); ++c)
+    for(Metric::Matrix::InnerIterator it(H, c); it; ++it)
+      in_pattern[std::size_t(it.row())][std::size_t(it.col())] = in_pattern[std::size_t(it.col())][std::size_t(it.row())] = 1;
+
+  // J(i, j) = dk_i / du_j by central differences
+  const double h = 1e-6;
+  Eigen::MatrixXd J(n, n);
+  Metric probe(itr);
+  for(int j = 0; j < n; ++j) {
+    std::vector<double> up = u, um = u;
+    up[std::size_t(j)] += h; um[std::size_t(j)] -= h;
+    RF_CHECK(probe.evaluate(up));
+    const std::vector<double> kp = probe.curvature();
+    RF_CHECK(probe.evaluate(um));
+    const std::vector<double>& km = probe.curvature();
+    for(int i = 0; i < n; ++i) J(i, j) = (kp[std::size_t(i)] - km[std::size_t(i)]) / (2 * h);
+  }
+  double worst = 0, worst_zero = 0, worst_asym = 0;
+  bool diag_positive = true;
+  for(int i = 0; i < n; ++i) {
+    if(!(J(i, i) > 0) || !(A(i, i) > 0)) diag_positive = false;
+    for(int j = 0; j < n; ++j) {
+      worst = (std::max)(worst, std::abs(J(i, j) - A(i, j)) / (1.0 + std::abs(A(i, j))));
+      worst_asym = (std::max)(worst_asym, std::abs(J(i, j) - J(j, i)));
+      if(!in_pattern[std::size_t(i)][std::size_t(j)]) worst_zero = (std::max)(worst_zero, std::abs(J(i, j)) + std::abs(A(i, j)));
+    }
+  }
+  std::printf("  hessian %-22s n=%4d  max |FD - H|/(1+|H|) = %s\n", name.c_str(), n, str(worst).c_str());
+  RF_CHECK_MSG(worst <= 1e-6, name + ": FD vs assembled Hessian " + str(worst));
+  RF_CHECK_MSG(worst_zero == 0.0, name + ": entries outside the pattern must be exactly zero");
+  RF_CHECK_MSG(worst_asym <= 1e-6, name + ": dk_i/du_j = dk_j/du_i " + str(worst_asym));
+  // sign convention: H = +dk/du (the Newton step solves H d = k_target - k), so dk_i/du_i > 0
+  RF_CHECK_MSG(diag_positive, name + ": dk_i/du_i > 0 (H = +dk/du)");
+
+  // kernel: constants (a global scale changes no angle), for closed meshes and disks alike
+  const double row_sum = (A * Eigen::VectorXd::Ones(n)).cwiseAbs().maxCoeff();
+  RF_CHECK_MSG(row_sum <= 1e-12 * (1 + A.cwiseAbs().maxCoeff()), name + ": rows sum to zero " + str(row_sum));
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(A);
+  const Eigen::VectorXd& lambda = eig.eigenvalues();
+  RF_CHECK_MSG(lambda[0] >= -1e-12 * lambda[n - 1], name + ": positive semidefinite, min eigenvalue " + str(lambda[0]));
+  RF_CHECK_MSG(lambda[1] > 1e-6 * lambda[n - 1], name + ": the kernel is one-dimensional, second eigenvalue " + str(lambda[1]));
+  const Eigen::VectorXd v0 = eig.eigenvectors().col(0);
+  RF_CHECK_MSG((v0.array() - v0.mean()).abs().maxCoeff() <= 1e-8, name + ": the kernel is the constants");
+
+  // identity shift and scale, as the gradient flow assembles it: I + dt H
+  Metric::Matrix H2;
+  m.build_pattern(all, n, H2);
+  m.assemble(H2, 1.0, 0.3);
+  bool dummy = false;
+  const Eigen::MatrixXd B = dense_from_lower(H2, dummy);
+  const Eigen::MatrixXd expected = Eigen::MatrixXd::Identity(n, n) + 0.3 * A;
+  RF_CHECK_MSG((B - expected).cwiseAbs().maxCoeff() <= 1e-14, name + ": assemble(H, 1, dt) = I + dt H");
+
+  // principal submatrix on a subset of free vertices (boundary removed, or one vertex pinned on a
+  // closed mesh), as Newton assembles it: positive definite, and the Newton step built from it
+  // reaches a nearby target to second order
+  std::vector<int> free_index(std::size_t(n), -1);
+  std::vector<int> rows;
+  for(int v = 0; v < n; ++v) {
+    const bool fixed = itr.number_of_boundary_loops() > 0 ? itr.is_boundary_vertex(Index(v)) : (v == 0);
+    if(!fixed) { free_index[std::size_t(v)] = int(rows.size()); rows.push_back(v); }
+  }
+  const int nf = int(rows.size());
+  Metric sub(itr);
+  RF_CHECK(sub.evaluate(u));
+  Metric::Matrix Hs;
+  sub.build_pattern(free_index, nf, Hs);
+  sub.assemble(Hs);
+  const Eigen::MatrixXd S = dense_from_lower(Hs, dummy);
+  double worst_sub = 0;
+  for(int a = 0; a < nf; ++a)
+    for(int b = 0; b < nf; ++b) worst_sub = (std::max)(worst_sub, std::abs(S(a, b) - A(rows[std::size_t(a)], rows[std::size_t(b)])));
+  RF_CHECK_MSG(worst_sub <= 1e-14, name + ": the free-vertex Hessian is the principal submatrix");
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig_s(S, Eigen::EigenvaluesOnly);
+  RF_CHECK_MSG(eig_s.eigenvalues()[0] > 0, name + ": the free-vertex Hessian is positive definite");
+  // target k* = k0 + delta r on the free vertices; one step H d = k* - k0 leaves O(delta^2)
+  const double delta = 1e-4;
+  Eigen::VectorXd r(nf);
+  for(int a = 0; a < nf; ++a) r[a] = U(rng) / amplitude;
+  const Eigen::VectorXd d = S.ldlt().solve(delta * r);
+  std::vector<double> u1 = u;
+  for(int a = 0; a < nf; ++a) u1[std::size_t(rows[std::size_t(a)])] += d[a];
+  RF_CHECK(probe.evaluate(u1));
+  double residual = 0;
+  for(int a = 0; a < nf; ++a)
+    residual = (std::max)(residual, std::abs(probe.curvature()[std::size_t(rows[std::size_t(a)])] - (k0[std::size_t(rows[std::size_t(a)])] + delta * r[a])));
+  RF_CHECK_MSG(residual <= 1e-2 * delta, name + ": the Newton step reaches the target to second order, residual " + str(residual));
+}
+
+static void test_hessians()
+{
+  std::printf("1. Hessian vs finite differences\n");
+  test_hessian("bumpy disk 7x7", soup_to_itr(make_bumpy_disk(7, 11)), 0.3, 1);
+  test_hessian("torus 8x5 (closed)", soup_to_itr(make_torus(8, 5, 12)), 0.3, 2);
+  test_hessian("nefertiti", soup_to_itr(read_soup(bundled("nefertiti.off"))), 0.1, 3);
+  const std::string shared = ricci_flow_test::shared_meshes();
+  if(shared.empty()) { ricci_flow_test::skip("Hessian on genus0/cgal_ellipsoid.off (no ../shared/meshes)"); return; }
+  test_hessian("cgal_ellipsoid (closed)", soup_to_itr(read_soup(shared + "/genus0/cgal_ellipsoid.off")), 0.1, 4);
+}
+
+// =============================================================================================
+// free-boundary flow on an intrinsic triangulation, with every check of items 2 and 3
+
+struct Flow_run
+{
+  RF::Flow_result result;
+  std::vector<double> u, lengths;
+};
+
+static Flow_run run_free_boundary(const Itr& itr, const RF::Flow_settings& settings = RF::Flow_settings())
+{
+  Flow_run run;
+  const RF::Flow_target target = RF::make_free_boundary_target(itr);
+  run.result = RF::compute_ricci_flow(itr, target, run.u, settings, RF::Flow_callbacks(), &run.lengths);
+  return run;
+}
+
+/// checks a successful free-boundary run: boundary u exactly 0, boundary lengths kept, the final
+/// lengths are those of u, Gauss-Bonnet, and the interior curvature recomputed here within accuracy
+static void check_free_boundary_result(const std::string& name, const Itr& itr, const Flow_run& run, double accuracy)
+{
+  const std::size_t nv = itr.number_of_vertices();
+  RF_CHECK_MSG(run.u.size() == nv && run.lengths.size() == itr.number_of_edges(), name + ": output sizes");
+  if(run.u.size() != nv || run.lengths.size() != itr.number_of_edges()) return;
+  bool boundary_zero = true;
+  for(Index v = 0; v < Index(nv); ++v) if(itr.is_boundary_vertex(v) && run.u[v] != 0.0) boundary_zero = false;
+  RF_CHECK_MSG(boundary_zero, name + ": u == 0 exactly on the boundary");
+  bool boundary_lengths = true;
+  for(Index e = 0; e < Index(itr.number_of_edges()); ++e)
+    if(itr.is_boundary_edge(e) && run.lengths[e] != itr.length(e)) boundary_lengths = false;
+  RF_CHECK_MSG(boundary_lengths, name + ": boundary lengths kept exactly");
+  const std::vector<double> from_u = lengths_from_u(itr, run.u);
+  double worst_l = 0;
+  for(std::size_t e = 0; e < from_u.size(); ++e) worst_l = (std::max)(worst_l, std::abs(from_u[e] - run.lengths[e]) / from_u[e]);
+  RF_CHECK_MSG(worst_l <= 1e-15, name + ": final lengths = exp((u_i + u_j)/2) l0_ij, " + str(worst_l));
+  std::vector<double> k;
+  const bool valid = curvature_from_lengths(itr, run.lengths, k);
+  RF_CHECK_MSG(valid, name + ": the final lengths satisfy the triangle inequalities");
+  if(!valid) return;
+  double err = 0;
+  for(Index v = 0; v < Index(nv); ++v) if(!itr.is_boundary_vertex(v)) err = (std::max)(err, std::abs(k[v]));
+  RF_CHECK_MSG(err <= accuracy + 1e-12, name + ": recomputed interior curvature " + str(err) + " within the accuracy");
+  RF_CHECK_MSG(run.result.max_curvature_error <= accuracy, name + ": reported error within the accuracy");
+  RF_CHECK_MSG(std::abs(err - run.result.max_curvature_error) <= 1e-12, name + ": reported error = recomputed error");
+  RF_CHECK_MSG(gauss_bonnet_defect(itr, k) <= gauss_bonnet_tolerance(itr),
+               name + ": Gauss-Bonnet at the result, defect " + str(gauss_bonnet_defect(itr, k)));
+}
+
+/// Gauss-Bonnet at u = 0, with the package's curvature and with the one recomputed here
+static void check_gauss_bonnet_at_zero(const std::string& name, const Itr& itr)
+{
+  RF::internal::Vertex_scaling_metric m(itr);
+  const std::vector<double> zero(itr.number_of_vertices(), 0.0);
+  RF_CHECK_MSG(m.evaluate(zero), name + ": the input metric is valid");
+  std::vector<double> k;
+  RF_CHECK_MSG(curvature_from_lengths(itr, itr.lengths(), k), name + ": the input lengths are triangles");
+  RF_CHECK_MSG(gauss_bonnet_defect(itr, m.curvature()) <= gauss_bonnet_tolerance(itr),
+               name + ": Gauss-Bonnet at u = 0 (package curvature), defect " + str(gauss_bonnet_defect(itr, m.curvature())));
+  RF_CHECK_MSG(gauss_bonnet_defect(itr, k) <= gauss_bonnet_tolerance(itr),
+               name + ": Gauss-Bonnet at u = 0 (recomputed), defect " + str(gauss_bonnet_defect(itr, k)));
+  double diff = 0;
+  for(std::size_t v = 0; v < k.size(); ++v) diff = (std::max)(diff, std::abs(k[v] - m.curvature()[v]));
+  RF_CHECK_MSG(diff <= 1e-11, name + ": package curvature = recomputed curvature, " + str(diff));
+}
+
+// =============================================================================================
+// 2, 3. Gauss-Bonnet and targets on the bundled meshes, mesh-level on both mesh types
+
+template <class Mesh>
+struct Mesh_maps
+{
+  typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
+  typedef typename boost::graph_traits<Mesh>::halfedge_descriptor halfedge_descriptor;
+  typedef typename boost::graph_traits<Mesh>::edge_descriptor edge_descriptor;
+  std::map<vertex_descriptor, double> u_storage, k_storage;
+  std::map<edge_descriptor, double> l_storage;
+  std::map<vertex_descriptor, Point_2> vuv_storage;
+  std::map<halfedge_descriptor, Point_2> huv_storage;
+  boost::associative_property_map<std::map<vertex_descriptor, double> > u, k;
+  boost::associative_property_map<std::map<edge_descriptor, double> > l;
+  boost::associative_property_map<std::map<vertex_descriptor, Point_2> > vuv;
+  boost::associative_property_map<std::map<halfedge_descriptor, Point_2> > huv;
+
+  explicit Mesh_maps(const Mesh& mesh)
+    : u(u_storage), k(k_storage), l(l_storage), vuv(vuv_storage), huv(huv_storage)
+  {
+    for(auto v : vertices(mesh)) { u_storage[v] = SENTINEL; k_storage[v] = 0.0; vuv_storage[v] = Point_2(SENTINEL, SENTINEL); }
+    for(auto e : edges(mesh)) l_storage[e] = SENTINEL;
+    for(auto h : halfedges(mesh)) huv_storage[h] = Point_2(SENTINEL, SENTINEL);
+  }
+  Mesh_maps(const Mesh_maps&) = delete;
+
+  bool u_untouched() const { for(const auto& p : u_storage) if(p.second != SENTINEL) return false; return true; }
+  bool l_untouched() const { for(const auto& p : l_storage) if(p.second != SENTINEL) return false; return true; }
+  bool uv_untouched() const
+  {
+    for(const auto& p : vuv_storage) if(p.second.x() != SENTINEL) return false;
+    for(const auto& p : huv_storage) if(p.second.x() != SENTINEL) return false;
+    return true;
+  }
+  bool all_untouched() const { return u_untouched() && l_untouched() && uv_untouched(); }
+};
+
+template <class Mesh>
+static std::vector<std::array<double, 3> > mesh_points(const Mesh& mesh)
+{
+  std::vector<std::array<double, 3> > pts;
+  for(auto v : vertices(mesh)) { const Point_3& p = get(CGAL::vertex_point, mesh, v); pts.push_back({{ p.x(), p.y(), p.z() }}); }
+  return pts;
+}
+
+template <class Mesh>
+static double edge_length(const Mesh& mesh, typename boost::graph_traits<Mesh>::edge_descriptor e)
+{
+  const Point_3& p = get(CGAL::vertex_point, mesh, source(halfedge(e, mesh), mesh));
+  const Point_3& q = get(CGAL::vertex_point, mesh, target(halfedge(e, mesh), mesh));
+  const double dx = p.x() - q.x(), dy = p.y() - q.y(), dz = p.z() - q.z();
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+/// curvature per vertex of `mesh` from a per-edge length map (recomputed here)
+template <class Mesh, class LengthMap>
+static std::map<typename boost::graph_traits<Mesh>::vertex_descriptor, double>
+mesh_curvature(const Mesh& mesh, const LengthMap& lmap, bool& valid)
+{
+  std::map<typename boost::graph_traits<Mesh>::vertex_descriptor, double> k;
+  std::map<typename boost::graph_traits<Mesh>::vertex_descriptor, long double> sum;
+  valid = true;
+  for(auto f : faces(mesh)) {
+    const auto h0 = halfedge(f, mesh), h1 = next(h0, mesh), h2 = next(h1, mesh);
+    const double l0 = get(lmap, edge(h0, mesh)), l1 = get(lmap, edge(h1, mesh)), l2 = get(lmap, edge(h2, mesh));
+    double ang[3];
+    if(!triangle_angles(l0, l1, l2, ang)) { valid = false; continue; }
+    // the corner at target(h0) lies between h0 and h1: it is opposite h2; and so on
+    sum[target(h1, mesh)] += ang[0];
+    sum[target(h2, mesh)] += ang[1];
+    sum[target(h0, mesh)] += ang[2];
+  }
+  for(auto v : vertices(mesh)) k[v] = double((CGAL::is_border(v, mesh) ? PI : 2 * PI) - sum[v]);
+  return k;
+}
+
+template <class Mesh>
+static void test_bundled_free_boundary(const std::string& label, const std::string& file)
+{
+  typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
+  const RF::Polygon_soup soup = read_soup(bundled(file));
+  Mesh mesh;
+  soup_to_mesh(soup, mesh);
+  const std::string name = label + " " + file;
+  const Itr itr = soup_to_itr(soup);
+  check_gauss_bonnet_at_zero(name, itr);
+
+  Mesh_maps<Mesh> maps(mesh);
+  const RF::Flow_result r = RF::compute_ricci_flow(mesh, RF::parameters::vertex_conformal_factor_map(maps.u).edge_length_map(maps.l));
+  RF_CHECK_MSG(r.status == Status::OK, name + ": " + r.message);
+  RF_CHECK_MSG(r.max_curvature_error <= 1e-10, name + ": default accuracy 1e-10, got " + str(r.max_curvature_error));
+  bool boundary_zero = true, all_written = true;
+  for(vertex_descriptor v : vertices(mesh)) {
+    if(CGAL::is_border(v, mesh) && get(maps.u, v) != 0.0) boundary_zero = false;
+    if(get(maps.u, v) == SENTINEL) all_written = false;
+  }
+  RF_CHECK_MSG(boundary_zero, name + ": u == 0 exactly on boundary vertices");
+  RF_CHECK_MSG(all_written && !maps.l_untouched(), name + ": every vertex and edge written");
+  bool valid = false;
+  const auto k = mesh_curvature(mesh, maps.l, valid);
+  RF_CHECK_MSG(valid, name + ": the returned lengths are triangles");
+  double err = 0;
+  long double sum = 0;
+  for(vertex_descriptor v : vertices(mesh)) {
+    sum += k.at(v);
+    if(!CGAL::is_border(v, mesh)) err = (std::max)(err, std::abs(k.at(v)));
+  }
+  RF_CHECK_MSG(err <= 1e-10 + 1e-12, name + ": curvature recomputed from the returned lengths " + str(err));
+  RF_CHECK_MSG(std::abs(double(sum - 2.0L * PI)) <= gauss_bonnet_tolerance(itr), name + ": Gauss-Bonnet at the result (chi = 1)");
+  // the same through the mesh-independent function
+  const Flow_run run = run_free_boundary(itr);
+  RF_CHECK(run.result.status == Status::OK);
+  check_free_boundary_result(name + " (intrinsic)", itr, run, 1e-10);
+}
+
+// =============================================================================================
+// cones, prescribed boundary curvature, Moebius oracle
+
+template <class Mesh>
+static void test_cones(const std::string& label)
+{
+  typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
+  const RF::Polygon_soup soup = read_soup(bundled("nefertiti.off"));
+  Mesh mesh;
+  soup_to_mesh(soup, mesh);
+  const Itr itr = soup_to_itr(soup);
+  std::vector<vertex_descriptor> vs(vertices(mesh).begin(), vertices(mesh).end());
+  const std::vector<Index> cones = spread_interior_vertices(itr, 4);
+  Mesh_maps<Mesh> maps(mesh);
+  std::vector<double> target(itr.number_of_vertices(), 0.0);
+  for(vertex_descriptor v : vs) if(CGAL::is_border(v, mesh)) put(maps.k, v, 0.3); // ignored by FREE
+  for(Index c : cones) { target[c] = PI / 2; put(maps.k, vs[itr.input_vertex(c)], PI / 2); }
+  const RF::Flow_result r = RF::compute_ricci_flow(mesh,
+      RF::parameters::target_curvature_map(maps.k).vertex_conformal_factor_map(maps.u).edge_length_map(maps.l));
+  const std::string name = label + " nefertiti with 4 cones pi/2";
+  RF_CHECK_MSG(r.status == Status::OK, name + ": " + r.message);
+  if(!r) return;
+  bool valid = false;
+  const auto k = mesh_curvature(mesh, maps.l, valid);
+  RF_CHECK(valid);
+  double err = 0;
+  bool boundary_zero = true;
+  for(std::size_t i = 0; i < vs.size(); ++i) {
+    if(CGAL::is_border(vs[i], mesh)) { if(get(maps.u, vs[i]) != 0.0) boundary_zero = false; continue; }
+    double t = 0;
+    for(Index c : cones) if(itr.input_vertex(c) == i) t = PI / 2;
+    err = (std::max)(err, std::abs(k.at(vs[i]) - t));
+  }
+  RF_CHECK_MSG(boundary_zero, name + ": free boundary ignores the map on the boundary (u == 0)");
+  RF_CHECK_MSG(err <= 1e-10 + 1e-12, name + ": cones and flat interior reached, " + str(err));
+  // the parameterization cuts the cones: halfedge uv written, vertex uv not
+  Mesh_maps<Mesh> pmaps(mesh);
+  const RF::Parameterization_result p = RF::ricci_flow_parameterization(mesh,
+      RF::parameters::target_curvature_map(maps.k).vertex_uv_map(pmaps.vuv).halfedge_uv_map(pmaps.huv));
+  RF_CHECK_MSG(p.status == Status::OK, name + " (parameterization): " + p.message);
+  if(p) {
+    RF_CHECK_MSG(p.cones.size() == 4 && !p.layout.per_vertex, name + ": 4 cones, cut layout");
+    bool vuv_untouched = true;
+    for(const auto& e : pmaps.vuv_storage) if(e.second.x() != SENTINEL) vuv_untouched = false;
+    RF_CHECK_MSG(vuv_untouched, name + ": vertex_uv_map is not written when a cut was needed");
+    bool huv_written = true;
+    for(auto f : faces(mesh)) for(auto h : halfedges_around_face(halfedge(f, mesh), mesh)) if(get(pmaps.huv, h).x() == SENTINEL) huv_written = false;
+    RF_CHECK_MSG(huv_written, name + ": halfedge_uv_map written for every face corner");
+  }
+}
+
+/// boundary curvature prescribed so that the boundary becomes roughly a circle
+template <class Mesh>
+static void test_prescribed_boundary(const std::string& label)
+{
+  typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
+  const RF::Polygon_soup soup = read_soup(bundled("nefertiti.off"));
+  Mesh mesh;
+  soup_to_mesh(soup, mesh);
+  Mesh_maps<Mesh> maps(mesh);
+  double perimeter = 0;
+  for(auto h : halfedges(mesh)) if(is_border(h, mesh)) perimeter += edge_length(mesh, edge(h, mesh));
+  long double target_sum = 0;
+  for(auto h : halfedges(mesh)) if(is_border(h, mesh)) {
+    // the border halfedge h contributes half its length to both of its end points
+    const double share = PI * edge_length(mesh, edge(h, mesh)) / perimeter;
+    put(maps.k, source(h, mesh), get(maps.k, source(h, mesh)) + share);
+    put(maps.k, target(h, mesh), get(maps.k, target(h, mesh)) + share);
+  }
+  for(vertex_descriptor v : vertices(mesh)) target_sum += get(maps.k, v);
+  const std::string name = label + " nefertiti, boundary prescribed (circle)";
+  RF_CHECK_MSG(std::abs(double(target_sum) - 2 * PI) <= 1e-12, name + ": the target satisfies Gauss-Bonnet");
+  const RF::Flow_result r = RF::compute_ricci_flow(mesh,
+      RF::parameters::target_curvature_map(maps.k).boundary_condition(RF::Boundary_condition::PRESCRIBED_CURVATURE)
+                     .vertex_conformal_factor_map(maps.u).edge_length_map(maps.l));
+  RF_CHECK_MSG(r.status == Status::OK, name + ": " + r.message);
+  if(!r) return;
+  bool valid = false;
+  const auto k = mesh_curvature(mesh, maps.l, valid);
+  RF_CHECK(valid);
+  double err = 0;
+  long double sum = 0;
+  for(vertex_descriptor v : vertices(mesh)) { err = (std::max)(err, std::abs(k.at(v) - get(maps.k, v))); sum += k.at(v); }
+  RF_CHECK_MSG(err <= 1e-10 + 1e-12, name + ": every vertex reaches its target, " + str(err));
+  RF_CHECK_MSG(std::abs(double(sum) - 2 * PI) <= 1e-9, name + ": Gauss-Bonnet of the result");
+  // the gauge: the first vertex keeps u = 0
+  RF_CHECK_MSG(get(maps.u, *vertices(mesh).begin()) == 0.0, name + ": gauge vertex keeps u = 0");
+  // without a map PRESCRIBED_CURVATURE is refused
+  Mesh_maps<Mesh> none(mesh);
+  const RF::Flow_result bad = RF::compute_ricci_flow(mesh,
+      RF::parameters::boundary_condition(RF::Boundary_condition::PRESCRIBED_CURVATURE).vertex_conformal_factor_map(none.u));
+  RF_CHECK_MSG(bad.status == Status::INVALID_PARAMETER && none.u_untouched(), name + ": PRESCRIBED_CURVATURE without a map");
+}
+
+/// a planar disk A and its image B under z -> 1/(z - c): B's lengths are exactly A's scaled by
+/// u_i = log |f'(z_i)| = -2 log |z_i - c|, so the flow from A to B's curvature must find that u
+static void test_moebius_oracle()
+{
+  std::printf("3. Moebius oracle\n");
+  const RF::Polygon_soup A = make_grid_disk(12, 21, [](double x, double y) { return std::array<double, 3>{{ x, y, 0.0 }}; });
+  const double cx = 1.3, cy = 0.6;
+  RF::Polygon_soup B = A;
+  std::vector<double> u_exact(A.points.size());
+  for(std::size_t i = 0; i < A.points.size(); ++i) {
+    const double x = A.points[i][0] - cx, y = A.points[i][1] - cy, r2 = x * x + y * y;
+    B.points[i] = {{ x / r2, -y / r2, 0.0 }};
+    u_exact[i] = -std::log(r2);
+  }
+  const Itr ia = soup_to_itr(A), ib = soup_to_itr(B);
+  std::vector<double> kb;
+  RF_CHECK(curvature_from_lengths(ib, ib.lengths(), kb));
+  // the identity of lengths, exactly up to rounding
+  const std::vector<double> la = lengths_from_u(ia, u_exact);
+  double worst = 0;
+  for(std::size_t e = 0; e < la.size(); ++e) worst = (std::max)(worst, std::abs(la[e] - ib.length(Index(e))) / la[e]);
+  RF_CHECK_MSG(worst <= 1e-13, "Moebius: l'_ij = exp((u_i+u_j)/2) l_ij " + str(worst));
+
+  // (a) curvature prescribed everywhere: u - u_0 is the exact one
+  {
+    RF::Flow_target t = RF::make_curvature_target(ia, kb);
+    std::vector<double> u, lengths;
+    const RF::Flow_result r = RF::compute_ricci_flow(ia, t, u, RF::Flow_settings(), RF::Flow_callbacks(), &lengths);
+    RF_CHECK_MSG(r.status == Status::OK, "Moebius, prescribed curvature: " + r.message);
+    double du = 0;
+    for(std::size_t v = 0; v < u.size(); ++v) du = (std::max)(du, std::abs((u[v] - u[0]) - (u_exact[v] - u_exact[0])));
+    RF_CHECK_MSG(u.size() == u_exact.size() && u[0] == 0.0, "Moebius: the gauge vertex keeps its u");
+    std::printf("  prescribed curvature: %zu iterations, max |(u - u_0) - exact| = %s\n", r.iterations, str(du).c_str());
+    RF_CHECK_MSG(du <= 1e-8, "Moebius, prescribed curvature: u - u_0 exact to " + str(du));
+    std::vector<double> k;
+    RF_CHECK(curvature_from_lengths(ia, lengths, k));
+    RF_CHECK_MSG(max_target_error(t, k) <= 1e-10 + 1e-12, "Moebius: target reached (recomputed)");
+    RF_CHECK_MSG(gauss_bonnet_defect(ia, k) <= gauss_bonnet_tolerance(ia), "Moebius: Gauss-Bonnet at the result");
+  }
+  // (b) Dirichlet: u prescribed on the boundary, flat inside: u is the exact one
+  {
+    RF::Flow_target t = RF::make_free_boundary_target(ia);
+    for(Index v = 0; v < Index(ia.number_of_vertices()); ++v) if(ia.is_boundary_vertex(v)) t.value[v] = u_exact[v];
+    // start from the affine least-squares fit of the boundary values (u = 0 inside would jump
+    // across the boundary ring and break triangle inequalities at the initial metric)
+    Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+    for(Index v = 0; v < Index(ia.number_of_vertices()); ++v)
+      if(ia.is_boundary_vertex(v)) {
+        const Eigen::Vector3d row(1.0, A.points[ia.input_vertex(v)][0], A.points[ia.input_vertex(v)][1]);
+        M += row * row.transpose();
+        rhs += row * u_exact[ia.input_vertex(v)];
+      }
+    const Eigen::Vector3d fit = M.ldlt().solve(rhs);
+    std::vector<double> u(ia.number_of_vertices());
+    for(Index v = 0; v < Index(u.size()); ++v)
+      u[v] = fit[0] + fit[1] * A.points[ia.input_vertex(v)][0] + fit[2] * A.points[ia.input_vertex(v)][1];
+    const RF::Flow_result r = RF::compute_ricci_flow(ia, t, u);
+    RF_CHECK_MSG(r.status == Status::OK, "Moebius, Dirichlet: " + r.message);
+    double du = 0;
+    bool kept = true;
+    for(Index v = 0; v < Index(u.size()); ++v) {
+      du = (std::max)(du, std::abs(u[v] - u_exact[v]));
+      if(ia.is_boundary_vertex(v) && u[v] != u_exact[v]) kept = false;
+    }
+    RF_CHECK_MSG(kept, "Moebius, Dirichlet: SCALE vertices keep their value exactly");
+    std::printf("  Dirichlet: %zu iterations, max |u - exact| = %s\n", r.iterations, str(du).c_str());
+    RF_CHECK_MSG(du <= 1e-8, "Moebius, Dirichlet: u exact to " + str(du));
+  }
+}
+
+// =============================================================================================
+// 3. accuracy, 4. planar meshes
+
+static void test_accuracy()
+{
+  std::printf("3. accuracy\n");
+  const Itr itr = soup_to_itr(read_soup(bundled("mushroom.off")));
+  RF::Flow_settings loose, tight;
+  loose.accuracy = 1e-6;
+  tight.accuracy = 1e-12;
+  const Flow_run a = run_free_boundary(itr, loose), b = run_free_boundary(itr, tight);
+  RF_CHECK(a.result.status == Status::OK && b.result.status == Status::OK);
+  RF_CHECK_MSG(a.result.iterations < b.result.iterations,
+               "accuracy 1e-6 stops earlier: " + std::to_string(a.result.iterations) + " vs " + std::to_string(b.result.iterations));
+  RF_CHECK(a.result.max_curvature_error <= 1e-6 && b.result.max_curvature_error <= 1e-12);
+  check_free_boundary_result("mushroom accuracy 1e-12", itr, b, 1e-12);
+  check_free_boundary_result("mushroom accuracy 1e-6", itr, a, 1e-6);
+  RF::Flow_settings bad;
+  bad.accuracy = 0;
+  RF_CHECK(run_free_boundary(itr, bad).result.status == Status::INVALID_PARAMETER);
+  bad.accuracy = 1e-10; bad.max_seconds = 0;
+  RF_CHECK(run_free_boundary(itr, bad).result.status == Status::INVALID_PARAMETER);
+}
+
+template <class Mesh>
+static void test_planar_mesh(const std::string& name, const RF::Polygon_soup& soup)
+{
+  typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
+  Mesh mesh;
+  soup_to_mesh(soup, mesh);
+  for(double accuracy : { 1e-10, 1e-13 }) {
+    Mesh_maps<Mesh> maps(mesh);
+    const RF::Flow_result r = RF::compute_ricci_flow(mesh,
+        RF::parameters::accuracy(accuracy).vertex_conformal_factor_map(maps.u).edge_length_map(maps.l));
+    const std::string n = name + " accuracy " + str(accuracy);
+    RF_CHECK_MSG(r.status == Status::OK, n + ": " + r.message);
+    RF_CHECK_MSG(r.iterations <= 1, n + ": 0 or 1 iterations, got " + std::to_string(r.iterations));
+    double umax = 0;
+    for(vertex_descriptor v : vertices(mesh)) umax = (std::max)(umax, std::abs(get(maps.u, v)));
+    RF_CHECK_MSG(umax <= 1e-12, n + ": u = 0, max |u| = " + str(umax));
+    double lmax = 0;
+    for(auto e : edges(mesh)) lmax = (std::max)(lmax, std::abs(get(maps.l, e) - edge_length(mesh, e)) / edge_length(mesh, e));
+    RF_CHECK_MSG(lmax <= 1e-12, n + ": lengths kept to " + str(lmax));
+  }
+}
+
+static void test_planar()
+{
+  std::printf("4. planar meshes\n");
+  const RF::Polygon_soup flat = make_grid_disk(15, 31, [](double x, double y) { return std::array<double, 3>{{ x, y, 0.0 }}; });
+  // an arbitrarily rotated and translated plane: orthonormal frame from a fixed rotation
+  const double a = 0.7, b = -1.1, c = 0.4;
+  const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b), cc = std::cos(c), sc = std::sin(c);
+  const double R[3][3] = { { cb * cc, -cb * sc, sb },
+                           { sa * sb * cc + ca * sc, -sa * sb * sc + ca * cc, -sa * cb },
+                           { -ca * sb * cc + sa * sc, ca * sb * sc + sa * cc, ca * cb } };
+  const RF::Polygon_soup tilted = make_grid_disk(15, 32, [&R](double x, double y) {
+    return std::array<double, 3>{{ R[0][0] * x + R[0][1] * y + 0.3, R[1][0] * x + R[1][1] * y - 2.0, R[2][0] * x + R[2][1] * y + 5.0 }};
+  });
+  test_planar_mesh<Surface_mesh>("planar z=0 (Surface_mesh)", flat);
+  test_planar_mesh<Polyhedron>("planar z=0 (Polyhedron_3)", flat);
+  test_planar_mesh<Surface_mesh>("planar rotated (Surface_mesh)", tilted);
+  test_planar_mesh<Polyhedron>("planar rotated (Polyhedron_3)", tilted);
+}
+
+// =============================================================================================
+// 5. gradient flow
+
+static void test_gradient_flow()
+{
+  std::printf("5. gradient flow\n");
+  const Itr itr = soup_to_itr(read_soup(bundled("nefertiti.off")));
+  const RF::Flow_target target = RF::make_free_boundary_target(itr);
+  const Flow_run newton = run_free_boundary(itr);
+  RF_CHECK(newton.result.status == Status::OK);
+
+  RF::Flow_settings gs;
+  gs.method = RF::Flow_method::GRADIENT_FLOW;
+  gs.time_step = 2.0;
+  Recorder rec;
+  rec.set_target(target);
+  rec.nv = itr.number_of_vertices(); rec.ne = itr.number_of_edges();
+  std::vector<double> u;
+  const auto t0 = std::chrono::steady_clock::now();
+  const RF::Flow_result g = RF::compute_ricci_flow(itr, target, u, gs, callbacks_of(rec));
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("  gradient flow nefertiti dt=2: %s, %zu iterations, %zu factorizations, error %s, %.2f s\n",
+              RF::status_name(g.status), g.iterations, g.factorizations, str(g.max_curvature_error).c_str(), secs);
+  RF_CHECK_MSG(g.status == Status::OK, "gradient flow: " + g.message);
+  RF_CHECK(g.max_curvature_error <= 1e-10);
+  RF_CHECK_MSG(g.iterations > newton.result.iterations, "the gradient flow takes more steps than Newton");
+  RF_CHECK_MSG(g.factorizations < g.iterations, "the factor of (I + dt H) is reused");
+  double du = 0;
+  for(std::size_t v = 0; v < u.size(); ++v) du = (std::max)(du, std::abs(u[v] - newton.u[v]));
+  RF_CHECK_MSG(u.size() == newton.u.size() && du <= 1e-8, "gradient flow and Newton give the same u, " + str(du));
+  // the error does not increase (nefertiti is nearly Delaunay: (I + dt H)^-1 contracts the max norm)
+  bool non_increasing = true;
+  for(std::size_t i = 1; i < rec.errors.size(); ++i) if(rec.errors[i] > rec.errors[i - 1] * (1 + 1e-12)) non_increasing = false;
+  RF_CHECK_MSG(non_increasing, "gradient flow error non-increasing over the iterations");
+  bool steps_ok = true;
+  for(double s : rec.steps) if(!(s > 0 && s <= gs.time_step)) steps_ok = false;
+  RF_CHECK_MSG(steps_ok, "gradient flow steps in (0, time_step]");
+  RF_CHECK(rec.iterations_in_order() && rec.iterations.size() == g.iterations);
+
+  // small iteration cap, tiny time limit
+  RF::Flow_settings capped = gs;
+  capped.max_iterations = 7;
+  std::vector<double> uc;
+  const RF::Flow_result c = RF::compute_ricci_flow(itr, target, uc, capped);
+  RF_CHECK_MSG(c.status == Status::NOT_CONVERGED && c.iterations == 7, "gradient flow with 7 iterations: NOT_CONVERGED");
+  RF_CHECK(!c && c.max_curvature_error > 1e-10);
+  RF::Flow_settings timed = gs;
+  timed.max_seconds = 1e-9;
+  std::vector<double> ut;
+  const RF::Flow_result t = RF::compute_ricci_flow(itr, target, ut, timed);
+  RF_CHECK_MSG(t.status == Status::TIME_LIMIT_REACHED, std::string("gradient flow time limit: ") + RF::status_name(t.status));
+  RF::Flow_settings bad = gs;
+  bad.time_step = -1;
+  std::vector<double> ub;
+  RF_CHECK(RF::compute_ricci_flow(itr, target, ub, bad).status == Status::INVALID_PARAMETER);
+  // default time step, default cap: converges too (well within 100000 steps)
+  RF::Flow_settings defaults;
+  defaults.method = RF::Flow_method::GRADIENT_FLOW;
+  std::vector<double> ud;
+  const RF::Flow_result d = RF::compute_ricci_flow(itr, target, ud, defaults);
+  RF_CHECK_MSG(d.status == Status::OK && d.iterations > g.iterations, "gradient flow with dt = 0.5 converges, more slowly");
+}
+
+// =============================================================================================
+// 6. visitor
+
+static void test_visitor()
+{
+  std::printf("6. visitor\n");
+  const Itr itr = soup_to_itr(read_soup(bundled("mushroom.off")));
+  const RF::Flow_target target = RF::make_free_boundary_target(itr);
+  Recorder rec;
+  rec.set_target(target);
+  rec.nv = itr.number_of_vertices(); rec.ne = itr.number_of_edges();
+  std::vector<double> u, lengths;
+  const RF::Flow_result r = RF::compute_ricci_flow(itr, target, u, RF::Flow_settings(), callbacks_of(rec), &lengths);
+  RF_CHECK(r.status == Status::OK);
+  RF_CHECK_MSG(rec.starts == 1 && rec.start_iteration_zero, "on_start once, iteration 0");
+  RF_CHECK_MSG(rec.finishes == 1 && rec.finish_result.status == r.status && rec.finish_result.iterations == r.iterations,
+               "on_finish once with the result");
+  RF_CHECK_MSG(!rec.calls_after_finish, "no state after on_finish");
+  RF_CHECK_MSG(rec.iterations.size() == r.iterations && rec.iterations_in_order(), "iterations 1..n in order");
+  RF_CHECK_MSG(rec.sizes_ok, "u, lengths, curvature have the triangulation's sizes");
+  RF_CHECK_MSG(rec.worst_error_mismatch == 0.0, "reported error = max |k - k_target| of the curvature given, " + str(rec.worst_error_mismatch));
+  RF_CHECK_MSG(rec.last_u == u && rec.last_lengths == lengths, "the last state is the result");
+  RF_CHECK(!rec.errors.empty() && rec.errors.back() == r.max_curvature_error);
+  bool steps_ok = true;
+  for(double s : rec.steps) if(!(s > 0 && s <= 1)) steps_ok = false;
+  RF_CHECK_MSG(steps_ok, "Newton steps t in (0, 1]");
+  // stopping
+  Recorder stop;
+  stop.stop_after = 2;
+  std::vector<double> us;
+  const RF::Flow_result s = RF::compute_ricci_flow(itr, target, us, RF::Flow_settings(), callbacks_of(stop));
+  RF_CHECK_MSG(s.status == Status::INTERRUPTED && s.iterations == 2 && stop.iterations.size() == 2, "on_iteration false: INTERRUPTED");
+  RF_CHECK(stop.finishes == 1 && stop.finish_result.status == Status::INTERRUPTED);
+  RF_CHECK_MSG(stop.last_u == us, "u holds the last accepted iterate after INTERRUPTED");
+}
+
+// =============================================================================================
+// 7. every documented named parameter is read, for compute_ricci_flow and ricci_flow_parameterization
+
+struct Call_flow
+{
+  static const char* name() { return "compute_ricci_flow"; }
+  template <class Mesh, class NP> RF::Flow_result operator()(const Mesh& m, const NP& np) const { return RF::compute_ricci_flow(m, np); }
+};
+struct Call_parameterization
+{
+  static const char* name() { return "ricci_flow_parameterization"; }
+  template <class Mesh, class NP> RF::Flow_result operator()(const Mesh& m, const NP& np) const
+  {
+    const RF::Parameterization_result p = RF::ricci_flow_parameterization(m, np);
+    RF::Flow_result r = p.flow;
+    r.status = p.status;
+    r.message = p.message;
+    return r;
+  }
+};
+
+/// a visitor that counts its calls and stops at a given iteration (copyable, to test by-value passing)
+struct Counting_visitor
+{
+  int calls = 0;
+  std::size_t stop_at = 0;
+  std::vector<double> first_curvature;
+  void on_start(const RF::Flow_state& s) { ++calls; first_curvature = *s.curvature; }
+  bool on_iteration(const RF::Flow_state& s) { ++calls; return stop_at == 0 || s.iteration < stop_at; }
+  void on_finish(const RF::Flow_result&) { ++calls; }
+};
+
+template <class Mesh, class Call>
+static void test_named_parameters(const std::string& mesh_name, Call call)
+{
+  typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
+  typedef typename boost::graph_traits<Mesh>::edge_descriptor edge_descriptor;
+  const std::string tag = std::string(Call::name()) + " on " + mesh_name + ": ";
+  const RF::Polygon_soup soup = read_soup(bundled("nefertiti.off"));
+  Mesh mesh;
+  soup_to_mesh(soup, mesh);
+  const std::vector<std::array<double, 3> > before = mesh_points(mesh);
+  std::vector<vertex_descriptor> vs(vertices(mesh).begin(), vertices(mesh).end());
+
+  // reference run
+  Mesh_maps<Mesh> ref(mesh);
+  const RF::Flow_result r0 = call(mesh, RF::parameters::vertex_conformal_factor_map(ref.u).edge_length_map(ref.l));
+  RF_CHECK_MSG(r0.status == Status::OK, tag + r0.message);
+  RF_CHECK_MSG(!ref.u_untouched() && !ref.l_untouched(), tag + "vertex_conformal_factor_map and edge_length_map written");
+  bool all_u = true, all_l = true;
+  for(const auto& e : ref.u_storage) if(e.second == SENTINEL) all_u = false;
+  for(const auto& e : ref.l_storage) if(e.second == SENTINEL) all_l = false;
+  RF_CHECK_MSG(all_u && all_l, tag + "every vertex and every edge written");
+  // edge_length_map = exp((u_i + u_j)/2) l0_ij with the written u
+  double worst = 0;
+  for(edge_descriptor e : edges(mesh)) {
+    const double expected = std::exp(0.5 * (get(ref.u, source(halfedge(e, mesh), mesh)) + get(ref.u, target(halfedge(e, mesh), mesh)))) * edge_length(mesh, e);
+    worst = (std::max)(worst, std::abs(get(ref.l, e) - expected) / expected);
+  }
+  RF_CHECK_MSG(worst <= 1e-15, tag + "edge_length_map = exp((u_i+u_j)/2) l0_ij, " + str(worst));
+
+  // vertex_point_map: a similar copy (scale s, translation): same u, lengths times s
+  {
+    const double s = 3.25;
+    std::map<vertex_descriptor, Point_3> pos;
+    for(vertex_descriptor v : vs) {
+      const Point_3& p = get(CGAL::vertex_point, mesh, v);
+      pos[v] = Point_3(s * p.x() + 1.5, s * p.y() - 0.25, s * p.z() + 4.0);
+    }
+    Mesh_maps<Mesh> m(mesh);
+    const RF::Flow_result r = call(mesh, RF::parameters::vertex_point_map(boost::make_assoc_property_map(pos))
+                                          .vertex_conformal_factor_map(m.u).edge_length_map(m.l));
+    RF_CHECK_MSG(r.status == Status::OK, tag + "vertex_point_map: " + r.message);
+    double du = 0, dl = 0;
+    for(vertex_descriptor v : vs) du = (std::max)(du, std::abs(get(m.u, v) - get(ref.u, v)));
+    for(edge_descriptor e : edges(mesh)) dl = (std::max)(dl, std::abs(get(m.l, e) / (s * get(ref.l, e)) - 1));
+    RF_CHECK_MSG(du <= 1e-9, tag + "vertex_point_map: u invariant under similarity, " + str(du));
+    RF_CHECK_MSG(dl <= 1e-9, tag + "vertex_point_map: lengths scaled by s, " + str(dl));
+  }
+  // vertex_index_map: reversed numbering: same result, intrinsic vertices in the reversed order
+  {
+    std::map<vertex_descriptor, std::size_t> idx;
+    for(std::size_t i = 0; i < vs.size(); ++i) idx[vs[i]] = vs.size() - 1 - i;
+    Counting_visitor v_def, v_rev;
+    Mesh_maps<Mesh> m(mesh);
+    const RF::Flow_result a = call(mesh, RF::parameters::visitor(std::ref(v_def)));
+    const RF::Flow_result b = call(mesh, RF::parameters::vertex_index_map(boost::make_assoc_property_map(idx))
+                                          .visitor(std::ref(v_rev)).vertex_conformal_factor_map(m.u));
+    RF_CHECK_MSG(a.status == Status::OK && b.status == Status::OK, tag + "vertex_index_map: " + b.message);
+    std::vector<double> reversed(v_def.first_curvature.rbegin(), v_def.first_curvature.rend());
+    RF_CHECK_MSG(!reversed.empty() && v_rev.first_curvature == reversed, tag + "vertex_index_map numbers the vertices");
+    double du = 0;
+    for(vertex_descriptor v : vs) du = (std::max)(du, std::abs(get(m.u, v) - get(ref.u, v)));
+    RF_CHECK_MSG(du <= 1e-9, tag + "vertex_index_map: same u per vertex, " + str(du));
+  }
+  // number_of_iterations, also through a plain CGAL pack
+  {
+    Mesh_maps<Mesh> m(mesh);
+    const RF::Flow_result r = call(mesh, RF::parameters::number_of_iterations(1).vertex_conformal_factor_map(m.u));
+    RF_CHECK_MSG(r.status == Status::NOT_CONVERGED && r.iterations == 1 && m.u_untouched(), tag + "number_of_iterations(1): NOT_CONVERGED");
+    const RF::Flow_result c = call(mesh, CGAL::parameters::number_of_iterations(2));
+    RF_CHECK_MSG(c.status == Status::NOT_CONVERGED && c.iterations == 2, tag + "CGAL's pack is accepted");
+  }
+  // accuracy
+  {
+    const RF::Flow_result a = call(mesh, RF::parameters::accuracy(1e-4));
+    const RF::Flow_result b = call(mesh, RF::parameters::accuracy(1e-12));
+    RF_CHECK_MSG(a.status == Status::OK && b.status == Status::OK && a.iterations < b.iterations && a.max_curvature_error <= 1e-4 &&
+                 b.max_curvature_error <= 1e-12 && a.max_curvature_error > 1e-12, tag + "accuracy");
+    RF_CHECK_MSG(call(mesh, RF::parameters::accuracy(-1.0)).status == Status::INVALID_PARAMETER, tag + "accuracy must be positive");
+  }
+  // maximum_running_time
+  {
+    Mesh_maps<Mesh> m(mesh);
+    const RF::Flow_result r = call(mesh, RF::parameters::maximum_running_time(1e-9).vertex_conformal_factor_map(m.u));
+    RF_CHECK_MSG(r.status == Status::TIME_LIMIT_REACHED && m.u_untouched(), tag + "maximum_running_time(1e-9): TIME_LIMIT_REACHED");
+    RF_CHECK_MSG(call(mesh, RF::parameters::maximum_running_time(100.0)).status == Status::OK, tag + "a generous time limit");
+  }
+  // visitor: std::ref keeps the state, by value it is copied; false stops with INTERRUPTED
+  {
+    Counting_visitor by_ref, by_value;
+    RF_CHECK(call(mesh, RF::parameters::visitor(std::ref(by_ref))).status == Status::OK);
+    RF_CHECK(call(mesh, RF::parameters::visitor(by_value)).status == Status::OK);
+    RF_CHECK_MSG(by_ref.calls == int(r0.iterations) + 2 && by_value.calls == 0, tag + "visitor: std::ref and by value");
+    Counting_visitor stopper;
+    stopper.stop_at = 1;
+    Mesh_maps<Mesh> m(mesh);
+    const RF::Flow_result r = call(mesh, RF::parameters::visitor(std::ref(stopper)).vertex_conformal_factor_map(m.u).edge_length_map(m.l));
+    RF_CHECK_MSG(r.status == Status::INTERRUPTED && r.iterations == 1 && m.u_untouched() && m.l_untouched(), tag + "visitor stops: INTERRUPTED");
+  }
+  // target_curvature_map (tested in depth in test_cones): a small cone changes u inside, not on the boundary
+  {
+    const Itr itr = soup_to_itr(soup);
+    const Index cone = spread_interior_vertices(itr, 1)[0];
+    Mesh_maps<Mesh> m(mesh);
+    put(m.k, vs[itr.input_vertex(cone)], 0.5);
+    const RF::Flow_result r = call(mesh, RF::parameters::target_curvature_map(m.k).vertex_conformal_factor_map(m.u));
+    RF_CHECK_MSG(r.status == Status::OK, tag + "target_curvature_map: " + r.message);
+    // a positive cone raises u at the cone above the flat metric's: H = dk/du is an M-matrix on
+    // the interior (nefertiti is nearly Delaunay), so du = H^-1 dk >= 0 to first order
+    RF_CHECK_MSG(get(m.u, vs[itr.input_vertex(cone)]) > get(ref.u, vs[itr.input_vertex(cone)]) + 1e-3, tag + "target_curvature_map is read");
+  }
+  // boundary_condition: FREE explicitly = default, PRESCRIBED_CURVATURE tested in test_prescribed_boundary
+  {
+    Mesh_maps<Mesh> m(mesh);
+    const RF::Flow_result r = call(mesh, RF::parameters::boundary_condition(RF::Boundary_condition::FREE).vertex_conformal_factor_map(m.u));
+    RF_CHECK_MSG(r.status == Status::OK && m.u_storage == ref.u_storage, tag + "boundary_condition(FREE) = default, bit-identical");
+    const RF::Flow_result p = call(mesh, RF::parameters::boundary_condition(RF::Boundary_condition::PRESCRIBED_CURVATURE));
+    RF_CHECK_MSG(p.status == Status::INVALID_PARAMETER, tag + "boundary_condition is read (PRESCRIBED_CURVATURE needs a map)");
+  }
+  // flow_method and time_step
+  {
+    Recorder rec;
+    const RF::Flow_result r = call(mesh, RF::parameters::flow_method(RF::Flow_method::GRADIENT_FLOW).time_step(0.125)
+                                          .number_of_iterations(5).visitor(std::ref(rec)));
+    RF_CHECK_MSG(r.status == Status::NOT_CONVERGED && r.iterations == 5, tag + "flow_method(GRADIENT_FLOW) with 5 steps");
+    bool steps = !rec.steps.empty();
+    for(double s : rec.steps) if(!(s > 0 && s <= 0.125 && std::log2(0.125 / s) == std::floor(std::log2(0.125 / s)))) steps = false;
+    RF_CHECK_MSG(steps, tag + "time_step(0.125) is the gradient-flow step (halved if needed)");
+    Mesh_maps<Mesh> m(mesh);
+    const RF::Flow_result g = call(mesh, RF::parameters::flow_method(RF::Flow_method::GRADIENT_FLOW).time_step(2.0).vertex_conformal_factor_map(m.u));
+    RF_CHECK_MSG(g.status == Status::OK && g.iterations > r0.iterations, tag + "flow_method(GRADIENT_FLOW) converges in more steps");
+    double du = 0;
+    for(vertex_descriptor v : vs) du = (std::max)(du, std::abs(get(m.u, v) - get(ref.u, v)));
+    RF_CHECK_MSG(du <= 1e-8, tag + "gradient flow u = Newton u, " + str(du));
+    RF_CHECK_MSG(call(mesh, RF::parameters::flow_method(RF::Flow_method::GRADIENT_FLOW).time_step(0.0)).status == Status::INVALID_PARAMETER,
+                 tag + "time_step must be positive");
+  }
+  // allow_isolated_vertices: an extra vertex without faces
+  {
+    Mesh iso = mesh;
+    const vertex_descriptor extra = add_vertex(iso);
+    put(CGAL::vertex_point, iso, extra, Point_3(10, 10, 10));
+    Mesh_maps<Mesh> m(iso);
+    const RF::Flow_result refused = call(iso, RF::parameters::vertex_conformal_factor_map(m.u));
+    RF_CHECK_MSG(refused.status == Status::UNREFERENCED_VERTICES && m.u_untouched(), tag + "isolated vertex refused by default");
+    const RF::Flow_result accepted = call(iso, RF::parameters::allow_isolated_vertices(true).vertex_conformal_factor_map(m.u).edge_length_map(m.l));
+    RF_CHECK_MSG(accepted.status == Status::OK, tag + "allow_isolated_vertices(true): " + accepted.message);
+    RF_CHECK_MSG(get(m.u, extra) == SENTINEL, tag + "the isolated vertex is left unwritten");
+    // the other vertices get the reference values, bit for bit (same intrinsic numbering)
+    std::vector<double> a, b;
+    for(vertex_descriptor v : vertices(iso)) if(v != extra) a.push_back(get(m.u, v));
+    for(vertex_descriptor v : vs) b.push_back(get(ref.u, v));
+    RF_CHECK_MSG(a == b, tag + "allow_isolated_vertices: the other vertices are unchanged");
+    RF_CHECK(call(iso, RF::parameters::allow_isolated_vertices(false)).status == Status::UNREFERENCED_VERTICES);
+  }
+  // the mesh is never modified
+  RF_CHECK_MSG(mesh_points(mesh) == before && num_faces(mesh) == soup.polygons.size(), tag + "the mesh is unchanged");
+}
+
+/// vertex_uv_map and halfedge_uv_map of ricci_flow_parameterization (free boundary: no cut)
+template <class Mesh>
+static void test_uv_maps(const std::string& mesh_name)
+{
+  typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
+  const std::string tag = "ricci_flow_parameterization on " + mesh_name + ": ";
+  const RF::Polygon_soup soup = read_soup(bundled("nefertiti.off"));
+  Mesh mesh;
+  soup_to_mesh(soup, mesh);
+  Mesh_maps<Mesh> m(mesh);
+  const RF::Parameterization_result p = RF::ricci_flow_parameterization(mesh,
+      RF::parameters::vertex_uv_map(m.vuv).halfedge_uv_map(m.huv).edge_length_map(m.l).vertex_conformal_factor_map(m.u));
+  RF_CHECK_MSG(p.status == Status::OK && p.layout.per_vertex && p.cones.empty(), tag + p.message);
+  if(!p) return;
+  bool vuv_written = true, consistent = true, oriented = true;
+  for(vertex_descriptor v : vertices(mesh)) if(get(m.vuv, v).x() == SENTINEL) vuv_written = false;
+  double worst = 0;
+  for(auto f : faces(mesh)) {
+    std::vector<Point_2> corner;
+    for(auto h : halfedges_around_face(halfedge(f, mesh), mesh)) {
+      if(get(m.huv, h) != get(m.vuv, target(h, mesh))) consistent = false;
+      corner.push_back(get(m.huv, h));
+      // |uv(target) - uv(source)| = final length
+      const Point_2& a = get(m.vuv, source(h, mesh));
+      const Point_2& b = get(m.vuv, target(h, mesh));
+      const double l = get(m.l, edge(h, mesh));
+      worst = (std::max)(worst, std::abs(std::sqrt(CGAL::squared_distance(a, b)) - l) / l);
+    }
+    if(CGAL::orientation(corner[0], corner[1], corner[2]) != CGAL::LEFT_TURN) oriented = false;
+  }
+  RF_CHECK_MSG(vuv_written, tag + "vertex_uv_map written for every vertex");
+  RF_CHECK_MSG(consistent, tag + "halfedge_uv_map(h) = vertex_uv_map(target(h))");
+  RF_CHECK_MSG(oriented, tag + "every face positively oriented in the uv plane");
+  RF_CHECK_MSG(worst <= 1e-9, tag + "uv edge lengths = final lengths, " + str(worst));
+  // the uv of the parameterization and the u of compute_ricci_flow agree
+  Mesh_maps<Mesh> f(mesh);
+  RF_CHECK(RF::compute_ricci_flow(mesh, RF::parameters::vertex_conformal_factor_map(f.u)).status == Status::OK);
+  RF_CHECK_MSG(f.u_storage == m.u_storage, tag + "same u as compute_ricci_flow, bit for bit");
+}
+
+// =============================================================================================
+// 8. bit-identical across mesh types and runs; 9. nothing written on failure
+
+struct Keyed_results
+{
+  std::vector<double> u;                                        // by vertex position
+  std::map<std::pair<std::size_t, std::size_t>, double> lengths; // by sorted end points
+  std::vector<std::array<double, 2> > vuv;                      // by vertex position
+  std::map<std::pair<std::size_t, std::size_t>, std::array<double, 2> > huv; // by (source, target)
+  RF::Flow_result flow;
+  bool operator==(const Keyed_results& o) const { return u == o.u && lengths == o.lengths && vuv == o.vuv && huv == o.huv; }
+};
+
+template <class Mesh>
+static Keyed_results keyed_run(const RF::Polygon_soup& soup)
+{
+  Mesh mesh;
+  soup_to_mesh(soup, mesh);
+  Mesh_maps<Mesh> m(mesh);
+  const RF::Parameterization_result p = RF::ricci_flow_parameterization(mesh,
+      RF::parameters::vertex_uv_map(m.vuv).halfedge_uv_map(m.huv).edge_length_map(m.l).vertex_conformal_factor_map(m.u));
+  Keyed_results k;
+  k.flow = p.flow;
+  k.flow.status = p.status;
+  std::map<typename boost::graph_traits<Mesh>::vertex_descriptor, std::size_t> idx;
+  for(auto v : vertices(mesh)) { idx[v] = idx.size(); k.u.push_back(get(m.u, v)); k.vuv.push_back({{ get(m.vuv, v).x(), get(m.vuv, v).y() }}); }
+  for(auto e : edges(mesh)) {
+    std::size_t a = idx[source(halfedge(e, mesh), mesh)], b = idx[target(halfedge(e, mesh), mesh)];
+    k.lengths[std::make_pair((std::min)(a, b), (std::max)(a, b))] = get(m.l, e);
+  }
+  for(auto h : halfedges(mesh))
+    if(!is_border(h, mesh)) k.huv[std::make_pair(idx[source(h, mesh)], idx[target(h, mesh)])] = {{ get(m.huv, h).x(), get(m.huv, h).y() }};
+  return k;
+}
+
+static void test_bit_identical()
+{
+  std::printf("8. bit-identical results\n");
+  for(const char* file : { "nefertiti.off", "mushroom.off" }) {
+    const RF::Polygon_soup soup = read_soup(bundled(file));
+    const Keyed_results a = keyed_run<Surface_mesh>(soup);
+    const Keyed_results b = keyed_run<Polyhedron>(soup);
+    const Keyed_results c = keyed_run<Surface_mesh>(soup);
+    const Keyed_results d = keyed_run<Polyhedron>(soup);
+    const std::string f = file;
+    RF_CHECK_MSG(a.flow.status == Status::OK && b.flow.status == Status::OK, f + ": both mesh types succeed");
+    RF_CHECK_MSG(a.u.size() == soup.points.size() && a.huv.size() == 3 * soup.polygons.size(), f + ": complete outputs");
+    RF_CHECK_MSG(a.u == b.u, f + ": Surface_mesh and Polyhedron_3 give bit-identical u");
+    RF_CHECK_MSG(a.lengths == b.lengths, f + ": bit-identical lengths");
+    RF_CHECK_MSG(a.vuv == b.vuv && a.huv == b.huv, f + ": bit-identical uv");
+    RF_CHECK_MSG(a.flow.iterations == b.flow.iterations, f + ": same iteration count");
+    RF_CHECK_MSG(a == c && b == d, f + ": two runs give bit-identical results");
+  }
+  // the mesh-independent function, twice
+  const Itr itr = soup_to_itr(read_soup(bundled("nefertiti.off")));
+  const Flow_run x = run_free_boundary(itr), y = run_free_boundary(itr);
+  RF_CHECK_MSG(x.u == y.u && x.lengths == y.lengths && x.result.iterations == y.result.iterations, "mesh-independent flow is deterministic");
+}
+
+template <class Mesh>
+static void test_failure_leaves_outputs(const std::string& mesh_name)
+{
+  typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
+  const std::string tag = mesh_name + " failure: ";
+  const RF::Polygon_soup soup = read_soup(bundled("nefertiti.off"));
+  Mesh mesh;
+  soup_to_mesh(soup, mesh);
+  const std::vector<std::array<double, 3> > before = mesh_points(mesh);
+  const Itr itr = soup_to_itr(soup);
+  auto all_outputs = [](Mesh_maps<Mesh>& m) {
+    return RF::parameters::vertex_conformal_factor_map(m.u).edge_length_map(m.l).vertex_uv_map(m.vuv).halfedge_uv_map(m.huv);
+  };
+  { // iteration cap
+    Mesh_maps<Mesh> m(mesh);
+    const RF::Flow_result a = RF::compute_ricci_flow(mesh, all_outputs(m).number_of_iterations(1));
+    const RF::Parameterization_result b = RF::ricci_flow_parameterization(mesh, all_outputs(m).number_of_iterations(1));
+    RF_CHECK_MSG(a.status == Status::NOT_CONVERGED && b.status == Status::NOT_CONVERGED && m.all_untouched(), tag + "cap 1");
+  }
+  { // Gauss-Bonnet violated: all targets 0 on a disk (chi = 1)
+    Mesh_maps<Mesh> m(mesh);
+    const RF::Flow_result a = RF::compute_ricci_flow(mesh, all_outputs(m).target_curvature_map(m.k)
+        .boundary_condition(RF::Boundary_condition::PRESCRIBED_CURVATURE));
+    const RF::Parameterization_result b = RF::ricci_flow_parameterization(mesh, all_outputs(m).target_curvature_map(m.k)
+        .boundary_condition(RF::Boundary_condition::PRESCRIBED_CURVATURE));
+    RF_CHECK_MSG(a.status == Status::GAUSS_BONNET_VIOLATED && b.status == Status::GAUSS_BONNET_VIOLATED && m.all_untouched(), tag + "Gauss-Bonnet");
+  }
+  { // out of bounds: an interior target of 7 > 2 pi
+    Mesh_maps<Mesh> m(mesh);
+    std::vector<vertex_descriptor> vs(vertices(mesh).begin(), vertices(mesh).end());
+    put(m.k, vs[itr.input_vertex(spread_interior_vertices(itr, 1)[0])], 7.0);
+    const RF::Flow_result a = RF::compute_ricci_flow(mesh, all_outputs(m).target_curvature_map(m.k));
+    const RF::Parameterization_result b = RF::ricci_flow_parameterization(mesh, all_outputs(m).target_curvature_map(m.k));
+    RF_CHECK_MSG(a.status == Status::TARGET_CURVATURE_OUT_OF_BOUNDS && b.status == Status::TARGET_CURVATURE_OUT_OF_BOUNDS &&
+                 m.all_untouched(), tag + "target out of bounds");
+  }
+  { // an extreme cone (1.9 pi, angle sum 0.1 pi): reached, or a failure that writes nothing
+    Mesh_maps<Mesh> m(mesh);
+    std::vector<vertex_descriptor> vs(vertices(mesh).begin(), vertices(mesh).end());
+    const vertex_descriptor cone = vs[itr.input_vertex(spread_interior_vertices(itr, 1)[0])];
+    put(m.k, cone, 1.9 * PI);
+    const RF::Flow_result a = RF::compute_ricci_flow(mesh, all_outputs(m).target_curvature_map(m.k));
+    std::printf("  %s cone 1.9 pi: %s, %zu iterations\n", mesh_name.c_str(), RF::status_name(a.status), a.iterations);
+    if(a.status != Status::OK) RF_CHECK_MSG(m.all_untouched(), tag + "a failed cone leaves the maps unwritten");
+    else {
+      bool valid = false;
+      const auto k = mesh_curvature(mesh, m.l, valid);
+      RF_CHECK_MSG(valid && std::abs(k.at(cone) - 1.9 * PI) <= 1e-10 + 1e-12, tag + "the 1.9 pi cone is reached");
+      RF_CHECK(m.uv_untouched()); // compute_ricci_flow does not write uv maps
+    }
+  }
+  { // time limit, interruption, parameterization of a closed mesh
+    Mesh_maps<Mesh> m(mesh);
+    Counting_visitor stop;
+    stop.stop_at = 1;
+    RF_CHECK(RF::ricci_flow_parameterization(mesh, all_outputs(m).maximum_running_time(1e-9)).status == Status::TIME_LIMIT_REACHED);
+    RF_CHECK(RF::ricci_flow_parameterization(mesh, all_outputs(m).visitor(std::ref(stop))).status == Status::INTERRUPTED);
+    RF_CHECK_MSG(m.all_untouched(), tag + "time limit / interruption");
+  }
+  RF_CHECK_MSG(mesh_points(mesh) == before && num_faces(mesh) == soup.polygons.size() && num_vertices(mesh) == soup.points.size(),
+               tag + "the mesh is unchanged");
+}
+
+// =============================================================================================
+// 2, 3, 10. the corpus
+
+static void test_corpus()
+{
+  std::printf("10. corpus disks\n");
+  const std::string shared = ricci_flow_test::shared_meshes();
+  if(shared.empty()) { ricci_flow_test::skip("corpus disks and closed meshes (no ../shared/meshes)"); return; }
+  struct Entry { const char* file; bool must_converge; };
+  const Entry disks[] = {
+    { "bff_face.obj", true }, { "bff_hemisphere.obj", true }, { "cgal_lion-head.off", true },
+    { "cgal_mushroom.off", true }, { "cgal_nefertiti.off", true }, { "bff_face_loop1.off.gz", true }, { "cgal_mannequin-devil.off", false }, { "igl_camelhead.off", false } };
+  std::printf("  mesh faces status iterations error seconds\n");
+  for(const Entry& d : disks) {
+    const std::string path = shared + "/disk/" + d.file;
+    RF::Polygon_soup soup;
+    std::string detail;
+    const Status rs = RF::IO::read_polygon_soup(path, soup, &detail);
+    if(rs == Status::UNSUPPORTED_FILE_FORMAT || rs == Status::FILE_NOT_READABLE) { ricci_flow_test::skip(path + ": " + detail); continue; }
+    RF_CHECK_MSG(rs == Status::OK, path + ": " + detail);
+    if(rs != Status::OK) continue;
+    const Itr itr = soup_to_itr(soup);
+    const std::string name = std::string("disk/") + d.file;
+    check_gauss_bonnet_at_zero(name, itr);
+    const auto t0 = std::chrono::steady_clock::now();
+    const Flow_run run = run_free_boundary(itr);
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("  %s %zu %s %zu %.3e %.3f\n", d.file, itr.number_of_faces(), RF::status_name(run.result.status),
+                run.result.iterations, run.result.max_curvature_error, secs);
+    RF_CHECK_MSG(run.result.iterations <= 100 && secs < 30, name + ": within the iteration cap, no hang");
+    if(d.must_converge) RF_CHECK_MSG(run.result.status == Status::OK, name + ": " + run.result.message);
+    if(run.result.status == Status::OK) {
+      check_free_boundary_result(name, itr, run, 1e-10);
+    } else {
+      // needs intrinsic Delaunay flips (a later issue): a clean failure, not a wrong OK
+      RF_CHECK_MSG(run.result.status == Status::TRIANGLE_INEQUALITY_VIOLATED || run.result.status == Status::NOT_CONVERGED,
+                   name + ": clean failure, got " + RF::status_name(run.result.status));
+      RF_CHECK_MSG(run.result.max_curvature_error > 1e-10, name + ": a failure has an error above the accuracy");
+      // the last accepted iterate is a valid metric, satisfying Gauss-Bonnet
+      std::vector<double> k;
+      if(curvature_from_lengths(itr, lengths_from_u(itr, run.u), k))
+        RF_CHECK_MSG(gauss_bonnet_defect(itr, k) <= gauss_bonnet_tolerance(itr), name + ": Gauss-Bonnet at the last iterate");
+    }
+  }
+
+  std::printf("2. closed corpus meshes: uniform curvature 2 pi chi / n\n");
+  const char* closed[] = { "genus0/cgal_ellipsoid.off", "genus0/cgal_sphere966.off", "genus1/cgal_knot1.off",
+                           "genus1/cgal_pipe.off", "genus2plus/cgal_eight.off", "genus2plus/igl_3holes.off" };
+  for(const char* file : closed) {
+    const std::string path = shared + "/" + file;
+    const Itr itr = soup_to_itr(read_soup(path));
+    if(itr.number_of_faces() == 0) continue;
+    RF_CHECK_MSG(itr.number_of_boundary_loops() == 0, std::string(file) + ": closed");
+    check_gauss_bonnet_at_zero(file, itr);
+    const double kbar = 2 * PI * double(itr.euler_characteristic()) / double(itr.number_of_vertices());
+    const RF::Flow_target t = RF::make_curvature_target(itr, std::vector<double>(itr.number_of_vertices(), kbar));
+    std::vector<double> u, lengths;
+    const auto t0 = std::chrono::steady_clock::now();
+    const RF::Flow_result r = RF::compute_ricci_flow(itr, t, u, RF::Flow_settings(), RF::Flow_callbacks(), &lengths);
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("  %s %zu %s %zu %.3e %.3f\n", file, itr.number_of_faces(), RF::status_name(r.status), r.iterations, r.max_curvature_error, secs);
+    std::vector<double> k;
+    const bool valid = curvature_from_lengths(itr, lengths_from_u(itr, u), k);
+    RF_CHECK_MSG(valid || r.status != Status::OK, std::string(file) + ": the result is a valid metric");
+    if(valid) RF_CHECK_MSG(gauss_bonnet_defect(itr, k) <= gauss_bonnet_tolerance(itr), std::string(file) + ": Gauss-Bonnet at the flow's result");
+    if(r.status == Status::OK) RF_CHECK_MSG(valid && max_target_error(t, k) <= 1e-10 + 1e-12, std::string(file) + ": uniform curvature reached");
+    else RF_CHECK_MSG(r.status == Status::TRIANGLE_INEQUALITY_VIOLATED || r.status == Status::NOT_CONVERGED,
+                      std::string(file) + ": clean failure, got " + RF::status_name(r.status));
+  }
+}
+
+// =============================================================================================
+
+int main()
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  test_hessians();
+  std::printf("2-3. bundled meshes, free boundary\n");
+  test_bundled_free_boundary<Surface_mesh>("Surface_mesh", "nefertiti.off");
+  test_bundled_free_boundary<Polyhedron>("Polyhedron_3", "nefertiti.off");
+  test_bundled_free_boundary<Surface_mesh>("Surface_mesh", "mushroom.off");
+  test_bundled_free_boundary<Polyhedron>("Polyhedron_3", "mushroom.off");
+  std::printf("3. cones and prescribed boundary curvature\n");
+  test_cones<Surface_mesh>("Surface_mesh");
+  test_cones<Polyhedron>("Polyhedron_3");
+  test_prescribed_boundary<Surface_mesh>("Surface_mesh");
+  test_prescribed_boundary<Polyhedron>("Polyhedron_3");
+  test_moebius_oracle();
+  test_accuracy();
+  test_planar();
+  test_gradient_flow();
+  test_visitor();
+  std::printf("7. named parameters\n");
+  test_named_parameters<Surface_mesh>("Surface_mesh", Call_flow());
+  test_named_parameters<Polyhedron>("Polyhedron_3", Call_flow());
+  test_named_parameters<Surface_mesh>("Surface_mesh", Call_parameterization());
+  test_named_parameters<Polyhedron>("Polyhedron_3", Call_parameterization());
+  test_uv_maps<Surface_mesh>("Surface_mesh");
+  test_uv_maps<Polyhedron>("Polyhedron_3");
+  test_bit_identical();
+  std::printf("9. failures leave the outputs unwritten\n");
+  test_failure_leaves_outputs<Surface_mesh>("Surface_mesh");
+  test_failure_leaves_outputs<Polyhedron>("Polyhedron_3");
+  test_corpus();
+  std::printf("total %.1f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  return ricci_flow_test::finish();
+}
