@@ -35,9 +35,26 @@ Common targets:
 struct Flow_target
 {
   /// what is prescribed at a vertex
-  enum class Kind : unsigned char { CURVATURE, SCALE };
+  enum class Kind : unsigned char
+  {
+    CURVATURE, ///< the curvature `value[v]`
+    SCALE,     ///< the conformal factor: u_v stays at `value[v]`
+    /// boundary vertex of the discrete Riemann map: its curvature follows the current lengths,
+    /// arcsin(l_{v-1,v}/2R) + arcsin(l_{v,v+1}/2R) with R the radius of the circle through the
+    /// boundary (sum over the boundary edges of 2 arcsin(l_e/2R) = 2 pi); `value[v]` is unused
+    CYCLIC
+  };
   std::vector<Kind> kind;     ///< per intrinsic vertex
   std::vector<double> value;  ///< curvature or conformal factor, per intrinsic vertex
+  /// Riemann map normalisation: the vertex sent to the centre of the unit disk (`null()`: the
+  /// interior vertex farthest from the boundary in edge hops, the smallest index on ties)
+  Intrinsic_triangulation::Index center_vertex = Intrinsic_triangulation::null();
+  /// Riemann map normalisation: the boundary vertex sent to angle 0 (`null()`: the boundary vertex
+  /// with the smallest input index)
+  Intrinsic_triangulation::Index anchor_vertex = Intrinsic_triangulation::null();
+  /// true if some vertex is `CYCLIC`
+  bool has_cyclic_boundary() const
+  { for(Kind k : kind) if(k == Kind::CYCLIC) return true; return false; }
   /// number of vertices with a curvature target
   std::size_t number_of_curvature_targets() const
   { std::size_t n = 0; for(Kind k : kind) n += (k == Kind::CURVATURE); return n; }
@@ -76,6 +93,21 @@ inline Flow_target make_curvature_target(const Intrinsic_triangulation& itr, con
 
 /*!
 \ingroup PkgRicciFlowRef
+The discrete Riemann map of a disk: `interior_curvature[v]` (0 if empty: flat) inside, `CYCLIC`
+on the boundary. The map is unique up to scale and the automorphisms of the disk; the
+parameterization normalises it (unit circle, `center_vertex` at 0, `anchor_vertex` at angle 0).
+*/
+inline Flow_target make_riemann_map_target(const Intrinsic_triangulation& itr,
+                                           const std::vector<double>& interior_curvature = std::vector<double>())
+{
+  Flow_target t = make_free_boundary_target(itr, interior_curvature);
+  for(std::size_t v = 0; v < t.kind.size(); ++v)
+    if(itr.is_boundary_vertex(Intrinsic_triangulation::Index(v))) { t.kind[v] = Flow_target::Kind::CYCLIC; t.value[v] = 0; }
+  return t;
+}
+
+/*!
+\ingroup PkgRicciFlowRef
 
 checks a target before any flow: one entry per vertex; finite values; curvature targets below
 2 pi at interior vertices and below pi at boundary vertices (the single-vertex existence bounds);
@@ -95,10 +127,36 @@ inline Status check_target(const Intrinsic_triangulation& itr, const Flow_target
   bool all_curvature = true;
   double sum = 0, sum_abs = 0;
   const double pi = 3.14159265358979323846;
+  std::size_t cyclic = 0;
+  for(std::size_t v = 0; v < n; ++v) {
+    if(target.kind[v] != Flow_target::Kind::CYCLIC) continue;
+    if(!itr.is_boundary_vertex(Intrinsic_triangulation::Index(v)))
+      return say(Status::INVALID_PARAMETER, " (vertex " + std::to_string(v) + ": a CYCLIC target needs a boundary vertex)");
+    ++cyclic;
+  }
+  if(cyclic > 0) {
+    // the cyclic rule is for one whole boundary loop of a disk, with curvature targets inside
+    const std::vector<std::vector<Intrinsic_triangulation::Index> > loops = itr.boundary_loops();
+    if(loops.size() != 1 || itr.euler_characteristic() != 1)
+      return say(Status::WRONG_TOPOLOGY, " (the discrete Riemann map needs a topological disk)");
+    if(cyclic != loops[0].size())
+      return say(Status::INVALID_PARAMETER, " (a CYCLIC target must cover the whole boundary loop)");
+    if(loops[0].size() < 3)
+      return say(Status::WRONG_TOPOLOGY, " (the boundary needs at least 3 vertices)");
+    for(std::size_t v = 0; v < n; ++v)
+      if(target.kind[v] == Flow_target::Kind::SCALE)
+        return say(Status::INVALID_PARAMETER, " (a CYCLIC boundary cannot be combined with SCALE targets)");
+    const Intrinsic_triangulation::Index cv = target.center_vertex, av = target.anchor_vertex;
+    if(cv != Intrinsic_triangulation::null() && (cv >= n || itr.is_boundary_vertex(cv)))
+      return say(Status::INVALID_PARAMETER, " (the centre vertex must be an interior vertex)");
+    if(av != Intrinsic_triangulation::null() && (av >= n || !itr.is_boundary_vertex(av)))
+      return say(Status::INVALID_PARAMETER, " (the anchor vertex must be a boundary vertex)");
+  }
   for(std::size_t v = 0; v < n; ++v) {
     const double k = target.value[v];
     if(!std::isfinite(k)) return say(Status::TARGET_CURVATURE_OUT_OF_BOUNDS, " (vertex " + std::to_string(v) + ": not finite)");
     if(target.kind[v] == Flow_target::Kind::SCALE) { all_curvature = false; continue; }
+    if(target.kind[v] == Flow_target::Kind::CYCLIC) { sum += 2 * pi / double(cyclic); continue; } // they sum to 2 pi
     const bool boundary = itr.is_boundary_vertex(Intrinsic_triangulation::Index(v));
     if(!(k < (boundary ? pi : 2 * pi)))
       return say(Status::TARGET_CURVATURE_OUT_OF_BOUNDS,

@@ -133,14 +133,54 @@ Status flow_target_from(const TriangleMesh& tm, const Intrinsic_triangulation& i
     for(std::size_t v = 0; v < k.size(); ++v)
       k[v] = double(get(kmap, corr.vertices[itr.input_vertex(Intrinsic_triangulation::Index(v))]));
   }
-  if(bc == Boundary_condition::PRESCRIBED_CURVATURE) {
-    if(!has_map) {
-      message = std::string(status_message(Status::INVALID_PARAMETER)) + " (PRESCRIBED_CURVATURE needs a target_curvature_map)";
-      return Status::INVALID_PARAMETER;
-    }
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  // intrinsic index of a vertex descriptor (null() if the vertex has no face)
+  auto intrinsic_index = [&](const vertex_descriptor& vd) {
+    for(std::size_t v = 0; v < k.size(); ++v)
+      if(corr.vertices[itr.input_vertex(Intrinsic_triangulation::Index(v))] == vd) return Intrinsic_triangulation::Index(v);
+    return Intrinsic_triangulation::null();
+  };
+  auto invalid = [&](const char* what) {
+    message = std::string(status_message(Status::INVALID_PARAMETER)) + " (" + what + ")";
+    return Status::INVALID_PARAMETER;
+  };
+  constexpr bool has_scale_constraints = !CGAL::parameters::is_default_parameter<NamedParameters, Ricci_flow::internal_np::scale_constraint_map_t>::value;
+  constexpr bool has_scale_values = !CGAL::parameters::is_default_parameter<NamedParameters, Ricci_flow::internal_np::target_scale_map_t>::value;
+  switch(bc) {
+  case Boundary_condition::PRESCRIBED_CURVATURE:
+    if(!has_map) return invalid("PRESCRIBED_CURVATURE needs a target_curvature_map");
     target = make_curvature_target(itr, k);
-  } else {
+    break;
+  case Boundary_condition::CIRCLE:
+    target = make_riemann_map_target(itr, k);
+    break;
+  case Boundary_condition::MIXED:
+    if constexpr(!has_scale_constraints) {
+      return invalid("MIXED needs a scale_constraint_map");
+    } else {
+      target = make_curvature_target(itr, k);
+      auto cmap = get_parameter(np, Ricci_flow::internal_np::scale_constraint_map);
+      for(std::size_t v = 0; v < k.size(); ++v) {
+        const vertex_descriptor vd = corr.vertices[itr.input_vertex(Intrinsic_triangulation::Index(v))];
+        if(!bool(get(cmap, vd))) continue;
+        target.kind[v] = Flow_target::Kind::SCALE;
+        target.value[v] = 0.0;
+        if constexpr(has_scale_values)
+          target.value[v] = double(get(get_parameter(np, Ricci_flow::internal_np::target_scale_map), vd));
+      }
+    }
+    break;
+  case Boundary_condition::FREE:
     target = make_free_boundary_target(itr, k);
+    break;
+  }
+  if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, Ricci_flow::internal_np::center_vertex_t>::value) {
+    target.center_vertex = intrinsic_index(vertex_descriptor(get_parameter(np, Ricci_flow::internal_np::center_vertex)));
+    if(target.center_vertex == Intrinsic_triangulation::null()) return invalid("the center_vertex belongs to no face");
+  }
+  if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, Ricci_flow::internal_np::anchor_vertex_t>::value) {
+    target.anchor_vertex = intrinsic_index(vertex_descriptor(get_parameter(np, Ricci_flow::internal_np::anchor_vertex)));
+    if(target.anchor_vertex == Intrinsic_triangulation::null()) return invalid("the anchor_vertex belongs to no face");
   }
   return Status::OK;
 }
@@ -199,7 +239,11 @@ satisfy Gauss-Bonnet.
   \cgalParamNBegin{vertex_point_map} \cgalParamDescription{input positions} \cgalParamDefault{`get(CGAL::vertex_point, tm)`} \cgalParamNEnd
   \cgalParamNBegin{vertex_index_map} \cgalParamDescription{vertex numbering} \cgalParamDefault{the mesh's, or a dynamic one} \cgalParamNEnd
   \cgalParamNBegin{target_curvature_map} \cgalParamDescription{readable vertex map to `double`: target curvature (radians)} \cgalParamDefault{0 inside} \cgalParamNEnd
-  \cgalParamNBegin{boundary_condition} \cgalParamDescription{`Boundary_condition::FREE` or `PRESCRIBED_CURVATURE`} \cgalParamDefault{`FREE`} \cgalParamNEnd
+  \cgalParamNBegin{boundary_condition} \cgalParamDescription{`Boundary_condition::FREE`, `PRESCRIBED_CURVATURE`, `CIRCLE` (the discrete Riemann map) or `MIXED`} \cgalParamDefault{`FREE`} \cgalParamNEnd
+  \cgalParamNBegin{scale_constraint_map} \cgalParamDescription{with `MIXED`: readable vertex map to `bool`, `true` where u is prescribed instead of the curvature} \cgalParamDefault{none (required by `MIXED`)} \cgalParamNEnd
+  \cgalParamNBegin{target_scale_map} \cgalParamDescription{with `MIXED`: readable vertex map to `double`, the prescribed u} \cgalParamDefault{0} \cgalParamNEnd
+  \cgalParamNBegin{center_vertex} \cgalParamDescription{with `CIRCLE`: the interior vertex mapped to the centre of the disk} \cgalParamDefault{the interior vertex farthest from the boundary} \cgalParamNEnd
+  \cgalParamNBegin{anchor_vertex} \cgalParamDescription{with `CIRCLE`: the boundary vertex mapped to angle 0} \cgalParamDefault{the boundary vertex of smallest index} \cgalParamNEnd
   \cgalParamNBegin{flow_method} \cgalParamDescription{`Flow_method::NEWTON` or `GRADIENT_FLOW`} \cgalParamDefault{`NEWTON`} \cgalParamNEnd
   \cgalParamNBegin{accuracy} \cgalParamDescription{max |k - k_target| to reach} \cgalParamDefault{1e-10} \cgalParamNEnd
   \cgalParamNBegin{number_of_iterations} \cgalParamDescription{iteration cap} \cgalParamDefault{100 (Newton), 100000 (gradient flow)} \cgalParamNEnd

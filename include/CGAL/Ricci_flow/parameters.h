@@ -29,7 +29,13 @@ namespace Ricci_flow {
 enum class Boundary_condition
 {
   FREE,                 ///< u = 0 on the boundary: boundary lengths are kept, the boundary shape is free (default)
-  PRESCRIBED_CURVATURE  ///< the target curvature map gives the boundary geodesic curvature too
+  PRESCRIBED_CURVATURE, ///< the target curvature map gives the boundary geodesic curvature too
+  /// the discrete Riemann map: boundary vertices concyclic (their curvature follows the final
+  /// boundary lengths, see `make_riemann_map_target()`), solved as one Newton system
+  CIRCLE,
+  /// per vertex, either the scale u (where `scale_constraint_map` is `true`, value from
+  /// `target_scale_map`, default 0) or the curvature (`target_curvature_map`, default 0)
+  MIXED
 };
 
 /// \cond SKIP_IN_MANUAL
@@ -43,6 +49,10 @@ enum edge_length_map_t { edge_length_map };
 enum vertex_uv_map_t { vertex_uv_map };
 enum halfedge_uv_map_t { halfedge_uv_map };
 enum allow_isolated_vertices_t { allow_isolated_vertices };
+enum scale_constraint_map_t { scale_constraint_map };
+enum target_scale_map_t { target_scale_map };
+enum center_vertex_t { center_vertex };
+enum anchor_vertex_t { anchor_vertex };
 } // namespace internal_np
 /// \endcond
 

@@ -18,3 +18,7 @@ CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, edge_length_map_t, edge
 CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, vertex_uv_map_t, vertex_uv_map)
 CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, halfedge_uv_map_t, halfedge_uv_map)
 CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, allow_isolated_vertices_t, allow_isolated_vertices)
+CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, scale_constraint_map_t, scale_constraint_map)
+CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, target_scale_map_t, target_scale_map)
+CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, center_vertex_t, center_vertex)
+CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, anchor_vertex_t, anchor_vertex)
