@@ -1,21 +1,35 @@
 // Copyright (c) 2026 Ricci_flow contributors.
 // SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
 //
-// disk_corpus_benchmark [FOLDER] [-o OUT.csv]
+// disk_corpus_benchmark [MESH_OR_FOLDER ...] [-o OUT.csv] [--methods a,b,...] [--repeat N]
+//                       [--max-faces N] [--accuracy EPS] [--timeout S]
 //
-// Runs, on every disk mesh of FOLDER (default ../shared/meshes/disk), the free-boundary
-// vertex-scaling flow with its layout, and, in the same run and on the same Surface_mesh, CGAL's
-// Discrete_conformal_map (circular border), LSCM and mean-value-coordinates parameterizers.
-// CSV columns: mesh, faces, method, status, seconds_call, seconds_total, iterations,
-// factorizations, final_error, qc_mean, qc_p95, qc_max (per-face singular-value ratio of the map
-// from the input triangle to its uv triangle), flipped_faces, peak_rss_mb (process peak so far).
-// Figures are meant to be read as ratios against the peers of the same run.
+// Disk parameterizations, ours and CGAL's, measured in the same run on the same input. For every
+// mesh (the files given, or the meshes of the folders given; default ../shared/meshes/disk) and
+// every method, a child process is forked that reads the mesh from its file into a fresh
+// CGAL::Surface_mesh, runs the method, evaluates the distortion and reports back through a pipe;
+// the parent takes the child's peak resident memory from wait4(), so every figure belongs to one
+// method alone, the input mesh included.
+//
+// Methods (all by default, in this order):
+//   ricci_flow_circle  CGAL::Ricci_flow::ricci_flow_parameterization(mesh, boundary_condition(CIRCLE)):
+//                      the discrete Riemann map onto the disk
+//   ricci_flow_free    the same call with the free boundary (boundary lengths kept)
+//   cgal_dcm_circle    CGAL Discrete_conformal_map_parameterizer_3 + Circular_border_arc_length_parameterizer_3
+//   cgal_lscm          CGAL LSCM_parameterizer_3 (its default border: two fixed vertices)
+//   cgal_mvc_circle    CGAL Mean_value_coordinates_parameterizer_3 + Circular_border_arc_length_parameterizer_3
+// CGAL's parameterizers run with their default solvers, wrapped only to count the solves.
+//
+// CSV columns (see README.md): mesh, faces, method, seconds_call, seconds_total, iterations,
+// factorizations, final_error, qc_mean, qc_p95, qc_max, flipped_faces, peak_rss_mb, then status,
+// seconds_read, seconds_quality, linear_solves.
 
 #include <CGAL/Ricci_flow.h>
 #include <CGAL/Ricci_flow/IO/read_polygon_soup.h>
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/Eigen_solver_traits.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/parameterize.h>
 #include <CGAL/Surface_mesh_parameterization/Circular_border_parameterizer_3.h>
@@ -23,150 +37,557 @@
 #include <CGAL/Surface_mesh_parameterization/LSCM_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/Mean_value_coordinates_parameterizer_3.h>
 
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCholesky>
+
 #include <algorithm>
+#include <cctype>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <dirent.h>
 #include <fstream>
 #include <iostream>
+#include <limits>
+#include <map>
+#include <signal.h>
 #include <string>
 #include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <vector>
 
+namespace RF = CGAL::Ricci_flow;
+namespace SMP = CGAL::Surface_mesh_parameterization;
 typedef CGAL::Simple_cartesian<double> K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 typedef Mesh::Vertex_index VI;
 typedef Mesh::Halfedge_index HI;
-namespace RF = CGAL::Ricci_flow;
-namespace SMP = CGAL::Surface_mesh_parameterization;
 
-static double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-static double peak_rss_mb() { rusage u; getrusage(RUSAGE_SELF, &u); return double(u.ru_maxrss) / 1024.0; }
+namespace {
 
-struct Quality { double mean = 0, p95 = 0, max = 0; std::size_t flipped = 0; };
+const double nan_value = std::numeric_limits<double>::quiet_NaN();
+double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
-// uv per corner (halfedge h: position of target(h) in face(h))
-template <class UVOfHalfedge>
-Quality quality(const Mesh& m, UVOfHalfedge uv)
+const char* const all_methods[] = {"ricci_flow_circle", "ricci_flow_free", "cgal_dcm_circle", "cgal_lscm", "cgal_mvc_circle"};
+
+// ---------------------------------------------------------------------------------------------
+// Counting CGAL's solves: the parameterizers are templates on their solver traits, so a traits
+// class derived from CGAL's default one, hiding linear_solver(), sees every solve. One call of
+// linear_solver() is one compute() (factorization or preconditioner set-up) and one solve.
+
+struct Solve_counter
 {
-  std::vector<double> ratios;
-  Quality q;
-  for(auto f : m.faces()) {
-    HI h0 = m.halfedge(f), h1 = m.next(h0), h2 = m.next(h1);
+  std::size_t solves = 0;
+  std::size_t iterations = 0;  // BiCGSTAB iterations, summed
+  double max_error = nan_value; // BiCGSTAB's estimated relative residual, maximum over solves
+  bool iterative = false;
+};
+Solve_counter g_counter;
+
+template <class Solver>
+void record_solver(Solver&) {}
+template <class M, class P>
+void record_solver(Eigen::BiCGSTAB<M, P>& s)
+{
+  g_counter.iterative = true;
+  g_counter.iterations += std::size_t(s.iterations());
+  const double e = double(s.error());
+  g_counter.max_error = std::isnan(g_counter.max_error) ? e : std::max(g_counter.max_error, e);
+}
+
+template <class Base>
+struct Counting_solver_traits : Base
+{
+  typedef typename Base::Matrix Matrix;
+  typedef typename Base::Vector Vector;
+  typedef typename Base::NT NT;
+  bool linear_solver(const Matrix& A, const Vector& B, Vector& X, NT& D)
+  {
+    const bool ok = Base::linear_solver(A, B, X, D);
+    ++g_counter.solves;
+    record_solver(this->solver());
+    return ok;
+  }
+};
+
+// CGAL 5.5's defaults: Fixed_border_parameterizer_3 (DCM, MVC) BiCGSTAB + IncompleteLUT,
+// LSCM SimplicialLDLT on the symmetric normal equations
+typedef Counting_solver_traits<CGAL::Eigen_solver_traits<
+  Eigen::BiCGSTAB<CGAL::Eigen_sparse_matrix<double>::EigenType, Eigen::IncompleteLUT<double> > > > Fixed_border_solver;
+typedef Counting_solver_traits<CGAL::Eigen_solver_traits<
+  Eigen::SimplicialLDLT<CGAL::Eigen_sparse_symmetric_matrix<double>::EigenType> > > Lscm_solver;
+
+// ---------------------------------------------------------------------------------------------
+// Quasi-conformal distortion. For each face, J is the linear map from the triangle in its own
+// plane (orthonormal frame: x along p1 - p0) to its uv triangle. Split J = conformal part z +
+// anticonformal part w (as complex numbers); its singular values are |z| + |w| and ||z| - |w||,
+// so the ratio is computed without cancellation even for nearly conformal faces. The orientation
+// of the whole map is the sign of its total signed uv area (a mirrored map is not penalised);
+// faces whose uv orientation disagrees, or whose uv area is 0, are flipped: counted in
+// flipped_faces and left out of the statistics. Faces of zero 3D area are left out too.
+
+struct Quality
+{
+  bool valid = false;
+  double mean = nan_value, p95 = nan_value, max = nan_value;
+  std::size_t flipped = 0;
+};
+
+template <class UVOfHalfedge>
+Quality quasi_conformal_distortion(const Mesh& m, UVOfHalfedge uv)
+{
+  const std::size_t nf = m.number_of_faces();
+  std::vector<double> det(nf, 0.0), ratio(nf, nan_value);
+  double signed_area = 0;
+  std::size_t i = 0;
+  for(Mesh::Face_index f : m.faces()) {
+    const HI h0 = m.halfedge(f), h1 = m.next(h0), h2 = m.next(h1);
     const K::Point_3 &p0 = m.point(m.target(h0)), &p1 = m.point(m.target(h1)), &p2 = m.point(m.target(h2));
     const K::Point_2 a = uv(h0), b = uv(h1), c = uv(h2);
-    // local frame of the 3D triangle
-    K::Vector_3 e1 = p1 - p0, e2 = p2 - p0;
+    const K::Vector_3 e1 = p1 - p0, e2 = p2 - p0;
     const double l1 = std::sqrt(e1.squared_length());
-    K::Vector_3 x = e1 / l1;
-    const double e2x = e2 * x;
-    K::Vector_3 yv = e2 - e2x * x;
-    const double e2y = std::sqrt(yv.squared_length());
-    // J maps (l1,0)->(b-a), (e2x,e2y)->(c-a)
-    const double ux = (b.x() - a.x()) / l1, uy = (b.y() - a.y()) / l1;
-    const double vx = ((c.x() - a.x()) - e2x * ux) / e2y, vy = ((c.y() - a.y()) - e2x * uy) / e2y;
-    // J = [[ux, vx],[uy, vy]]
-    const double det = ux * vy - vx * uy;
-    if(!(det > 0)) ++q.flipped;
-    const double fro2 = ux * ux + vx * vx + uy * uy + vy * vy;
-    const double disc = std::sqrt(std::max(0.0, fro2 * fro2 - 4 * det * det));
-    const double s1 = std::sqrt(0.5 * (fro2 + disc)), s2 = std::sqrt(std::max(0.0, 0.5 * (fro2 - disc)));
-    ratios.push_back(s2 > 0 ? s1 / s2 : std::numeric_limits<double>::infinity());
+    const double e2x = (e2 * e1) / l1;
+    const double e2y = std::sqrt(std::max(0.0, e2.squared_length() - e2x * e2x));
+    const double bx = b.x() - a.x(), by = b.y() - a.y(), cx = c.x() - a.x(), cy = c.y() - a.y();
+    signed_area += 0.5 * (bx * cy - by * cx);
+    if(!(l1 > 0) || !(e2y > 0)) { ++i; continue; } // degenerate input face
+    // J (l1, 0) = (bx, by), J (e2x, e2y) = (cx, cy);  J = [[j11, j12], [j21, j22]]
+    const double j11 = bx / l1, j21 = by / l1;
+    const double j12 = (cx - e2x * j11) / e2y, j22 = (cy - e2x * j21) / e2y;
+    det[i] = j11 * j22 - j12 * j21;
+    const double z = 0.5 * std::hypot(j11 + j22, j21 - j12), w = 0.5 * std::hypot(j11 - j22, j21 + j12);
+    ratio[i] = (z + w) / std::abs(z - w);
+    ++i;
   }
-  std::sort(ratios.begin(), ratios.end());
-  double s = 0; for(double r : ratios) s += r;
-  q.mean = s / double(ratios.size());
-  q.p95 = ratios[std::min(ratios.size() - 1, std::size_t(0.95 * double(ratios.size())))];
-  q.max = ratios.back();
+  Quality q;
+  q.valid = true;
+  const double orientation = signed_area >= 0 ? 1.0 : -1.0;
+  std::vector<double> good;
+  good.reserve(nf);
+  for(std::size_t k = 0; k < nf; ++k) {
+    if(std::isnan(ratio[k])) continue;
+    if(!(det[k] * orientation > 0)) { ++q.flipped; continue; }
+    good.push_back(ratio[k]);
+  }
+  if(good.empty()) return q;
+  double s = 0;
+  for(double r : good) s += r;
+  q.mean = s / double(good.size());
+  q.max = *std::max_element(good.begin(), good.end());
+  // nearest-rank 95th percentile
+  const std::size_t rank = std::size_t(std::ceil(0.95 * double(good.size()))) - 1;
+  std::nth_element(good.begin(), good.begin() + std::ptrdiff_t(rank), good.end());
+  q.p95 = good[rank];
   return q;
 }
 
-int main(int argc, char** argv)
+// Checks the distortion measure on maps with known singular values: a planar patch placed in a
+// tilted plane of R^3, mapped by similarities (ratio 1), by a stretch of 2 in one direction
+// (ratio 2), by a mirror (ratio 1, nothing flipped), and with one vertex dragged across an edge
+// (one face flipped). Returns false and prints what failed.
+bool check_distortion_measure()
 {
-  std::string folder = "../shared/meshes/disk", out = "disk_corpus_benchmark.csv";
-  for(int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if(a == "-o" && i + 1 < argc) out = argv[++i]; else folder = a;
-  }
-  std::vector<std::string> files;
-  if(DIR* d = opendir(folder.c_str())) {
-    while(dirent* e = readdir(d)) { std::string n = e->d_name; if(n[0] != '.') files.push_back(n); }
-    closedir(d);
-  } else { std::cerr << "cannot open " << folder << "\n"; return 2; }
-  std::sort(files.begin(), files.end());
-  std::ofstream csv(out);
-  csv << "mesh,faces,method,status,seconds_call,seconds_total,iterations,factorizations,final_error,qc_mean,qc_p95,qc_max,flipped_faces,peak_rss_mb\n";
-  auto row = [&](const std::string& mesh, std::size_t nf, const std::string& method, const std::string& status,
-                 double call, double total, std::size_t it, std::size_t fac, double err, const Quality& q) {
-    char buf[512];
-    std::snprintf(buf, sizeof buf, "%s,%zu,%s,%s,%.6f,%.6f,%zu,%zu,%.3e,%.6f,%.6f,%.6f,%zu,%.1f\n", mesh.c_str(), nf, method.c_str(),
-                  status.c_str(), call, total, it, fac, err, q.mean, q.p95, q.max, q.flipped, peak_rss_mb());
-    csv << buf; std::cout << buf << std::flush;
+  const double e1[3] = {1.0 / 3, 2.0 / 3, 2.0 / 3}, e2[3] = {2.0 / 3, 1.0 / 3, -2.0 / 3}; // orthonormal
+  const double xy[5][2] = {{0, 0}, {1, 0}, {0.3, 0.9}, {1.2, 1.1}, {-0.6, 0.7}};
+  Mesh m;
+  for(const auto& p : xy)
+    m.add_vertex(K::Point_3(0.5 + p[0] * e1[0] + p[1] * e2[0], -1 + p[0] * e1[1] + p[1] * e2[1], 2 + p[0] * e1[2] + p[1] * e2[2]));
+  m.add_face(VI(0), VI(1), VI(2));
+  m.add_face(VI(1), VI(3), VI(2));
+  m.add_face(VI(0), VI(2), VI(4));
+  bool ok = true;
+  auto run = [&](const char* what, auto map, double ratio, std::size_t flipped) {
+    std::vector<K::Point_2> uv;
+    for(const auto& p : xy) uv.push_back(map(p[0], p[1]));
+    const Quality q = quasi_conformal_distortion(m, [&](HI h) { return uv[std::size_t(m.target(h))]; });
+    const bool good = q.flipped == flipped && std::abs(q.max - ratio) <= 1e-12 * ratio && std::abs(q.mean - ratio) <= 1e-12 * ratio;
+    if(!good) {
+      std::cerr << "distortion self-check failed (" << what << "): mean " << q.mean << " max " << q.max << " flipped " << q.flipped
+                << ", expected ratio " << ratio << " and " << flipped << " flipped\n";
+      ok = false;
+    }
   };
-  for(const std::string& name : files) {
-    const std::string path = folder + "/" + name;
-    const double t0 = now();
-    RF::Polygon_soup soup;
-    std::string detail;
-    if(RF::IO::read_polygon_soup(path, soup, &detail) != RF::Status::OK) { std::cerr << name << ": " << detail << "\n"; continue; }
-    const double t_read = now() - t0;
-    // ours (mesh-independent layer, straight from the soup)
-    {
-      const double s0 = now();
-      RF::Intrinsic_triangulation itr;
-      RF::Input_report in = RF::make_intrinsic_triangulation(soup, itr);
-      RF::Parameterization_result r;
-      if(in) r = RF::ricci_flow_parameterization(itr, RF::make_free_boundary_target(itr));
-      const double call = now() - s0;
-      Quality q;
-      if(r || r.layout.status == RF::Status::LAYOUT_NOT_INJECTIVE || r.layout.status == RF::Status::LAYOUT_BOUNDARY_NOT_SIMPLE) {
-        // quality against the input triangles: corner k of face f = soup.polygons[f][k]
-        Mesh m;
-        for(const auto& p : soup.points) m.add_vertex(K::Point_3(p[0], p[1], p[2]));
-        std::vector<std::array<double, 2> > uvh;
-        for(std::size_t f = 0; f < soup.polygons.size(); ++f) {
-          const auto& t = soup.polygons[f];
-          m.add_face(VI(std::uint32_t(t[0])), VI(std::uint32_t(t[1])), VI(std::uint32_t(t[2])));
-        }
-        auto map = m.add_property_map<HI, K::Point_2>("h:uv").first;
-        for(auto f : m.faces()) {
-          HI h = m.halfedge(f);
-          for(int k = 0; k < 3; ++k, h = m.next(h)) {
-            // find corner of target(h) in face f
-            const std::size_t vi = std::size_t(m.target(h));
-            for(int c = 0; c < 3; ++c)
-              if(soup.polygons[std::size_t(f)][c] == vi) map[h] = K::Point_2(r.corner_uv[3 * std::size_t(f) + c][0], r.corner_uv[3 * std::size_t(f) + c][1]);
-          }
-        }
-        q = quality(m, [&](HI h) { return map[h]; });
-      }
-      row(name, soup.polygons.size(), "ricci_flow_vertex_scaling_free", RF::status_name(in ? r.status : in.status), call,
-          call + t_read, r.flow.iterations, r.flow.factorizations, r.flow.max_curvature_error, q);
+  const double c = std::cos(0.7), s = std::sin(0.7);
+  run("similarity", [&](double x, double y) { return K::Point_2(3 * (c * x - s * y) + 1, 3 * (s * x + c * y) - 2); }, 1.0, 0);
+  run("stretch", [&](double x, double y) { const double u = 2 * (c * x + s * y), v = -s * x + c * y; return K::Point_2(c * u - s * v, s * u + c * v); }, 2.0, 0);
+  run("mirror", [&](double x, double y) { return K::Point_2(x, -y); }, 1.0, 0);
+  // vertex 4 dragged across edge (0, 2): face (0, 2, 4) flips, the other two keep ratio 1
+  run("one flipped face", [&](double x, double y) { return x == -0.6 ? K::Point_2(0.9, 0.2) : K::Point_2(x, y); }, 1.0, 1);
+  return ok;
+}
+
+// ---------------------------------------------------------------------------------------------
+// What a child reports (plain data through a pipe)
+
+struct Run_result
+{
+  char status[64] = {0};
+  std::size_t faces = 0;
+  double seconds_read = nan_value, seconds_call = nan_value, seconds_quality = nan_value, seconds_total = nan_value;
+  long long iterations = -1, factorizations = -1, linear_solves = -1; // -1: not applicable
+  double final_error = nan_value;
+  int has_quality = 0;
+  double qc_mean = nan_value, qc_p95 = nan_value, qc_max = nan_value;
+  long long flipped = -1;
+  int skipped = 0; // 1: more faces than --max-faces, 2: unreadable
+};
+
+void set_status(Run_result& r, const std::string& s)
+{
+  std::snprintf(r.status, sizeof r.status, "%s", s.c_str());
+}
+
+bool read_mesh(const std::string& path, Mesh& m, std::string& detail)
+{
+  RF::Polygon_soup soup;
+  if(RF::IO::read_polygon_soup(path, soup, &detail) != RF::Status::OK) return false;
+  std::vector<K::Point_3> pts;
+  pts.reserve(soup.points.size());
+  for(const auto& p : soup.points) pts.emplace_back(p[0], p[1], p[2]);
+  std::vector<std::vector<std::size_t> > polys;
+  polys.swap(soup.polygons);
+  soup.points.clear();
+  soup.points.shrink_to_fit();
+  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polys)) { detail = "not a polygon mesh"; return false; }
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(pts, polys, m);
+  return true;
+}
+
+Run_result run_method(const std::string& path, const std::string& method, std::size_t max_faces, double accuracy)
+{
+  Run_result r;
+  const double t0 = now();
+  Mesh m;
+  std::string detail;
+  if(!read_mesh(path, m, detail)) { set_status(r, "READ_FAILED"); r.skipped = 2; return r; }
+  r.faces = m.number_of_faces();
+  r.seconds_read = now() - t0;
+  if(max_faces != 0 && r.faces > max_faces) { set_status(r, "SKIPPED"); r.skipped = 1; return r; }
+
+  if(method == "ricci_flow_circle" || method == "ricci_flow_free") {
+    const RF::Boundary_condition bc = method == "ricci_flow_circle" ? RF::Boundary_condition::CIRCLE : RF::Boundary_condition::FREE;
+    auto huv = m.add_property_map<HI, K::Point_2>("h:uv", K::Point_2(0, 0)).first;
+    const double s0 = now();
+    const RF::Parameterization_result pr = RF::ricci_flow_parameterization(
+      m, RF::parameters::boundary_condition(bc).accuracy(accuracy).halfedge_uv_map(huv));
+    r.seconds_call = now() - s0;
+    set_status(r, RF::status_name(pr.status));
+    r.iterations = (long long)pr.flow.iterations;
+    r.factorizations = (long long)pr.flow.factorizations;
+    r.linear_solves = (long long)pr.flow.linear_solves;
+    r.final_error = pr.flow.max_curvature_error;
+    const double q0 = now();
+    if(pr) {
+      const Quality q = quasi_conformal_distortion(m, [&](HI h) { return huv[h]; });
+      r.has_quality = 1; r.qc_mean = q.mean; r.qc_p95 = q.p95; r.qc_max = q.max; r.flipped = (long long)q.flipped;
     }
-    // CGAL peers
-    Mesh m;
-    {
-      std::vector<K::Point_3> pts; std::vector<std::vector<std::size_t> > polys = soup.polygons;
-      for(const auto& p : soup.points) pts.emplace_back(p[0], p[1], p[2]);
-      CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(pts, polys, m);
-    }
+    r.seconds_quality = now() - q0;
+  } else {
     HI bhd;
     for(HI h : m.halfedges()) if(m.is_border(h)) { bhd = h; break; }
-    auto run_peer = [&](const std::string& method, auto parameterizer) {
-      auto uvmap = m.add_property_map<VI, K::Point_2>("v:uv_" + method).first;
-      const double s0 = now();
-      SMP::Error_code e = SMP::parameterize(m, parameterizer, bhd, uvmap);
-      const double call = now() - s0;
-      Quality q;
-      if(e == SMP::OK) q = quality(m, [&](HI h) { return uvmap[m.target(h)]; });
-      row(name, soup.polygons.size(), method, e == SMP::OK ? "OK" : SMP::get_error_message(e), call, call + t_read, 1, 1, 0.0, q);
-    };
+    auto uvmap = m.add_property_map<VI, K::Point_2>("v:uv", K::Point_2(0, 0)).first;
     typedef SMP::Circular_border_arc_length_parameterizer_3<Mesh> Border;
-    run_peer("cgal_discrete_conformal_map", SMP::Discrete_conformal_map_parameterizer_3<Mesh, Border>());
-    run_peer("cgal_lscm", SMP::LSCM_parameterizer_3<Mesh>());
-    run_peer("cgal_mean_value", SMP::Mean_value_coordinates_parameterizer_3<Mesh, Border>());
+    g_counter = Solve_counter();
+    SMP::Error_code e = SMP::ERROR_EMPTY_MESH;
+    const double s0 = now();
+    if(method == "cgal_dcm_circle")
+      e = SMP::parameterize(m, SMP::Discrete_conformal_map_parameterizer_3<Mesh, Border, Fixed_border_solver>(), bhd, uvmap);
+    else if(method == "cgal_lscm")
+      e = SMP::parameterize(m, SMP::LSCM_parameterizer_3<Mesh, SMP::Two_vertices_parameterizer_3<Mesh>, Lscm_solver>(), bhd, uvmap);
+    else if(method == "cgal_mvc_circle")
+      e = SMP::parameterize(m, SMP::Mean_value_coordinates_parameterizer_3<Mesh, Border, Fixed_border_solver>(), bhd, uvmap);
+    r.seconds_call = now() - s0;
+    set_status(r, e == SMP::OK ? std::string("OK") : "CGAL_ERROR_" + std::to_string(int(e)));
+    r.factorizations = (long long)g_counter.solves;
+    r.linear_solves = (long long)g_counter.solves;
+    if(g_counter.iterative) { r.iterations = (long long)g_counter.iterations; r.final_error = g_counter.max_error; }
+    const double q0 = now();
+    if(e == SMP::OK) {
+      const Quality q = quasi_conformal_distortion(m, [&](HI h) { return uvmap[m.target(h)]; });
+      r.has_quality = 1; r.qc_mean = q.mean; r.qc_p95 = q.p95; r.qc_max = q.max; r.flipped = (long long)q.flipped;
+    }
+    r.seconds_quality = now() - q0;
   }
-  std::cout << "wrote " << out << "\n";
+  r.seconds_total = r.seconds_read + r.seconds_call + r.seconds_quality;
+  return r;
+}
+
+// Forks, runs the method in the child, returns its report and the child's peak RSS (MB).
+Run_result run_in_child(const std::string& path, const std::string& method, std::size_t max_faces, double accuracy,
+                        unsigned timeout, double& peak_mb)
+{
+  Run_result r;
+  peak_mb = nan_value;
+  int fd[2];
+  if(pipe(fd) != 0) { set_status(r, "PIPE_FAILED"); return r; }
+  std::cout.flush(); std::cerr.flush();
+  const pid_t pid = fork();
+  if(pid < 0) { close(fd[0]); close(fd[1]); set_status(r, "FORK_FAILED"); return r; }
+  if(pid == 0) {
+    close(fd[0]);
+    if(timeout > 0) alarm(timeout);
+    Run_result c;
+    try {
+      c = run_method(path, method, max_faces, accuracy);
+    } catch(const std::bad_alloc&) {
+      set_status(c, "OUT_OF_MEMORY");
+    } catch(const std::exception& ex) {
+      set_status(c, std::string("EXCEPTION"));
+      std::cerr << method << ": " << ex.what() << "\n";
+    }
+    const char* p = reinterpret_cast<const char*>(&c);
+    std::size_t left = sizeof c;
+    while(left > 0) {
+      const ssize_t w = write(fd[1], p, left);
+      if(w <= 0) { if(errno == EINTR) continue; break; }
+      p += w; left -= std::size_t(w);
+    }
+    close(fd[1]);
+    _exit(0);
+  }
+  close(fd[1]);
+  char* p = reinterpret_cast<char*>(&r);
+  std::size_t got = 0;
+  while(got < sizeof r) {
+    const ssize_t n = read(fd[0], p + got, sizeof r - got);
+    if(n < 0 && errno == EINTR) continue;
+    if(n <= 0) break;
+    got += std::size_t(n);
+  }
+  close(fd[0]);
+  int wstatus = 0;
+  rusage ru;
+  std::memset(&ru, 0, sizeof ru);
+  while(wait4(pid, &wstatus, 0, &ru) < 0 && errno == EINTR) {}
+  peak_mb = double(ru.ru_maxrss) / 1024.0; // Linux: kilobytes
+  if(got != sizeof r) {
+    r = Run_result();
+    if(WIFSIGNALED(wstatus))
+      set_status(r, WTERMSIG(wstatus) == SIGALRM ? std::string("TIMEOUT") : "KILLED_BY_SIGNAL_" + std::to_string(WTERMSIG(wstatus)));
+    else
+      set_status(r, "CHILD_FAILED");
+  }
+  return r;
+}
+
+bool is_mesh_file(const std::string& n)
+{
+  std::string s = n;
+  for(char& c : s) c = char(std::tolower((unsigned char)c));
+  if(s.size() > 3 && s.compare(s.size() - 3, 3, ".gz") == 0) s.resize(s.size() - 3);
+  for(const char* e : {".off", ".obj", ".ply", ".stl"})
+    if(s.size() > 4 && s.compare(s.size() - 4, 4, e) == 0) return true;
+  return false;
+}
+
+std::string basename_of(const std::string& p)
+{
+  const std::size_t k = p.find_last_of('/');
+  return k == std::string::npos ? p : p.substr(k + 1);
+}
+
+std::string fmt(const char* f, double x)
+{
+  if(std::isnan(x)) return "";
+  char b[64];
+  std::snprintf(b, sizeof b, f, x);
+  return b;
+}
+std::string fmt_count(long long x) { return x < 0 ? std::string() : std::to_string(x); }
+
+struct Row
+{
+  std::string mesh, method;
+  Run_result r;
+  double peak_mb = nan_value;
+};
+
+std::string csv_line(const Row& w)
+{
+  const Run_result& r = w.r;
+  std::string s = w.mesh + "," + std::to_string(r.faces) + "," + w.method + "," + fmt("%.6f", r.seconds_call) + "," +
+                  fmt("%.6f", r.seconds_total) + "," + fmt_count(r.iterations) + "," + fmt_count(r.factorizations) + "," +
+                  fmt("%.3e", r.final_error) + "," + fmt("%.6f", r.qc_mean) + "," + fmt("%.6f", r.qc_p95) + "," +
+                  fmt("%.6g", r.qc_max) + "," + fmt_count(r.flipped) + "," + fmt("%.1f", w.peak_mb) + "," + r.status + "," +
+                  fmt("%.6f", r.seconds_read) + "," + fmt("%.6f", r.seconds_quality) + "," + fmt_count(r.linear_solves);
+  return s;
+}
+
+void usage()
+{
+  std::cerr << "usage: disk_corpus_benchmark [MESH_OR_FOLDER ...] [-o OUT.csv] [--methods a,b,...] [--repeat N]\n"
+               "                             [--max-faces N] [--accuracy EPS] [--timeout SECONDS]\n"
+               "  default folder ../shared/meshes/disk, default output benchmark_disk.csv\n"
+               "  methods: ricci_flow_circle, ricci_flow_free, cgal_dcm_circle, cgal_lscm, cgal_mvc_circle (default: all)\n";
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::vector<std::string> inputs, methods;
+  std::string out = "benchmark_disk.csv";
+  std::size_t repeat = 1, max_faces = 0;
+  double accuracy = 1e-10;
+  unsigned timeout = 0;
+  for(int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if(i + 1 >= argc) { std::cerr << a << " needs a value\n"; usage(); std::exit(2); }
+      return argv[++i];
+    };
+    if(a == "-o") out = value();
+    else if(a == "--methods") {
+      const std::string v = value();
+      std::size_t b = 0;
+      while(b <= v.size()) {
+        const std::size_t e = std::min(v.find(',', b), v.size());
+        if(e > b) methods.push_back(v.substr(b, e - b));
+        b = e + 1;
+      }
+    }
+    else if(a == "--repeat") repeat = std::max<std::size_t>(1, std::size_t(std::strtoul(value().c_str(), nullptr, 10)));
+    else if(a == "--max-faces") max_faces = std::size_t(std::strtoull(value().c_str(), nullptr, 10));
+    else if(a == "--accuracy") accuracy = std::strtod(value().c_str(), nullptr);
+    else if(a == "--timeout") timeout = unsigned(std::strtoul(value().c_str(), nullptr, 10));
+    else if(a == "-h" || a == "--help") { usage(); return 0; }
+    else if(!a.empty() && a[0] == '-') { std::cerr << "unknown option " << a << "\n"; usage(); return 2; }
+    else inputs.push_back(a);
+  }
+  if(methods.empty()) methods.assign(std::begin(all_methods), std::end(all_methods));
+  for(const std::string& m : methods)
+    if(std::find(std::begin(all_methods), std::end(all_methods), m) == std::end(all_methods)) {
+      std::cerr << "unknown method " << m << "\n"; usage(); return 2;
+    }
+  if(inputs.empty()) inputs.push_back("../shared/meshes/disk");
+
+  std::vector<std::string> files;
+  for(const std::string& in : inputs) {
+    struct stat st;
+    if(stat(in.c_str(), &st) != 0) { std::cerr << "cannot open " << in << "\n"; return 2; }
+    if(S_ISDIR(st.st_mode)) {
+      std::vector<std::string> names;
+      if(DIR* d = opendir(in.c_str())) {
+        while(dirent* e = readdir(d)) { const std::string n = e->d_name; if(n[0] != '.' && is_mesh_file(n)) names.push_back(n); }
+        closedir(d);
+      }
+      std::sort(names.begin(), names.end());
+      for(const std::string& n : names) files.push_back(in + "/" + n);
+    } else {
+      files.push_back(in);
+    }
+  }
+  if(files.empty()) { std::cerr << "no mesh files found\n"; return 2; }
+  if(!check_distortion_measure()) return 1;
+  std::cerr << "distortion measure self-check passed\n";
+
+  std::ofstream csv(out);
+  if(!csv) { std::cerr << "cannot write " << out << "\n"; return 2; }
+  csv << "mesh,faces,method,seconds_call,seconds_total,iterations,factorizations,final_error,qc_mean,qc_p95,qc_max,"
+         "flipped_faces,peak_rss_mb,status,seconds_read,seconds_quality,linear_solves\n";
+  csv.flush();
+
+  // the memory a child has before it does anything (the forked image of this process)
+  {
+    double base = 0;
+    const pid_t pid = fork();
+    if(pid == 0) _exit(0);
+    int ws = 0;
+    rusage ru;
+    if(pid > 0 && wait4(pid, &ws, 0, &ru) == pid) base = double(ru.ru_maxrss) / 1024.0;
+    std::cerr << "baseline peak RSS of an idle child: " << fmt("%.1f", base) << " MB; accuracy " << accuracy << "; "
+              << files.size() << " meshes x " << methods.size() << " methods x " << repeat << " repeats\n";
+  }
+
+  std::vector<Row> rows;
+  const std::size_t total_runs = files.size() * methods.size();
+  std::size_t run_index = 0;
+  for(const std::string& path : files) {
+    const std::string name = basename_of(path);
+    bool skip_mesh = false;
+    for(const std::string& method : methods) {
+      ++run_index;
+      if(skip_mesh) continue;
+      Row row;
+      row.mesh = name;
+      row.method = method;
+      for(std::size_t k = 0; k < repeat; ++k) {
+        double peak = 0;
+        const Run_result r = run_in_child(path, method, max_faces, accuracy, timeout, peak);
+        if(k == 0) { row.r = r; row.peak_mb = peak; }
+        else {
+          // minimum times over the repeats, largest peak; the rest is deterministic
+          row.r.seconds_call = std::min(row.r.seconds_call, r.seconds_call);
+          row.r.seconds_total = std::min(row.r.seconds_total, r.seconds_total);
+          row.r.seconds_read = std::min(row.r.seconds_read, r.seconds_read);
+          row.r.seconds_quality = std::min(row.r.seconds_quality, r.seconds_quality);
+          row.peak_mb = std::max(row.peak_mb, peak);
+        }
+        if(r.skipped) break;
+      }
+      if(row.r.skipped) {
+        std::cerr << "[" << run_index << "/" << total_runs << "] " << name << ": "
+                  << (row.r.skipped == 1 ? "skipped (" + std::to_string(row.r.faces) + " faces > --max-faces)" : std::string("cannot read"))
+                  << "\n";
+        skip_mesh = true;
+        continue;
+      }
+      const Run_result& r = row.r;
+      char line[512];
+      std::snprintf(line, sizeof line,
+                    "[%zu/%zu] %s (%zu faces) %s: %s, call %.3f s, total %.3f s, it %s, fact %s, err %s, qc %s/%s/%s, flipped %s, peak %.0f MB",
+                    run_index, total_runs, name.c_str(), r.faces, method.c_str(), r.status, r.seconds_call, r.seconds_total,
+                    fmt_count(r.iterations).c_str(), fmt_count(r.factorizations).c_str(), fmt("%.1e", r.final_error).c_str(),
+                    fmt("%.4f", r.qc_mean).c_str(), fmt("%.4f", r.qc_p95).c_str(), fmt("%.3g", r.qc_max).c_str(),
+                    fmt_count(r.flipped).c_str(), row.peak_mb);
+      std::cerr << line << std::endl;
+      csv << csv_line(row) << "\n";
+      csv.flush();
+      rows.push_back(row);
+    }
+  }
+
+  // summary
+  std::printf("\n%-26s %9s %-18s %-22s %9s %9s %4s %4s %9s %9s %9s %9s %7s %8s\n", "mesh", "faces", "method", "status",
+              "call_s", "total_s", "it", "fact", "error", "qc_mean", "qc_p95", "qc_max", "flipped", "rss_MB");
+  for(const Row& w : rows) {
+    const Run_result& r = w.r;
+    std::printf("%-26s %9zu %-18s %-22s %9.3f %9.3f %4s %4s %9s %9s %9s %9s %7s %8.0f\n", w.mesh.c_str(), r.faces, w.method.c_str(),
+                r.status, r.seconds_call, r.seconds_total, fmt_count(r.iterations).c_str(), fmt_count(r.factorizations).c_str(),
+                fmt("%.1e", r.final_error).c_str(), fmt("%.4f", r.qc_mean).c_str(), fmt("%.4f", r.qc_p95).c_str(),
+                fmt("%.4g", r.qc_max).c_str(), fmt_count(r.flipped).c_str(), w.peak_mb);
+  }
+  // ratios of our seconds_call to cgal_dcm_circle's, per mesh
+  std::map<std::string, std::map<std::string, const Row*> > by_mesh;
+  std::vector<std::string> order;
+  for(const Row& w : rows) {
+    if(by_mesh.find(w.mesh) == by_mesh.end()) order.push_back(w.mesh);
+    by_mesh[w.mesh][w.method] = &w;
+  }
+  std::printf("\nseconds_call / cgal_dcm_circle seconds_call (same run; status in brackets when not OK)\n");
+  std::printf("%-26s %9s %12s %22s %22s\n", "mesh", "faces", "dcm_call_s", "ricci_flow_circle", "ricci_flow_free");
+  for(const std::string& mesh : order) {
+    const auto& mm = by_mesh[mesh];
+    auto dcm = mm.find("cgal_dcm_circle");
+    if(dcm == mm.end() || std::string(dcm->second->r.status) != "OK") continue;
+    const double base = dcm->second->r.seconds_call;
+    std::string cells[2];
+    const char* ours[2] = {"ricci_flow_circle", "ricci_flow_free"};
+    for(int k = 0; k < 2; ++k) {
+      auto it = mm.find(ours[k]);
+      if(it == mm.end()) { cells[k] = "-"; continue; }
+      char b[96];
+      std::snprintf(b, sizeof b, "%.3f", it->second->r.seconds_call / base);
+      cells[k] = b;
+      if(std::string(it->second->r.status) != "OK") cells[k] += std::string(" [") + it->second->r.status + "]";
+    }
+    std::printf("%-26s %9zu %12.3f %22s %22s\n", mesh.c_str(), dcm->second->r.faces, base, cells[0].c_str(), cells[1].c_str());
+  }
+  std::printf("\nwrote %s\n", out.c_str());
   return 0;
 }

@@ -7,9 +7,11 @@
 //
 //   ricci_flow disk INPUT [options]
 //
-// computes the flat conformal map of a topological disk by vertex-scaling Ricci flow and writes
-// it as a textured OBJ file, plus a JSON report (also on failure). Exit codes: 0 success,
-// 1 input refused or flow/layout failed, 2 usage error. See `ricci_flow --help`.
+// computes the flat conformal map of a topological disk by vertex-scaling Ricci flow (free
+// boundary, the discrete Riemann map onto the disk, a polygon with given corner angles, or
+// prescribed u on part of the boundary) and writes it as a textured OBJ file, plus a JSON report
+// (also on failure). Exit codes: 0 success, 1 input refused or flow/layout failed, 2 usage
+// error. See `ricci_flow --help`.
 
 #include <CGAL/Ricci_flow.h>
 #include <CGAL/Ricci_flow/IO/Json_writer.h>
@@ -60,8 +62,25 @@ const char* const usage_text =
   "vertex-scaling Ricci flow. INPUT: OFF, OBJ, PLY or STL, optionally gzip-compressed (.gz).\n"
   "\n"
   "options:\n"
-  "  --boundary free        boundary condition: free (u = 0 on the boundary; the default and\n"
-  "                         the only value for now)\n"
+  "  --boundary free|circle|polygon|mixed\n"
+  "                         boundary condition (default free):\n"
+  "                           free     u = 0 on the boundary: the boundary keeps its lengths,\n"
+  "                                    its shape is free\n"
+  "                           circle   the discrete Riemann map onto the unit disk (boundary\n"
+  "                                    vertices concyclic; a centre vertex at 0, the boundary\n"
+  "                                    vertex of smallest index at angle 0)\n"
+  "                           polygon  a polygon with the corner angles of --corners and\n"
+  "                                    straight sides between the corners\n"
+  "                           mixed    u prescribed at the boundary vertices of --scale, the\n"
+  "                                    other boundary vertices straight (curvature 0)\n"
+  "  --corners FILE         with --boundary polygon (required): one 'VERTEX_INDEX ANGLE_DEGREES'\n"
+  "                         per line (0-based input vertex index of a boundary vertex; interior\n"
+  "                         corner angle in degrees, 0 < angle < 360, e.g. 90 at four vertices\n"
+  "                         for a rectangle); the angles must satisfy sum(180 - angle) = 360\n"
+  "                         (minus the cone curvatures in degrees); '#' starts a comment\n"
+  "  --scale FILE           with --boundary mixed (required): one 'VERTEX_INDEX U' per line\n"
+  "                         (0-based input vertex index of a boundary vertex; its conformal\n"
+  "                         factor u: lengths there scale by exp(u)); '#' starts a comment\n"
   "  --cones FILE           cone singularities: one 'VERTEX_INDEX CURVATURE' per line (0-based\n"
   "                         input vertex index, interior vertex; curvature 2 pi - angle sum in\n"
   "                         radians, e.g. 1.5707963 for a 90-degree cone); '#' starts a comment\n"
@@ -87,7 +106,8 @@ const char* const usage_text =
   "            2 usage error\n";
 
 const char* const short_usage =
-  "usage: ricci_flow disk INPUT [--boundary free] [--cones FILE] [--solver newton|gradient]\n"
+  "usage: ricci_flow disk INPUT [--boundary free|circle|polygon|mixed] [--corners FILE]\n"
+  "                  [--scale FILE] [--cones FILE] [--solver newton|gradient]\n"
   "                  [--tolerance T] [--max-iterations N] [--time-step DT] [--max-seconds S]\n"
   "                  [--repair] [--reject-unreferenced] [-o OUT.obj] [--report REPORT.json] [--quiet]\n"
   "       ricci_flow --help | --version\n";
@@ -106,6 +126,10 @@ struct Options
   std::string boundary = "free";
   std::string cones_file;
   bool has_cones = false;
+  std::string corners_file;
+  bool has_corners = false;
+  std::string scale_file;
+  bool has_scale = false;
   std::string solver = "newton";
   double tolerance = 1e-10;
   std::size_t max_iterations = 0;
@@ -199,10 +223,12 @@ bool parse_command_line(int argc, char** argv, Options& o)
     }
     else if(name == "--boundary") {
       o.boundary = value();
-      if(o.boundary != "free")
-        throw Usage_error{"unknown --boundary '" + o.boundary + "' (the only value is 'free')"};
+      if(o.boundary != "free" && o.boundary != "circle" && o.boundary != "polygon" && o.boundary != "mixed")
+        throw Usage_error{"unknown --boundary '" + o.boundary + "' (use free, circle, polygon or mixed)"};
     }
     else if(name == "--cones") { o.cones_file = value(); o.has_cones = true; }
+    else if(name == "--corners") { o.corners_file = value(); o.has_corners = true; }
+    else if(name == "--scale") { o.scale_file = value(); o.has_scale = true; }
     else if(name == "--solver") {
       o.solver = value();
       if(o.solver != "newton" && o.solver != "gradient")
@@ -244,6 +270,14 @@ bool parse_command_line(int argc, char** argv, Options& o)
   }
   if(!have_input)
     throw Usage_error{"missing INPUT"};
+  if(o.boundary == "polygon" && !o.has_corners)
+    throw Usage_error{"--boundary polygon needs --corners FILE"};
+  if(o.has_corners && o.boundary != "polygon")
+    throw Usage_error{"--corners is only read with --boundary polygon"};
+  if(o.boundary == "mixed" && !o.has_scale)
+    throw Usage_error{"--boundary mixed needs --scale FILE"};
+  if(o.has_scale && o.boundary != "mixed")
+    throw Usage_error{"--scale is only read with --boundary mixed"};
   return true;
 }
 
@@ -481,6 +515,133 @@ RF::Status read_cones(const std::string& filename, const RF::Polygon_soup& soup,
 }
 
 // ------------------------------------------------------------------------------------------------
+// corners and scale files: 'VERTEX_INDEX VALUE' per boundary vertex
+
+struct Boundary_value
+{
+  RF::Intrinsic_triangulation::Index vertex; // intrinsic
+  std::size_t input_vertex;
+  double value;
+  std::string text;                          // the value as written
+  std::size_t line;
+};
+
+/// reads a file of 'VERTEX_INDEX VALUE' lines ('#' comments, blank lines ignored) naming distinct
+/// boundary vertices; `what` names the file in messages ("corners", "scale"), `value_name` the
+/// second field. Returns OK or INVALID_PARAMETER / FILE_NOT_READABLE with a message naming the line;
+/// the values themselves are checked by the caller.
+RF::Status read_boundary_values(const std::string& what, const char* value_name, const std::string& filename,
+                                const RF::Polygon_soup& soup, const RF::Intrinsic_triangulation& itr,
+                                std::vector<Boundary_value>& values, std::string& message)
+{
+  typedef RF::Intrinsic_triangulation::Index Index;
+  values.clear();
+  std::ifstream in(filename.c_str(), std::ios::binary);
+  if(!in) {
+    message = std::string(RF::status_message(RF::Status::FILE_NOT_READABLE)) + " (" + what + " file '" + filename + "')";
+    return RF::Status::FILE_NOT_READABLE;
+  }
+  auto invalid = [&](std::size_t line, const std::string& detail) {
+    message = std::string(RF::status_message(RF::Status::INVALID_PARAMETER)) + " (" + what + " file '" + filename +
+              "' line " + std::to_string(line) + ": " + detail + ")";
+    return RF::Status::INVALID_PARAMETER;
+  };
+  std::vector<Index> intrinsic(soup.points.size(), RF::Intrinsic_triangulation::null());
+  for(Index v = 0; v < Index(itr.number_of_vertices()); ++v) intrinsic[itr.input_vertex(v)] = v;
+  std::vector<std::size_t> seen_on_line(soup.points.size(), 0);
+  std::string text;
+  std::size_t line = 0;
+  while(std::getline(in, text)) {
+    ++line;
+    const std::size_t hash = text.find('#');
+    if(hash != std::string::npos) text.resize(hash);
+    std::istringstream tokens(text);
+    std::vector<std::string> tok;
+    std::string t;
+    while(tokens >> t) tok.push_back(t);
+    if(tok.empty()) continue;
+    if(tok.size() != 2)
+      return invalid(line, std::string("expected 'VERTEX_INDEX ") + value_name + "', found " + std::to_string(tok.size()) + " fields");
+    std::size_t vi = 0;
+    {
+      const std::string& w = tok[0];
+      bool ok = !w.empty() && w.size() <= 18;
+      for(char c : w) ok = ok && c >= '0' && c <= '9';
+      if(!ok) return invalid(line, "'" + w + "' is not a vertex index (a non-negative integer)");
+      for(char c : w) vi = 10 * vi + std::size_t(c - '0');
+    }
+    double x = 0;
+    {
+      const std::string& w = tok[1];
+      char* end = nullptr;
+      x = std::strtod(w.c_str(), &end);
+      if(end == w.c_str() || *end != '\0')
+        return invalid(line, "'" + w + "' is not a number");
+    }
+    if(vi >= soup.points.size())
+      return invalid(line, "vertex " + std::to_string(vi) + " does not exist (the mesh has " +
+                           std::to_string(soup.points.size()) + " vertices)");
+    if(intrinsic[vi] == RF::Intrinsic_triangulation::null())
+      return invalid(line, "vertex " + std::to_string(vi) + " is not used by any face");
+    if(!itr.is_boundary_vertex(intrinsic[vi]))
+      return invalid(line, "vertex " + std::to_string(vi) + " is not on the boundary (" + what + " must be boundary vertices)");
+    if(seen_on_line[vi] != 0)
+      return invalid(line, "vertex " + std::to_string(vi) + " is listed twice (also line " + std::to_string(seen_on_line[vi]) + ")");
+    seen_on_line[vi] = line;
+    values.push_back(Boundary_value{intrinsic[vi], vi, x, tok[1], line});
+  }
+  if(in.bad()) {
+    message = std::string(RF::status_message(RF::Status::FILE_NOT_READABLE)) + " (" + what + " file '" + filename + "': read error)";
+    return RF::Status::FILE_NOT_READABLE;
+  }
+  return RF::Status::OK;
+}
+
+/// the polygon target of a corners file (angles in degrees, 0 < angle < 360)
+RF::Status read_corners(const std::string& filename, const RF::Polygon_soup& soup, const RF::Intrinsic_triangulation& itr,
+                        const std::vector<double>& interior, RF::Flow_target& target, std::string& message)
+{
+  std::vector<Boundary_value> values;
+  const RF::Status st = read_boundary_values("corners", "ANGLE_DEGREES", filename, soup, itr, values, message);
+  if(st != RF::Status::OK) return st;
+  std::vector<std::pair<RF::Intrinsic_triangulation::Index, double> > corners;
+  for(const Boundary_value& b : values) {
+    if(!std::isfinite(b.value) || !(b.value > 0 && b.value < 360)) {
+      message = std::string(RF::status_message(RF::Status::TARGET_CURVATURE_OUT_OF_BOUNDS)) + " (corners file '" + filename +
+                "' line " + std::to_string(b.line) + ": vertex " + std::to_string(b.input_vertex) + ": angle " + b.text +
+                " is not between 0 and 360 degrees)";
+      return RF::Status::TARGET_CURVATURE_OUT_OF_BOUNDS;
+    }
+    corners.emplace_back(b.vertex, b.value * (3.14159265358979323846 / 180));
+  }
+  target = RF::make_polygon_target(itr, corners, interior);
+  return RF::Status::OK;
+}
+
+/// the mixed target of a scale file: u prescribed at its vertices, curvature elsewhere (0 on the
+/// boundary, `interior` inside)
+RF::Status read_scale(const std::string& filename, const RF::Polygon_soup& soup, const RF::Intrinsic_triangulation& itr,
+                      const std::vector<double>& interior, RF::Flow_target& target, std::string& message)
+{
+  std::vector<Boundary_value> values;
+  const RF::Status st = read_boundary_values("scale", "U", filename, soup, itr, values, message);
+  if(st != RF::Status::OK) return st;
+  std::vector<double> k(itr.number_of_vertices(), 0.0);
+  for(std::size_t v = 0; v < k.size() && !interior.empty(); ++v) k[v] = interior[v];
+  target = RF::make_curvature_target(itr, k);
+  for(const Boundary_value& b : values) {
+    if(!std::isfinite(b.value)) {
+      message = std::string(RF::status_message(RF::Status::INVALID_PARAMETER)) + " (scale file '" + filename + "' line " +
+                std::to_string(b.line) + ": vertex " + std::to_string(b.input_vertex) + ": u " + b.text + " is not finite)";
+      return RF::Status::INVALID_PARAMETER;
+    }
+    target.kind[b.vertex] = RF::Flow_target::Kind::SCALE;
+    target.value[b.vertex] = b.value;
+  }
+  return RF::Status::OK;
+}
+
+// ------------------------------------------------------------------------------------------------
 // report
 
 struct Run_state
@@ -526,6 +687,7 @@ std::string report_text(const Run_state& s)
   if(s.have_boundaries) o.set("boundaries", s.boundaries); else o.set_null("boundaries");
   o.set("scheme", "vertex_scaling");
   o.set("solver", s.options.solver);
+  o.set("boundary", s.options.boundary);
   o.set("iterations", s.flow.iterations);
   o.set("factorizations", s.flow.factorizations);
   o.set("linear_solves", s.flow.linear_solves);
@@ -693,7 +855,25 @@ int run_disk(Run_state& s)
     if(cs != RF::Status::OK)
       return fail(s, cs, message);
   }
-  const RF::Flow_target target = RF::make_free_boundary_target(itr, interior);
+  RF::Flow_target target;
+  if(o.boundary == "circle")
+    target = RF::make_riemann_map_target(itr, interior);
+  else if(o.boundary == "polygon" || o.boundary == "mixed") {
+    std::string message;
+    const RF::Status ts = o.boundary == "polygon" ? read_corners(o.corners_file, soup, itr, interior, target, message)
+                                                  : read_scale(o.scale_file, soup, itr, interior, target, message);
+    if(ts != RF::Status::OK)
+      return fail(s, ts, message);
+    // refused targets (Gauss-Bonnet) are named here, with the file
+    const RF::Status cs = RF::check_target(itr, target, 0.5 * o.tolerance, &message);
+    if(cs != RF::Status::OK)
+      return fail(s, cs, message + (cs == RF::Status::GAUSS_BONNET_VIOLATED && o.boundary == "polygon"
+                                      ? " (corners file '" + o.corners_file + "': the sum of (180 - angle) over the corners "
+                                        "must be 360 degrees minus the cone curvatures)"
+                                      : std::string()));
+  }
+  else
+    target = RF::make_free_boundary_target(itr, interior);
 
   // settings and progress
   RF::Flow_settings settings;

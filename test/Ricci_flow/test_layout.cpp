@@ -804,6 +804,485 @@ static void test_moebius_oracle()
   RF_CHECK(mesh_level(sm, "Moebius Surface_mesh") == mesh_level(ph, "Moebius Polyhedron_3"));
 }
 
+// ---------------------------------------------------------------------------------------------
+// polygons, rectangles and mixed boundary conditions
+
+typedef CGAL::Triangulation_vertex_base_with_info_2<std::size_t, K> Info_vb;
+typedef CGAL::Triangulation_data_structure_2<Info_vb> Info_tds;
+typedef CGAL::Delaunay_triangulation_2<K, Info_tds> Info_dt;
+
+/// the Delaunay triangulation of planar points as a soup (the convex hull is the boundary)
+static RF::Polygon_soup planar_delaunay(const std::vector<Point_2>& pts)
+{
+  std::vector<std::pair<Point_2, std::size_t> > with_info;
+  for(std::size_t i = 0; i < pts.size(); ++i) with_info.emplace_back(pts[i], i);
+  Info_dt dt;
+  dt.insert(with_info.begin(), with_info.end());
+  RF::Polygon_soup s;
+  for(const Point_2& p : pts) s.points.push_back({{p.x(), p.y(), 0}});
+  for(auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f)
+    s.polygons.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
+  return s;
+}
+
+/// a jittered planar disk of `rings` rings (6 j points on ring j); the outer ring is on the unit
+/// circle with its points 0, n/4, n/2, 3n/4 exactly at the angles pi/4 + m pi/2 (rings even),
+/// the other boundary points jittered in angle, the interior jittered in angle and radius
+static RF::Polygon_soup jittered_disk(int rings, std::uint64_t seed)
+{
+  auto rnd = [&seed]() { seed = seed * 6364136223846793005ULL + 1442695040888963407ULL; return double(seed >> 11) / 9007199254740992.0; };
+  std::vector<Point_2> pts;
+  pts.emplace_back(0.013, -0.021);
+  for(int j = 1; j <= rings; ++j) {
+    const int n = 6 * j;
+    for(int i = 0; i < n; ++i) {
+      const bool exact = j == rings && i % (n / 4) == 0;
+      const double a = PI / 4 + 2 * PI * (i + (exact ? 0.0 : 0.35 * (rnd() - 0.5))) / n;
+      const double r = j == rings ? 1.0 : (j + 0.3 * (rnd() - 0.5)) / rings;
+      pts.emplace_back(r * std::cos(a), r * std::sin(a));
+    }
+  }
+  return planar_delaunay(pts);
+}
+
+/// the rectangle [0, w] x [0, h] meshed by a jittered nx x ny grid (corners and sides exact)
+static RF::Polygon_soup jittered_rectangle(double w, double h, int nx, int ny, std::uint64_t seed)
+{
+  auto rnd = [&seed]() { seed = seed * 6364136223846793005ULL + 1442695040888963407ULL; return double(seed >> 11) / 9007199254740992.0; };
+  std::vector<Point_2> pts;
+  for(int j = 0; j <= ny; ++j)
+    for(int i = 0; i <= nx; ++i) {
+      double x = w * i / nx, y = h * j / ny;
+      if(i > 0 && i < nx) x += 0.3 * (rnd() - 0.5) * w / nx; // along the bottom and top sides too
+      if(j > 0 && j < ny) y += 0.3 * (rnd() - 0.5) * h / ny;
+      if(j == 0 || j == ny) y = h * j / ny;                  // the sides stay straight
+      if(i == 0 || i == nx) x = w * i / nx;
+      pts.emplace_back(x, y);
+    }
+  return planar_delaunay(pts);
+}
+
+/// the boundary vertices in loop order (interior to the left)
+static std::vector<Index> boundary_cycle(const Itr& itr)
+{
+  std::vector<Index> cycle;
+  const std::vector<std::vector<Index> > loops = itr.boundary_loops();
+  if(loops.size() == 1) for(Index h : loops[0]) cycle.push_back(itr.origin(h));
+  return cycle;
+}
+
+/// the boundary vertex of `cycle` nearest to the input point p (planar soups)
+static std::size_t nearest_in_cycle(const Itr& itr, const RF::Polygon_soup& s, const std::vector<Index>& cycle, double x, double y)
+{
+  std::size_t best = 0;
+  double bd = 1e300;
+  for(std::size_t i = 0; i < cycle.size(); ++i) {
+    const auto& p = s.points[itr.input_vertex(cycle[i])];
+    const double d = std::hypot(p[0] - x, p[1] - y);
+    if(d < bd) { bd = d; best = i; }
+  }
+  return best;
+}
+
+/// per-vertex uv of a layout without cut
+static std::vector<std::array<double, 2> > vertex_uvs(const Itr& itr, const UV& corner_uv)
+{
+  std::vector<std::array<double, 2> > uv(itr.number_of_vertices());
+  for(Index c = 0; c < Index(itr.number_of_halfedges()); ++c) uv[itr.origin(c)] = corner_uv[c];
+  return uv;
+}
+
+/// checks a polygon map: reached, injective (library and independent check), the corner angles
+/// of the uv layout are the prescribed ones, every other boundary vertex is straight (pi) and
+/// every interior one flat (2 pi), and the boundary vertices between consecutive corners lie on
+/// the line of the two corners (distance / side length). `corners` are positions in `cycle`, in
+/// loop order. Returns the corner positions in the uv plane (empty on failure).
+static std::vector<C> check_polygon_map(const Itr& itr, const RF::Parameterization_result& r, const std::vector<Index>& cycle,
+                                        const std::vector<std::size_t>& corners, const std::vector<double>& angles,
+                                        const std::string& name)
+{
+  std::vector<C> out;
+  RF_CHECK_MSG(r.status == Status::OK, name + ": " + r.message);
+  if(!r) return out;
+  RF_CHECK_MSG(r.flow.max_curvature_error <= 1e-10, name + ": flow error " + sci(r.flow.max_curvature_error));
+  RF_CHECK_MSG(r.layout.injective && r.layout.per_vertex && r.cones.empty(), name);
+  const Injectivity mine = my_injectivity(itr, r.corner_uv, std::vector<char>());
+  RF_CHECK_MSG(mine.loop_ok && mine.injective(), name + ": not injective (independent check)");
+  // angle sums of the uv layout
+  const std::vector<double> sums = uv_angle_sums(itr, r.corner_uv);
+  std::vector<double> expected(itr.number_of_vertices(), 2 * PI);
+  for(Index v : cycle) expected[v] = PI;
+  for(std::size_t i = 0; i < corners.size(); ++i) expected[cycle[corners[i]]] = angles[i];
+  double worst_corner = 0, worst_side = 0, worst_inside = 0;
+  for(Index v = 0; v < Index(itr.number_of_vertices()); ++v) {
+    const double e = std::abs(sums[v] - expected[v]);
+    if(!itr.is_boundary_vertex(v)) worst_inside = (std::max)(worst_inside, e);
+    else if(expected[v] == PI) worst_side = (std::max)(worst_side, e);
+  }
+  for(std::size_t i = 0; i < corners.size(); ++i) worst_corner = (std::max)(worst_corner, std::abs(sums[cycle[corners[i]]] - angles[i]));
+  RF_CHECK_MSG(worst_corner <= 1e-9, name + ": corner angles off by " + sci(worst_corner));
+  RF_CHECK_MSG(worst_side <= 1e-9, name + ": side vertices not straight, off by " + sci(worst_side));
+  RF_CHECK_MSG(worst_inside <= 1e-9, name + ": not flat inside, off by " + sci(worst_inside));
+  // straight sides
+  const std::vector<std::array<double, 2> > uv = vertex_uvs(itr, r.corner_uv);
+  auto at = [&](std::size_t i) { const auto& p = uv[cycle[i % cycle.size()]]; return C(p[0], p[1]); };
+  double worst_line = 0;
+  for(std::size_t c = 0; c < corners.size(); ++c) {
+    const std::size_t a = corners[c], b = corners[(c + 1) % corners.size()];
+    const std::size_t end = b > a ? b : b + cycle.size();
+    const C pa = at(a), pb = at(end), d = pb - pa;
+    for(std::size_t i = a + 1; i < end; ++i) {
+      const C q = at(i) - pa;
+      worst_line = (std::max)(worst_line, std::abs(std::imag(std::conj(d) * q)) / std::norm(d)); // distance / |d|
+    }
+  }
+  RF_CHECK_MSG(worst_line <= 1e-9, name + ": boundary vertices off the sides by " + sci(worst_line) + " of a side length");
+  for(std::size_t c : corners) out.push_back(at(c));
+  return out;
+}
+
+/// the checks of a rectangle (corner positions in loop order): opposite sides parallel and of
+/// equal length, right angles between consecutive sides; returns the modulus |side 01| / |side 12|
+static double rectangle_modulus(const std::vector<C>& q, const std::string& name)
+{
+  if(q.size() != 4) return std::nan("");
+  const C d[4] = {q[1] - q[0], q[2] - q[1], q[3] - q[2], q[0] - q[3]};
+  auto sin_between = [](C a, C b) { return std::imag(std::conj(a) * b) / (std::abs(a) * std::abs(b)); };
+  auto cos_between = [](C a, C b) { return std::real(std::conj(a) * b) / (std::abs(a) * std::abs(b)); };
+  RF_CHECK_MSG(std::abs(sin_between(d[0], d[2])) <= 1e-9 && std::abs(sin_between(d[1], d[3])) <= 1e-9, name + ": opposite sides not parallel");
+  RF_CHECK_MSG(std::abs(std::abs(d[0]) - std::abs(d[2])) <= 1e-9 * std::abs(d[0]) &&
+               std::abs(std::abs(d[1]) - std::abs(d[3])) <= 1e-9 * std::abs(d[1]), name + ": opposite sides of different lengths");
+  double worst = 0;
+  for(int i = 0; i < 4; ++i) worst = (std::max)(worst, std::abs(cos_between(d[i], d[(i + 1) % 4])));
+  RF_CHECK_MSG(worst <= 1e-9, name + ": sides not perpendicular, cos " + sci(worst));
+  for(int i = 0; i < 4; ++i) RF_CHECK_MSG(sin_between(d[i], d[(i + 1) % 4]) > 0, name + ": the rectangle turns clockwise");
+  return std::abs(d[0]) / std::abs(d[1]);
+}
+
+/// four corners spread along the boundary loop (positions 0, n/4, n/2, 3n/4) of a disk, mapped
+/// onto a rectangle; the rectangle checks; returns the modulus
+static double rectangle_of(const RF::Polygon_soup& s, const std::vector<std::size_t>* given_corners, const std::string& name,
+                           bool mesh_level)
+{
+  Itr itr;
+  const RF::Input_report in = RF::make_intrinsic_triangulation(s, itr);
+  RF_CHECK_MSG(in, name + ": " + in.message);
+  if(!in) return std::nan("");
+  const std::vector<Index> cycle = boundary_cycle(itr);
+  std::vector<std::size_t> corners;
+  if(given_corners) corners = *given_corners;
+  else for(int i = 0; i < 4; ++i) corners.push_back(i * cycle.size() / 4);
+  const std::array<Index, 4> cv = {{cycle[corners[0]], cycle[corners[1]], cycle[corners[2]], cycle[corners[3]]}};
+  const RF::Flow_target target = RF::make_rectangle_target(itr, cv);
+  // the target itself: pi/2 at the corners, 0 elsewhere, curvature everywhere
+  {
+    bool ok = target.kind.size() == itr.number_of_vertices() && target.value.size() == itr.number_of_vertices();
+    for(std::size_t v = 0; ok && v < target.kind.size(); ++v) {
+      const bool corner = std::find(cv.begin(), cv.end(), Index(v)) != cv.end();
+      ok = target.kind[v] == RF::Flow_target::Kind::CURVATURE && target.value[v] == (corner ? PI - PI / 2 : 0.0);
+    }
+    RF_CHECK_MSG(ok, name + ": rectangle target values");
+    RF_CHECK(RF::check_target(itr, target, 1e-12) == Status::OK);
+  }
+  RF::Flow_settings settings;
+  settings.accuracy = 1e-12;
+  const RF::Parameterization_result r = RF::ricci_flow_parameterization(itr, target, settings);
+  if(r.status == Status::TRIANGLE_INEQUALITY_VIOLATED) { ricci_flow_test::skip(name + ": needs flips (" + r.message + ")"); return std::nan(""); }
+  const std::vector<C> q = check_polygon_map(itr, r, cycle, corners, std::vector<double>(4, PI / 2), name);
+  const double modulus = rectangle_modulus(q, name);
+  if(r) check_layout_lengths(itr, r.corner_uv, r.lengths, std::vector<double>(), name, 0);
+  if(mesh_level && r) {
+    // the same target through the mesh-level function (prescribed curvature), both mesh types:
+    // bit-identical to the mesh-independent layout
+    const std::vector<std::array<double, 2> > mine = vertex_uvs(itr, r.corner_uv);
+    auto run = [&](auto& mesh, const std::string& what) {
+      auto kmap = get(CGAL::dynamic_vertex_property_t<double>(), mesh);
+      auto vuv = get(CGAL::dynamic_vertex_property_t<Point_2>(), mesh);
+      std::size_t i = 0;
+      for(auto v : vertices(mesh)) put(kmap, v, target.value[i++]); // every vertex used: intrinsic = input order
+      const RF::Parameterization_result mr = RF::ricci_flow_parameterization(mesh,
+        RF::parameters::target_curvature_map(kmap).boundary_condition(RF::Boundary_condition::PRESCRIBED_CURVATURE).accuracy(1e-12).vertex_uv_map(vuv));
+      RF_CHECK_MSG(mr.status == Status::OK, what + ": " + mr.message);
+      std::vector<std::array<double, 2> > got;
+      for(auto v : vertices(mesh)) got.push_back({{get(vuv, v).x(), get(vuv, v).y()}});
+      RF_CHECK_MSG(got == mine, what + ": differs from the mesh-independent rectangle");
+    };
+    Surface_mesh sm; build(s, sm);
+    Polyhedron ph; build(s, ph);
+    run(sm, name + " Surface_mesh");
+    run(ph, name + " Polyhedron_3");
+  }
+  return modulus;
+}
+
+static void test_rectangles()
+{
+  for(const char* f : {"nefertiti.off", "mushroom.off"}) {
+    RF::Polygon_soup s;
+    if(!load(std::string(RICCI_FLOW_DATA_DIR) + "/" + f, s)) continue;
+    const double m = rectangle_of(s, nullptr, std::string(f) + " rectangle", std::string(f) == "nefertiti.off");
+    std::printf("%s rectangle: modulus %.12f\n", f, m);
+    RF_CHECK_MSG(m > 0 && std::isfinite(m), std::string(f) + ": modulus " + sci(m));
+  }
+  // a jittered disk with corners at pi/4 + m pi/2: the rotation by pi/2 maps the domain with its
+  // corners onto itself and swaps the sides, so the modulus of the smooth problem is 1; the
+  // discrete one is 1 up to the discretisation error, at two resolutions
+  double moduli[2] = {0, 0};
+  for(int level = 0; level < 2; ++level) {
+    const int rings = level == 0 ? 8 : 16;
+    const RF::Polygon_soup s = jittered_disk(rings, 77 + level);
+    Itr itr;
+    RF_CHECK(RF::make_intrinsic_triangulation(s, itr));
+    const std::vector<Index> cycle = boundary_cycle(itr);
+    std::vector<std::size_t> corners;
+    for(int m = 0; m < 4; ++m) corners.push_back(nearest_in_cycle(itr, s, cycle, std::cos(PI / 4 + m * PI / 2), std::sin(PI / 4 + m * PI / 2)));
+    std::sort(corners.begin(), corners.end());
+    const std::string name = "jittered disk " + std::to_string(rings) + " rings";
+    moduli[level] = rectangle_of(s, &corners, name, level == 0);
+    std::printf("%s: modulus %.12f (1 for the smooth domain)\n", name.c_str(), moduli[level]);
+    RF_CHECK_MSG(std::abs(moduli[level] - 1) <= (level == 0 ? 5e-3 : 1e-3), name + ": modulus " + std::to_string(moduli[level]) + ", expected 1");
+    // the modulus is a conformal invariant, and vertex scaling is exactly Moebius invariant: the
+    // image of the mesh under the disk automorphism z -> (z - a) / (1 - conj(a) z) (same
+    // triangulation, same corners, discretely conformally equivalent) has the same modulus
+    if(level == 0) {
+      RF::Polygon_soup t = s;
+      const C a(0.3, 0.2);
+      for(auto& p : t.points) { const C z(p[0], p[1]), w = (z - a) / (1.0 - std::conj(a) * z); p[0] = w.real(); p[1] = w.imag(); }
+      const double mt = rectangle_of(t, &corners, name + " Moebius image", false);
+      RF_CHECK_MSG(std::abs(mt - moduli[level]) <= 1e-9 * moduli[level], name + ": Moebius image modulus " + std::to_string(mt) +
+                   " vs " + std::to_string(moduli[level]));
+    }
+  }
+  // the finer mesh is closer to the smooth modulus
+  RF_CHECK_MSG(std::abs(moduli[1] - 1) < std::abs(moduli[0] - 1), "jittered disk: moduli at two resolutions " + std::to_string(moduli[0]) + ", " + std::to_string(moduli[1]));
+  // a planar 2 x 1 rectangle with the corners at its corners is already a solution: the flow
+  // leaves it (u = 0 up to round-off) and the modulus is 2, at two resolutions
+  for(int level = 0; level < 2; ++level) {
+    const int nx = level == 0 ? 12 : 24;
+    const RF::Polygon_soup s = jittered_rectangle(2, 1, nx, nx / 2, 5 + level);
+    Itr itr;
+    RF_CHECK(RF::make_intrinsic_triangulation(s, itr));
+    const std::vector<Index> cycle = boundary_cycle(itr);
+    std::vector<std::size_t> corners = {nearest_in_cycle(itr, s, cycle, 0, 0), nearest_in_cycle(itr, s, cycle, 2, 0),
+                                        nearest_in_cycle(itr, s, cycle, 2, 1), nearest_in_cycle(itr, s, cycle, 0, 1)};
+    RF_CHECK(cycle.size() == std::size_t(2 * (nx + nx / 2)));
+    std::sort(corners.begin(), corners.end()); // loop order
+    const std::string name = "2 x 1 rectangle " + std::to_string(nx) + " x " + std::to_string(nx / 2);
+    const double m = rectangle_of(s, &corners, name, false);
+    // the side from the first corner in loop order is a long or a short one
+    const double modulus = (m < 1) ? 1 / m : m;
+    RF_CHECK_MSG(std::abs(modulus - 2) <= 1e-9, name + ": modulus " + std::to_string(modulus));
+    const RF::Parameterization_result r = RF::ricci_flow_parameterization(itr, RF::make_rectangle_target(itr,
+      {{cycle[corners[0]], cycle[corners[1]], cycle[corners[2]], cycle[corners[3]]}}));
+    double umax = 0;
+    for(double u : r.u) umax = (std::max)(umax, std::abs(u));
+    RF_CHECK_MSG(r && umax <= 1e-9, name + ": the planar input moved, max |u| " + sci(umax));
+  }
+}
+
+static void test_polygon_triangle()
+{
+  const double angles[3] = {PI / 2, PI / 3, PI / 6}; // sum of (pi - angle) = 2 pi
+  auto run = [&](const RF::Polygon_soup& s, const std::string& name) {
+    Itr itr;
+    RF_CHECK(RF::make_intrinsic_triangulation(s, itr));
+    const std::vector<Index> cycle = boundary_cycle(itr);
+    const std::vector<std::size_t> corners = {0, cycle.size() / 3, 2 * cycle.size() / 3};
+    std::vector<std::pair<Index, double> > c;
+    for(int i = 0; i < 3; ++i) c.emplace_back(cycle[corners[i]], angles[i]);
+    RF::Flow_settings settings;
+    settings.accuracy = 1e-12;
+    const RF::Parameterization_result r = RF::ricci_flow_parameterization(itr, RF::make_polygon_target(itr, c), settings);
+    if(r.status == Status::TRIANGLE_INEQUALITY_VIOLATED) { ricci_flow_test::skip(name + ": needs flips (" + r.message + ")"); return; }
+    const std::vector<C> q = check_polygon_map(itr, r, cycle, corners, std::vector<double>(angles, angles + 3), name);
+    if(q.size() != 3) return;
+    // the law of sines: the side opposite each corner is proportional to the sine of its angle
+    const double ratio[3] = {std::abs(q[2] - q[1]) / std::sin(angles[0]), std::abs(q[0] - q[2]) / std::sin(angles[1]),
+                             std::abs(q[1] - q[0]) / std::sin(angles[2])};
+    RF_CHECK_MSG(std::abs(ratio[0] - ratio[1]) <= 1e-9 * ratio[0] && std::abs(ratio[0] - ratio[2]) <= 1e-9 * ratio[0],
+                 name + ": side lengths do not follow the law of sines");
+  };
+  RF::Polygon_soup s;
+  if(load(std::string(RICCI_FLOW_DATA_DIR) + "/nefertiti.off", s)) run(s, "nefertiti triangle");
+  run(jittered_disk(8, 99), "jittered disk triangle");
+}
+
+/// polygon targets that cannot be honoured are refused before any flow
+static void test_polygon_refusals()
+{
+  RF::Polygon_soup s;
+  if(!load(std::string(RICCI_FLOW_DATA_DIR) + "/nefertiti.off", s)) return;
+  Itr itr;
+  RF_CHECK(RF::make_intrinsic_triangulation(s, itr));
+  const std::vector<Index> cycle = boundary_cycle(itr);
+  Index inside = 0;
+  while(itr.is_boundary_vertex(inside)) ++inside;
+  const std::size_t n = cycle.size();
+  const Index a = cycle[0], b = cycle[n / 4], c = cycle[n / 2], d = cycle[3 * n / 4];
+  typedef std::vector<std::pair<Index, double> > Corners;
+  struct Bad { Corners corners; Status status; const char* what; };
+  const Bad bad[] = {
+    {{{a, PI / 2}, {b, PI / 2}, {c, PI / 2}}, Status::GAUSS_BONNET_VIOLATED, "three right angles"},
+    {{{a, PI / 2}, {b, PI / 2}, {c, PI / 2}, {d, PI / 2}, {cycle[n / 8], PI / 2}}, Status::GAUSS_BONNET_VIOLATED, "five right angles"},
+    {{{a, PI / 2}, {b, PI / 2}, {c, PI / 2}, {inside, PI / 2}}, Status::TARGET_CURVATURE_OUT_OF_BOUNDS, "an interior corner"},
+    {{{a, 0.0}, {b, PI}, {c, PI / 2}, {d, PI / 2}}, Status::TARGET_CURVATURE_OUT_OF_BOUNDS, "angle 0"},
+    {{{a, -PI / 2}, {b, PI / 2}, {c, PI / 2}, {d, 2 * PI}}, Status::TARGET_CURVATURE_OUT_OF_BOUNDS, "negative angle"},
+    {{{a, 2 * PI}, {b, PI / 2}, {c, PI / 2}, {d, -PI / 2}}, Status::TARGET_CURVATURE_OUT_OF_BOUNDS, "angle 2 pi"},
+    {{{a, std::nan("")}, {b, PI / 2}, {c, PI / 2}, {d, PI / 2}}, Status::TARGET_CURVATURE_OUT_OF_BOUNDS, "angle NaN"},
+    {{{a, PI / 2}, {a, PI / 2}, {c, PI / 2}, {d, PI / 2}}, Status::TARGET_CURVATURE_OUT_OF_BOUNDS, "a corner given twice"},
+    {{{a, PI / 2}, {b, PI / 2}, {c, PI / 2}, {Index(itr.number_of_vertices()), PI / 2}}, Status::INVALID_PARAMETER, "index out of range"},
+  };
+  for(const Bad& x : bad) {
+    const RF::Flow_target t = RF::make_polygon_target(itr, x.corners);
+    std::string msg;
+    const Status st = RF::check_target(itr, t, 1e-12, &msg);
+    RF_CHECK_MSG(st == x.status, std::string(x.what) + ": " + RF::status_name(st));
+    const RF::Parameterization_result r = RF::ricci_flow_parameterization(itr, t);
+    RF_CHECK_MSG(r.status == x.status && r.u.empty() && r.corner_uv.empty() && r.flow.iterations == 0, std::string(x.what) + ": " + RF::status_name(r.status));
+  }
+  // an angle of 3 pi / 2 (a reflex corner) is admissible: a hexagon-shaped L (5 x pi/2 + 3 pi / 2)
+  const Corners l_shape = {{cycle[0], PI / 2}, {cycle[n / 6], PI / 2}, {cycle[2 * n / 6], PI / 2}, {cycle[3 * n / 6], 1.5 * PI},
+                           {cycle[4 * n / 6], PI / 2}, {cycle[5 * n / 6], PI / 2}};
+  RF_CHECK(RF::check_target(itr, RF::make_polygon_target(itr, l_shape), 1e-12) == Status::OK);
+}
+
+/// u prescribed on half of the boundary, straight (curvature 0) on the other half
+static void test_mixed()
+{
+  RF::Polygon_soup s;
+  if(!load(std::string(RICCI_FLOW_DATA_DIR) + "/nefertiti.off", s)) return;
+  Itr itr;
+  RF_CHECK(RF::make_intrinsic_triangulation(s, itr));
+  const std::size_t nv = itr.number_of_vertices();
+  RF_CHECK(nv == s.points.size()); // every vertex used: intrinsic = input order
+  const std::vector<Index> cycle = boundary_cycle(itr);
+  const std::size_t n = cycle.size(), half = n / 2;
+  std::vector<char> constrained(nv, 0);
+  for(std::size_t i = 0; i <= half; ++i) constrained[cycle[i]] = 1;
+  // prescribed values: 0, or a non-constant function of the position
+  double lo = 1e300, hi = -1e300;
+  for(const auto& p : s.points) { lo = (std::min)(lo, p[0]); hi = (std::max)(hi, p[0]); }
+  auto g = [&](Index v) { return 0.2 * (s.points[v][0] - lo) / (hi - lo) - 0.1; };
+  for(int variant = 0; variant < 2; ++variant) {
+    const std::string name = variant == 0 ? "mixed, u = 0" : "mixed, u = g(x)";
+    RF::Flow_target t = RF::make_curvature_target(itr, std::vector<double>(nv, 0.0));
+    for(Index v = 0; v < Index(nv); ++v)
+      if(constrained[v]) { t.kind[v] = RF::Flow_target::Kind::SCALE; t.value[v] = variant == 0 ? 0.0 : g(v); }
+    RF::Flow_settings settings;
+    settings.accuracy = 1e-12;
+    const RF::Parameterization_result r = RF::ricci_flow_parameterization(itr, t, settings);
+    RF_CHECK_MSG(r.status == Status::OK, name + ": " + r.message);
+    if(!r) continue;
+    RF_CHECK(r.layout.injective && r.layout.per_vertex && my_injectivity(itr, r.corner_uv, std::vector<char>()).injective());
+    // u is exactly the prescribed value where constrained
+    bool exact = true;
+    for(Index v = 0; v < Index(nv); ++v) if(constrained[v]) exact = exact && r.u[v] == t.value[v];
+    RF_CHECK_MSG(exact, name + ": a prescribed u moved");
+    // the metric is the vertex scaling of the input by u (edge by edge, relative 1e-14)
+    double scaling = 0;
+    for(Index h = 0; h < Index(itr.number_of_halfedges()); ++h) {
+      const Index e = itr.edge(h);
+      const double l = itr.length(e) * std::exp(0.5 * (r.u[itr.origin(h)] + r.u[itr.target(h)]));
+      scaling = (std::max)(scaling, std::abs(r.lengths[e] - l) / l);
+    }
+    RF_CHECK_MSG(scaling <= 1e-14, name + ": not the vertex scaling by u: " + sci(scaling));
+    // curvature (independent angles): 0 wherever it is the target
+    const std::vector<double> sums = angle_sums(itr, r.lengths);
+    double worst = 0, total = 0;
+    for(Index v = 0; v < Index(nv); ++v) {
+      const double k = (itr.is_boundary_vertex(v) ? PI : 2 * PI) - sums[v];
+      total += k;
+      if(!constrained[v]) worst = (std::max)(worst, std::abs(k));
+    }
+    RF_CHECK_MSG(worst <= 1e-10, name + ": curvature targets missed by " + sci(worst));
+    // Gauss-Bonnet of the result: the constrained half carries all of the turning, 2 pi
+    RF_CHECK_NEAR(total, 2 * PI, 1e-9);
+    double constrained_turning = 0;
+    for(Index v = 0; v < Index(nv); ++v) if(constrained[v]) constrained_turning += PI - sums[v];
+    RF_CHECK_NEAR(constrained_turning, 2 * PI, 1e-9);
+    // the free half of the boundary is one straight segment in the layout, from the last
+    // constrained vertex (position half) to the first (position 0)
+    const std::vector<std::array<double, 2> > uv = vertex_uvs(itr, r.corner_uv);
+    auto at = [&](std::size_t i) { const auto& p = uv[cycle[i % n]]; return C(p[0], p[1]); };
+    const C pa = at(half), d = at(n) - pa;
+    double worst_line = 0, progress = 0;
+    bool monotone = true;
+    for(std::size_t i = half + 1; i < n; ++i) {
+      const C q = at(i) - pa;
+      worst_line = (std::max)(worst_line, std::abs(std::imag(std::conj(d) * q)) / std::norm(d));
+      const double tpar = std::real(std::conj(d) * q) / std::norm(d);
+      monotone = monotone && tpar > progress && tpar < 1;
+      progress = tpar;
+    }
+    RF_CHECK_MSG(worst_line <= 1e-9, name + ": the straight half is off its line by " + sci(worst_line));
+    RF_CHECK_MSG(monotone, name + ": the straight half does not run monotonically along its segment");
+    check_layout_lengths(itr, r.corner_uv, r.lengths, std::vector<double>(), name, 1e-12);
+
+    // mesh level: boundary_condition(MIXED), both mesh types, bit-identical to the above
+    auto mesh_level = [&](auto& mesh, const std::string& what) {
+      auto cmap = get(CGAL::dynamic_vertex_property_t<bool>(), mesh);
+      auto smap = get(CGAL::dynamic_vertex_property_t<double>(), mesh);
+      auto vuv = get(CGAL::dynamic_vertex_property_t<Point_2>(), mesh);
+      auto umap = get(CGAL::dynamic_vertex_property_t<double>(), mesh);
+      std::size_t i = 0;
+      for(auto v : vertices(mesh)) { put(cmap, v, constrained[i] != 0); put(smap, v, variant == 0 ? 0.0 : g(Index(i))); ++i; }
+      const auto np = RF::parameters::boundary_condition(RF::Boundary_condition::MIXED).scale_constraint_map(cmap)
+                        .accuracy(1e-12).vertex_uv_map(vuv).vertex_conformal_factor_map(umap);
+      const RF::Parameterization_result mr = variant == 0 ? RF::ricci_flow_parameterization(mesh, np)
+                                                          : RF::ricci_flow_parameterization(mesh, np.target_scale_map(smap));
+      RF_CHECK_MSG(mr.status == Status::OK, what + ": " + mr.message);
+      std::vector<std::array<double, 2> > got;
+      std::vector<double> u;
+      for(auto v : vertices(mesh)) { got.push_back({{get(vuv, v).x(), get(vuv, v).y()}}); u.push_back(get(umap, v)); }
+      RF_CHECK_MSG(got == uv && u == r.u, what + ": differs from the mesh-independent result");
+      // compute_ricci_flow alone gives the same u
+      auto umap2 = get(CGAL::dynamic_vertex_property_t<double>(), mesh);
+      const RF::Flow_result fr = variant == 0
+        ? RF::compute_ricci_flow(mesh, RF::parameters::boundary_condition(RF::Boundary_condition::MIXED).scale_constraint_map(cmap).accuracy(1e-12).vertex_conformal_factor_map(umap2))
+        : RF::compute_ricci_flow(mesh, RF::parameters::boundary_condition(RF::Boundary_condition::MIXED).scale_constraint_map(cmap).target_scale_map(smap).accuracy(1e-12).vertex_conformal_factor_map(umap2));
+      RF_CHECK_MSG(fr.status == Status::OK, what + " compute_ricci_flow: " + fr.message);
+      std::vector<double> u2;
+      for(auto v : vertices(mesh)) u2.push_back(get(umap2, v));
+      RF_CHECK_MSG(u2 == r.u, what + ": compute_ricci_flow differs");
+      return got;
+    };
+    Surface_mesh sm; build(s, sm);
+    Polyhedron ph; build(s, ph);
+    RF_CHECK(mesh_level(sm, name + " Surface_mesh") == mesh_level(ph, name + " Polyhedron_3"));
+  }
+  // mesh-level failures leave the output maps unwritten
+  auto refused = [&](auto& mesh, const std::string& what) {
+    auto vuv = get(CGAL::dynamic_vertex_property_t<Point_2>(), mesh);
+    auto umap = get(CGAL::dynamic_vertex_property_t<double>(), mesh);
+    auto none = get(CGAL::dynamic_vertex_property_t<bool>(), mesh);
+    auto kmap = get(CGAL::dynamic_vertex_property_t<double>(), mesh);
+    for(auto v : vertices(mesh)) { put(vuv, v, Point_2(7, 7)); put(umap, v, 7.0); put(none, v, false); put(kmap, v, 0.0); }
+    auto untouched = [&]() {
+      bool ok = true;
+      for(auto v : vertices(mesh)) ok = ok && get(vuv, v) == Point_2(7, 7) && get(umap, v) == 7.0;
+      return ok;
+    };
+    // MIXED without a scale_constraint_map
+    const RF::Parameterization_result a = RF::ricci_flow_parameterization(mesh,
+      RF::parameters::boundary_condition(RF::Boundary_condition::MIXED).vertex_uv_map(vuv).vertex_conformal_factor_map(umap));
+    RF_CHECK_MSG(a.status == Status::INVALID_PARAMETER && !a.message.empty(), what + ": " + RF::status_name(a.status));
+    const RF::Flow_result fa = RF::compute_ricci_flow(mesh,
+      RF::parameters::boundary_condition(RF::Boundary_condition::MIXED).target_scale_map(kmap).vertex_conformal_factor_map(umap));
+    RF_CHECK_MSG(fa.status == Status::INVALID_PARAMETER, what + ": " + RF::status_name(fa.status));
+    RF_CHECK_MSG(untouched(), what + ": maps written on INVALID_PARAMETER");
+    // MIXED with no vertex constrained: curvature 0 everywhere violates Gauss-Bonnet (2 pi)
+    const RF::Parameterization_result b = RF::ricci_flow_parameterization(mesh,
+      RF::parameters::boundary_condition(RF::Boundary_condition::MIXED).scale_constraint_map(none).target_curvature_map(kmap)
+                     .vertex_uv_map(vuv).vertex_conformal_factor_map(umap));
+    RF_CHECK_MSG(b.status == Status::GAUSS_BONNET_VIOLATED, what + ": " + RF::status_name(b.status));
+    RF_CHECK_MSG(untouched(), what + ": maps written on GAUSS_BONNET_VIOLATED");
+  };
+  Surface_mesh sm; build(s, sm);
+  Polyhedron ph; build(s, ph);
+  refused(sm, "refused Surface_mesh");
+  refused(ph, "refused Polyhedron_3");
+}
+
 int main()
 {
   std::cout << "test_layout" << std::endl;
@@ -812,5 +1291,9 @@ int main()
   test_cones();
   test_non_injective();
   test_moebius_oracle();
+  test_rectangles();
+  test_polygon_triangle();
+  test_polygon_refusals();
+  test_mixed();
   return ricci_flow_test::finish();
 }

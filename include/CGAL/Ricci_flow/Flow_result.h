@@ -31,6 +31,10 @@ struct Flow_result
   std::size_t factorizations = 0;      ///< numerical sparse factorizations
   std::size_t linear_solves = 0;       ///< triangular solves with a factor
   std::size_t evaluations = 0;         ///< evaluations of k(u), line-search trial points included
+  std::size_t conjugate_gradient_iterations = 0; ///< inner iterations of the preconditioned conjugate gradients (steps that reuse an older factor)
+  /// radius R of the circle through the boundary before normalisation (discrete Riemann map,
+  /// `Flow_target::Kind::CYCLIC`); NaN otherwise
+  double circle_radius = std::numeric_limits<double>::quiet_NaN();
   double max_curvature_error = std::numeric_limits<double>::quiet_NaN(); ///< final max |k - k_target| over vertices with a curvature target
   double seconds = 0;                  ///< wall-clock seconds of the flow
   explicit operator bool() const { return status == Status::OK; } ///< `status == Status::OK`

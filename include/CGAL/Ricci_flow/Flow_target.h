@@ -12,8 +12,11 @@
 #include <CGAL/Ricci_flow/Intrinsic_triangulation.h>
 #include <CGAL/Ricci_flow/Status.h>
 
+#include <array>
 #include <cmath>
+#include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -104,6 +107,58 @@ inline Flow_target make_riemann_map_target(const Intrinsic_triangulation& itr,
   for(std::size_t v = 0; v < t.kind.size(); ++v)
     if(itr.is_boundary_vertex(Intrinsic_triangulation::Index(v))) { t.kind[v] = Flow_target::Kind::CYCLIC; t.value[v] = 0; }
   return t;
+}
+
+/*!
+\ingroup PkgRicciFlowRef
+A map onto a polygon: every vertex has a curvature target. At the boundary vertices of `corners`
+(pairs of an intrinsic vertex and its interior corner angle in radians) the boundary curvature is
+pi - angle, at the other boundary vertices 0 (straight sides), and `interior_curvature[v]` (0 if
+the vector is empty: flat) inside. The layout of the flat result is a polygon with these corner
+angles, unique up to similarity; its side lengths follow from the conformal structure (for a
+rectangle, the ratio of its sides is the conformal modulus of the disk with the four corners).
+
+The angles must satisfy Gauss-Bonnet, sum over the corners of (pi - angle) plus the interior
+targets = 2 pi (for a polygon without cones: the angle sum of a Euclidean polygon, (n - 2) pi),
+else `check_target()` answers `Status::GAUSS_BONNET_VIOLATED`; and each angle must be in
+(0, 2 pi). Corners this function cannot honour are marked so that `check_target()` refuses the
+target: a corner angle outside (0, 2 pi) or not finite, a corner that is not a boundary vertex,
+or a vertex given twice gets a NaN target (`Status::TARGET_CURVATURE_OUT_OF_BOUNDS`); a vertex
+index out of range empties the target (`Status::INVALID_PARAMETER`).
+*/
+inline Flow_target make_polygon_target(const Intrinsic_triangulation& itr,
+                                       const std::vector<std::pair<Intrinsic_triangulation::Index, double> >& corners,
+                                       const std::vector<double>& interior_curvature = std::vector<double>())
+{
+  const double pi = 3.14159265358979323846;
+  const std::size_t n = itr.number_of_vertices();
+  std::vector<double> k(n, 0.0);
+  for(std::size_t v = 0; v < n; ++v)
+    if(!itr.is_boundary_vertex(Intrinsic_triangulation::Index(v)) && !interior_curvature.empty()) k[v] = interior_curvature[v];
+  std::vector<char> seen(n, 0);
+  for(const auto& c : corners) {
+    if(c.first >= n) return Flow_target();
+    const bool ok = itr.is_boundary_vertex(c.first) && !seen[c.first] && std::isfinite(c.second) &&
+                    c.second > 0 && c.second < 2 * pi;
+    k[c.first] = ok ? pi - c.second : std::numeric_limits<double>::quiet_NaN();
+    seen[c.first] = 1;
+  }
+  return make_curvature_target(itr, k);
+}
+
+/*!
+\ingroup PkgRicciFlowRef
+A map onto a rectangle: `make_polygon_target()` with the four boundary vertices `corners` (in
+any order) at angle pi/2 and a flat interior. Along the boundary loop, the sides between
+consecutive corners become the four sides of the rectangle.
+*/
+inline Flow_target make_rectangle_target(const Intrinsic_triangulation& itr,
+                                         const std::array<Intrinsic_triangulation::Index, 4>& corners)
+{
+  const double half_pi = 1.57079632679489661923;
+  std::vector<std::pair<Intrinsic_triangulation::Index, double> > c;
+  for(Intrinsic_triangulation::Index v : corners) c.emplace_back(v, half_pi);
+  return make_polygon_target(itr, c);
 }
 
 /*!

@@ -42,6 +42,9 @@ struct Layout_result
   bool per_vertex = false;             ///< every vertex has a single position (no cut was needed)
   std::size_t cut_edges = 0;           ///< edges the layout was cut along
   double max_relative_length_error = 0; ///< max over edges of | |uv_j - uv_i| - l_ij | / l_ij
+  /// the boundary of the cut disk in order (counter-clockwise), as corners: the polygon of the
+  /// simplicity test is the sequence of `corner_uv[c]`
+  std::vector<Intrinsic_triangulation::Index> boundary_corners;
   explicit operator bool() const { return status == Status::OK; } ///< `status == Status::OK`
 };
 
@@ -278,6 +281,7 @@ inline Layout_result layout_planar(const Intrinsic_triangulation& itr, const std
     if(loop.size() != total_cut_halfedges)
       return fail(Status::WRONG_TOPOLOGY, " (the cut surface has several boundary loops: not a disk)");
   }
+  r.boundary_corners = loop;
   std::vector<std::array<double, 2> > poly;
   poly.reserve(loop.size());
   for(Index h : loop) poly.push_back(corner_uv[h]);

@@ -42,6 +42,119 @@ struct Parameterization_result
   explicit operator bool() const { return status == Status::OK; } ///< `status == Status::OK`
 };
 
+namespace internal {
+
+/// the interior vertex farthest from the boundary in edge hops (smallest index on ties), or null()
+inline Intrinsic_triangulation::Index default_center_vertex(const Intrinsic_triangulation& itr)
+{
+  typedef Intrinsic_triangulation::Index Index;
+  const Index null = Intrinsic_triangulation::null();
+  const std::size_t nv = itr.number_of_vertices();
+  std::vector<Index> hops(nv, null), queue;
+  for(Index v = 0; v < Index(nv); ++v) if(itr.is_boundary_vertex(v)) { hops[v] = 0; queue.push_back(v); }
+  for(std::size_t q = 0; q < queue.size(); ++q)
+    itr.for_each_outgoing(queue[q], [&](Index h) {
+      const Index w = itr.target(h);
+      if(hops[w] == null) { hops[w] = hops[queue[q]] + 1; queue.push_back(w); }
+    });
+  Index best = null;
+  for(Index v = 0; v < Index(nv); ++v)
+    if(!itr.is_boundary_vertex(v) && hops[v] != null && (best == null || hops[v] > hops[best])) best = v;
+  return best;
+}
+
+/// the boundary vertex with the smallest input index, or null()
+inline Intrinsic_triangulation::Index default_anchor_vertex(const Intrinsic_triangulation& itr)
+{
+  typedef Intrinsic_triangulation::Index Index;
+  Index best = Intrinsic_triangulation::null();
+  for(Index v = 0; v < Index(itr.number_of_vertices()); ++v)
+    if(itr.is_boundary_vertex(v) && (best == Intrinsic_triangulation::null() || itr.input_vertex(v) < itr.input_vertex(best))) best = v;
+  return best;
+}
+
+/// circumcentre of three points
+inline std::array<double, 2> circumcenter(const std::array<double, 2>& a, const std::array<double, 2>& b, const std::array<double, 2>& c)
+{
+  const double bx = b[0] - a[0], by = b[1] - a[1], cx = c[0] - a[0], cy = c[1] - a[1];
+  const double d = 2 * (bx * cy - by * cx);
+  const double b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
+  return {{a[0] + (cy * b2 - by * c2) / d, a[1] + (bx * c2 - cx * b2) / d}};
+}
+
+/*
+Normalises a discrete Riemann map (the flow reached a cyclic boundary): rescales to the unit
+circle and, without cones, applies the disk automorphism that sends the centre vertex to 0 (exact
+for vertex scaling: a Moebius map changes the vertex-scaled lengths by sqrt(|f'(z_i)| |f'(z_j)|)),
+so u and the lengths are updated and the metric is laid out again; then the rigid motion that
+puts the centre vertex at 0 (with cones: the circle's centre) and the anchor vertex at angle 0.
+The exact layout checks are redone on the final coordinates.
+*/
+template <class Result>
+void normalise_riemann_map(const Intrinsic_triangulation& itr, const Flow_target& target,
+                           const std::vector<char>& cut, Result& r)
+{
+  typedef Intrinsic_triangulation::Index Index;
+  typedef std::array<double, 2> P;
+  const Index null = Intrinsic_triangulation::null();
+  const std::vector<Index> loop = itr.boundary_loops()[0];
+  const std::size_t m = loop.size();
+  const Index center = target.center_vertex != null ? target.center_vertex : default_center_vertex(itr);
+  const Index anchor = target.anchor_vertex != null ? target.anchor_vertex : default_anchor_vertex(itr);
+  auto position = [&](Index v) { return r.corner_uv[itr.vertex_halfedge(v)]; };
+  auto circle_center = [&]() {
+    return circumcenter(r.corner_uv[loop[0]], r.corner_uv[loop[m / 3]], r.corner_uv[loop[(2 * m) / 3]]);
+  };
+  // 1. unit circle and (without cones) the automorphism sending the centre to 0
+  const P c = circle_center();
+  const double R = std::hypot(r.corner_uv[loop[0]][0] - c[0], r.corner_uv[loop[0]][1] - c[1]);
+  double ax = 0, ay = 0;
+  const bool moebius = r.cones.empty() && center != null;
+  if(moebius) { const P z = position(center); ax = (z[0] - c[0]) / R; ay = (z[1] - c[1]) / R; }
+  const std::size_t nv = itr.number_of_vertices();
+  std::vector<double> scale(nv, 1.0 / R);
+  if(moebius)
+    for(Index v = 0; v < Index(nv); ++v) {
+      const P z = position(v);
+      const double zx = (z[0] - c[0]) / R, zy = (z[1] - c[1]) / R;
+      // |f'(z)| = (1 - |a|^2) / |1 - conj(a) z|^2 for f(z) = (z - a) / (1 - conj(a) z)
+      const double dx = 1 - (ax * zx + ay * zy), dy = -(ax * zy - ay * zx);
+      scale[v] = (1 - ax * ax - ay * ay) / (dx * dx + dy * dy) / R;
+    }
+  for(Index v = 0; v < Index(nv); ++v) r.u[v] += std::log(scale[v]);
+  for(Index e = 0; e < Index(itr.number_of_edges()); ++e) {
+    const Index h = itr.edge_halfedge(e);
+    r.lengths[e] *= std::sqrt(scale[itr.origin(h)] * scale[itr.target(h)]);
+  }
+  r.layout = layout_planar(itr, r.lengths, r.corner_uv, cut);
+  if(!r.layout) return;
+  // 2. rigid motion: centre (or the circle's centre) at 0, anchor at angle 0
+  const P o = moebius ? position(center) : circle_center();
+  const P a = position(anchor);
+  const double theta = std::atan2(a[1] - o[1], a[0] - o[0]);
+  const double cs = std::cos(theta), sn = std::sin(theta);
+  for(P& p : r.corner_uv) {
+    const double x = p[0] - o[0], y = p[1] - o[1];
+    p = P{{cs * x + sn * y, -sn * x + cs * y}};
+  }
+  // 3. the exact checks again, on the final coordinates
+  r.layout.flipped_faces = count_non_positive_faces(r.corner_uv, itr.number_of_faces());
+  std::vector<P> poly;
+  poly.reserve(r.layout.boundary_corners.size());
+  for(Index h : r.layout.boundary_corners) poly.push_back(r.corner_uv[h]);
+  r.layout.boundary_intersections = count_boundary_self_intersections(poly);
+  r.layout.injective = r.layout.flipped_faces == 0 && r.layout.boundary_intersections == 0;
+  if(r.layout.flipped_faces > 0) {
+    r.layout.status = Status::LAYOUT_NOT_INJECTIVE;
+    r.layout.message = std::string(status_message(Status::LAYOUT_NOT_INJECTIVE)) + " (after the normalisation of the disk map)";
+  } else if(r.layout.boundary_intersections > 0) {
+    r.layout.status = Status::LAYOUT_BOUNDARY_NOT_SIMPLE;
+    r.layout.message = std::string(status_message(Status::LAYOUT_BOUNDARY_NOT_SIMPLE)) + " (after the normalisation of the disk map)";
+  }
+}
+
+} // namespace internal
+
 /*!
 \ingroup PkgRicciFlowRef
 
@@ -49,6 +162,13 @@ flat conformal parameterization of the disk `itr`: runs `compute_ricci_flow()` t
 cuts every interior vertex whose target curvature is not 0 (a cone) to the boundary along shortest
 edge paths (`cut_cones_to_boundary()`), and lays the metric out with `layout_planar()`.
 `target` must be flat away from the cones (interior targets 0, boundary free or prescribed).
+
+With a cyclic boundary (`make_riemann_map_target()`, the discrete Riemann map) the result is
+normalised: the boundary on the unit circle, `target.center_vertex` (default: the interior vertex
+farthest from the boundary) at 0 by the disk automorphism z -> (z - a)/(1 - conj(a) z), which is
+exact for vertex scaling (`u` and `lengths` are updated to match), and `target.anchor_vertex`
+(default: the boundary vertex of smallest input index) at angle 0. With interior cones only the
+similarity is applied (the circle's centre at 0).
 
 Fails with `WRONG_TOPOLOGY` if `itr` is not a topological disk, with the flow's statuses, or
 with the layout's (`LAYOUT_NOT_INJECTIVE`, `LAYOUT_BOUNDARY_NOT_SIMPLE`; the result then still
@@ -77,6 +197,7 @@ inline Parameterization_result ricci_flow_parameterization(const Intrinsic_trian
     std::vector<char> cut;
     if(!r.cones.empty()) cut = cut_cones_to_boundary(itr, r.lengths, r.cones);
     r.layout = layout_planar(itr, r.lengths, r.corner_uv, cut);
+    if(r.layout && target.has_cyclic_boundary()) internal::normalise_riemann_map(itr, target, cut, r);
   } catch(const std::bad_alloc&) {
     r.corner_uv.clear();
     return fail(Status::OUT_OF_MEMORY, status_message(Status::OUT_OF_MEMORY));

@@ -17,6 +17,7 @@
 #include <Eigen/CholmodSupport>
 #endif
 
+#include <algorithm>
 #include <cmath>
 
 namespace CGAL {
@@ -29,49 +30,78 @@ public:
   typedef Eigen::SparseMatrix<double, Eigen::ColMajor, int> Matrix;
   typedef Eigen::VectorXd Vector;
 
-  /// symbolic analysis of the pattern of `A` (lower triangle)
-  bool analyze(const Matrix& A)
+  /// symbolic analysis of the pattern of `A` (lower triangle). With `indefinite` the matrices to
+  /// factor may be symmetric indefinite (LDL^T without pivoting, Eigen's back end); otherwise they
+  /// are positive definite (CHOLMOD's supernodal LL^T when available).
+  bool analyze(const Matrix& A, bool indefinite = false)
   {
-    solver_.analyzePattern(A);
-    analyzed_ = (solver_.info() == Eigen::Success);
+#ifdef CGAL_RICCI_FLOW_USE_CHOLMOD
+    use_cholmod_ = !indefinite;
+    if(use_cholmod_) {
+      cholmod_.cholmod().print = 0; // a library never prints: failures are reported by info()
+      cholmod_.analyzePattern(A);
+      analyzed_ = (cholmod_.info() == Eigen::Success);
+      return analyzed_;
+    }
+#endif
+    indefinite_ = indefinite;
+    ldlt_.analyzePattern(A);
+    analyzed_ = (ldlt_.info() == Eigen::Success);
     return analyzed_;
   }
-  /// numerical factorization with the analysed pattern; false if not positive definite
+  /// numerical factorization with the analysed pattern; false if it fails (not positive
+  /// definite; or, for an indefinite analysis, a pivot that is zero or tiny)
   bool factorize(const Matrix& A)
   {
-    if(!analyzed_ && !analyze(A)) return false;
-    solver_.factorize(A);
-    if(solver_.info() != Eigen::Success) return false;
-#ifndef CGAL_RICCI_FLOW_USE_CHOLMOD
-    const Vector d = solver_.vectorD();
-    for(Eigen::Index i = 0; i < d.size(); ++i) if(!(d[i] > 0) || !std::isfinite(d[i])) return false;
+    if(!analyzed_ && !analyze(A, indefinite_)) return false;
+#ifdef CGAL_RICCI_FLOW_USE_CHOLMOD
+    if(use_cholmod_) {
+      cholmod_.factorize(A);
+      return cholmod_.info() == Eigen::Success;
+    }
 #endif
+    ldlt_.factorize(A);
+    if(ldlt_.info() != Eigen::Success) return false;
+    const Vector d = ldlt_.vectorD();
+    double dmax = 0;
+    for(Eigen::Index i = 0; i < d.size(); ++i) {
+      if(!std::isfinite(d[i])) return false;
+      dmax = (std::max)(dmax, std::abs(d[i]));
+    }
+    for(Eigen::Index i = 0; i < d.size(); ++i) {
+      if(indefinite_ ? !(std::abs(d[i]) > 1e-13 * dmax) : !(d[i] > 0)) return false;
+    }
     return true;
   }
   /// solves with the current factor; false if the result is not finite
   bool solve(const Vector& b, Vector& x)
   {
-    x = solver_.solve(b);
-    if(solver_.info() != Eigen::Success) return false;
+#ifdef CGAL_RICCI_FLOW_USE_CHOLMOD
+    if(use_cholmod_) {
+      x = cholmod_.solve(b);
+      return cholmod_.info() == Eigen::Success && x.allFinite();
+    }
+#endif
+    x = ldlt_.solve(b);
+    if(ldlt_.info() != Eigen::Success) return false;
     return x.allFinite();
   }
-  /// the name of the back end, for reports
-  static const char* name()
+  /// the name of the back end in use, for reports
+  const char* name() const
   {
 #ifdef CGAL_RICCI_FLOW_USE_CHOLMOD
-    return "CHOLMOD supernodal LLT";
-#else
-    return "Eigen SimplicialLDLT";
+    if(use_cholmod_) return "CHOLMOD supernodal LLT";
 #endif
+    return "Eigen SimplicialLDLT";
   }
 
 private:
 #ifdef CGAL_RICCI_FLOW_USE_CHOLMOD
-  Eigen::CholmodSupernodalLLT<Matrix, Eigen::Lower> solver_;
-#else
-  Eigen::SimplicialLDLT<Matrix, Eigen::Lower, Eigen::AMDOrdering<int> > solver_;
+  Eigen::CholmodSupernodalLLT<Matrix, Eigen::Lower> cholmod_;
+  bool use_cholmod_ = false;
 #endif
-  bool analyzed_ = false;
+  Eigen::SimplicialLDLT<Matrix, Eigen::Lower, Eigen::AMDOrdering<int> > ldlt_;
+  bool analyzed_ = false, indefinite_ = false;
 };
 
 } // namespace internal

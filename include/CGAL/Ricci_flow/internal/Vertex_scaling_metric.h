@@ -130,6 +130,18 @@ public:
     }
   }
 
+  /// H += w (1_a + 1_b)(1_a + 1_b)^T for the edge of halfedge h = ab (free vertices only), in
+  /// the assembled pattern; used by the boundary term of the discrete Riemann map
+  void add_edge_term(Matrix& H, Index h, double w) const
+  {
+    double* val = H.valuePtr();
+    const int i = free_index_[itr_.origin(h)], j = free_index_[itr_.target(h)];
+    if(i >= 0) val[diag_slot_[std::size_t(i)]] += w;
+    if(j >= 0) val[diag_slot_[std::size_t(j)]] += w;
+    if(off_slot_[h] >= 0) val[off_slot_[h]] += w;
+    else if(i >= 0 && i == j) val[diag_slot_[std::size_t(i)]] += 2 * w; // self-loop
+  }
+
 private:
   const Intrinsic_triangulation& itr_;
   std::vector<double> length_, angle_, cot_, curvature_;

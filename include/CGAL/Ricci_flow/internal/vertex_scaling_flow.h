@@ -13,6 +13,7 @@
 #include <CGAL/Ricci_flow/Flow_settings.h>
 #include <CGAL/Ricci_flow/Flow_target.h>
 #include <CGAL/Ricci_flow/Intrinsic_triangulation.h>
+#include <CGAL/Ricci_flow/internal/Cyclic_boundary.h>
 #include <CGAL/Ricci_flow/internal/Vertex_scaling_metric.h>
 
 #include <chrono>
@@ -28,6 +29,7 @@ class Vertex_scaling_flow
 {
 public:
   typedef Intrinsic_triangulation::Index Index;
+  typedef Eigen::VectorXd Vector;
 
   Vertex_scaling_flow(const Intrinsic_triangulation& itr, const Flow_target& target,
                       const Flow_settings& settings, const Flow_callbacks& callbacks)
@@ -40,37 +42,56 @@ public:
     Flow_result r;
     const std::size_t nv = itr_.number_of_vertices();
     if(u.size() != nv) u.assign(nv, 0.0);
+    bool has_scale = false;
     for(std::size_t v = 0; v < nv; ++v)
-      if(target_.kind[v] == Flow_target::Kind::SCALE) u[v] = target_.value[v];
-    // free vertices: curvature targets, minus one pinned vertex when nothing fixes the scale
+      if(target_.kind[v] == Flow_target::Kind::SCALE) { u[v] = target_.value[v]; has_scale = true; }
+    cyclic_ = target_.has_cyclic_boundary();
+    if(cyclic_) cyc_.init(itr_);
+    if(!metric_.evaluate(u)) return finish(r, Status::TRIANGLE_INEQUALITY_VIOLATED, " (at the initial metric)", u);
+    if(cyclic_ && !cyc_.update(metric_.lengths()))
+      return finish(r, Status::TARGET_CURVATURE_OUT_OF_BOUNDS,
+                    " (the concyclic boundary rule is not defined at the initial metric: the circle through the boundary"
+                    " would not contain its centre)", u);
+    r.evaluations = 1;
+    // free vertices: all but SCALE vertices and the gauge. The gauge: without SCALE vertices the
+    // Hessian has the constants as kernel (Newton pins the first curvature vertex); the Riemann
+    // map is unique up to scale and the automorphisms of the disk, a 3-dimensional family whose
+    // tangent space is spanned by 1, x, y (positions): pinning 3 boundary vertices fixes it.
+    std::vector<char> pin(nv, 0);
+    if(cyclic_) choose_pins(pin);
     free_index_.assign(nv, -1);
     n_free_ = 0;
-    const bool has_scale = target_.number_of_curvature_targets() < nv;
-    bool pinned = has_scale || settings_.method == Flow_method::GRADIENT_FLOW;
+    bool pinned = cyclic_ || has_scale || settings_.method == Flow_method::GRADIENT_FLOW;
     for(std::size_t v = 0; v < nv; ++v) {
-      if(target_.kind[v] != Flow_target::Kind::CURVATURE) continue;
+      if(target_.kind[v] == Flow_target::Kind::SCALE || pin[v]) continue;
       if(!pinned) { pinned = true; continue; } // gauge: the first vertex keeps its u
       free_index_[v] = n_free_++;
     }
-    if(!metric_.evaluate(u)) return finish(r, Status::TRIANGLE_INEQUALITY_VIOLATED, " (at the initial metric)", u);
-    r.evaluations = 1;
     double err = error();
     r.max_curvature_error = err;
+    if(cyclic_) r.circle_radius = cyc_.radius();
     notify_start(0, 0.0, err, u);
     if(n_free_ == 0) return finish(r, err <= settings_.accuracy ? Status::OK : Status::NOT_CONVERGED, "", u);
-    metric_.build_pattern(free_index_, n_free_, H_);
-    if(!solver_.analyze(H_)) return finish(r, Status::SOLVER_FAILED, " (symbolic analysis)", u);
+    metric_.build_pattern(free_index_, n_free_, A_);
+    if(!solver_.analyze(A_)) return finish(r, Status::SOLVER_FAILED, " (symbolic analysis)", u);
     return settings_.method == Flow_method::NEWTON ? newton(r, u, err) : gradient_flow(r, u, err);
   }
 
 private:
+  // ---- targets and residuals ----
+
+  /// the curvature vertex v must reach (the cyclic rule follows the current lengths)
+  double goal(std::size_t v) const
+  {
+    return target_.kind[v] == Flow_target::Kind::CYCLIC ? cyc_.psi(std::size_t(cyc_.position(Index(v)))) : target_.value[v];
+  }
   double error() const
   {
     double e = 0;
     const std::vector<double>& k = metric_.curvature();
     for(std::size_t v = 0; v < k.size(); ++v)
-      if(target_.kind[v] == Flow_target::Kind::CURVATURE) {
-        const double d = std::abs(k[v] - target_.value[v]);
+      if(target_.kind[v] != Flow_target::Kind::SCALE) {
+        const double d = std::abs(k[v] - goal(v));
         if(!(d <= e)) e = d; // NaN propagates
       }
     return e;
@@ -78,34 +99,181 @@ private:
   double seconds() const
   { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
 
-  void residual(Eigen::VectorXd& b) const // k_target - k on the free vertices
+  /// lengths, angles, curvature (and the circle of a cyclic boundary) at u; false if invalid
+  bool evaluate(const std::vector<double>& u)
+  {
+    if(!metric_.evaluate(u)) return false;
+    return !cyclic_ || cyc_.update(metric_.lengths());
+  }
+
+  void residual(Vector& b) const // goal - k on the free vertices
   {
     b.resize(n_free_);
     const std::vector<double>& k = metric_.curvature();
     for(std::size_t v = 0; v < free_index_.size(); ++v)
-      if(free_index_[v] >= 0) b[free_index_[v]] = target_.value[v] - k[v];
+      if(free_index_[v] >= 0) b[free_index_[v]] = goal(v) - k[v];
   }
-  double directional_derivative(const Eigen::VectorXd& d) const // (k - k_target) . d
+  double directional_derivative(const Vector& d) const // (k - goal) . d
   {
     double g = 0;
     const std::vector<double>& k = metric_.curvature();
     for(std::size_t v = 0; v < free_index_.size(); ++v)
-      if(free_index_[v] >= 0) g += (k[v] - target_.value[v]) * d[free_index_[v]];
+      if(free_index_[v] >= 0) g += (k[v] - goal(v)) * d[free_index_[v]];
     return g;
   }
-  void add_step(const std::vector<double>& u, const Eigen::VectorXd& d, double t, std::vector<double>& out) const
+  void add_step(const std::vector<double>& u, const Vector& d, double t, std::vector<double>& out) const
   {
     out = u;
     for(std::size_t v = 0; v < free_index_.size(); ++v)
       if(free_index_[v] >= 0) out[v] += t * d[free_index_[v]];
   }
 
+  /// three boundary vertices about a third of the boundary length apart (the Riemann map's gauge)
+  void choose_pins(std::vector<char>& pin) const
+  {
+    const std::size_t m = cyc_.size();
+    double total = 0;
+    for(std::size_t j = 0; j < m; ++j) total += metric_.lengths()[cyc_.edge(j)];
+    double s = 0;
+    std::size_t next = 0;
+    for(std::size_t j = 0; j < m && next < 3; ++j) {
+      if(s >= total * double(next) / 3.0) { pin[cyc_.vertex(j)] = 1; ++next; }
+      s += metric_.lengths()[cyc_.edge(j)];
+    }
+  }
+
+  // ---- the linear operator and its preconditioner ----
+  // The Newton matrix (shift 0, scale 1) and the gradient-flow matrix (shift 1, scale dt) are
+  // J = shift I + scale (H - D psi) on the free vertices, stored as a sparse part A_ (in the
+  // fixed pattern) plus the rank-one term w w^T of a cyclic boundary. The factor of an earlier
+  // matrix preconditions conjugate gradients (MINRES for a cyclic boundary) on the current
+  // J; with a fresh factor that is an exact solve (no cyclic boundary), and later steps reuse the
+  // factor until the inner iterations grow (then the matrix is refactored).
+
+  void assemble_operator(double shift, double scale)
+  {
+    metric_.assemble(A_, shift, scale);
+    w_.setZero(n_free_);
+    if(!cyclic_) return;
+    const std::size_t m = cyc_.size();
+    for(std::size_t j = 0; j < m; ++j) metric_.add_edge_term(A_, cyc_.halfedge(j), -0.5 * scale * cyc_.c(j));
+    const double f = std::sqrt(scale / (2 * cyc_.sum_c()));
+    for(std::size_t j = 0; j < m; ++j) {
+      const int i = free_index_[cyc_.vertex(j)];
+      if(i >= 0) w_[i] = f * cyc_.C(j);
+    }
+  }
+  void apply_operator(const Vector& x, Vector& y) const
+  {
+    y = A_.selfadjointView<Eigen::Lower>() * x;
+    if(cyclic_) y += w_ * w_.dot(x);
+  }
+  /// factors the preconditioner at the current metric: the operator itself (positive definite
+  /// without a cyclic boundary), or shift I + scale H without the boundary terms (the Riemann
+  /// map's operator is indefinite away from the solution; this one is positive definite, and
+  /// MINRES runs on the true operator). (Measured: adding the rank-one term to it by
+  /// Sherman-Morrison costs more solves than it saves.)
+  bool factor_now(Flow_result& r, double shift, double scale)
+  {
+    ++r.factorizations;
+    fresh_ = true;
+    if(!cyclic_) return solver_.factorize(A_);
+    F_ = A_;
+    metric_.assemble(F_, shift, scale);
+    return solver_.factorize(F_);
+  }
+  bool precondition(Flow_result& r, const Vector& x, Vector& y)
+  {
+    ++r.linear_solves;
+    if(!solver_.solve(x, y)) return false;
+    return true;
+  }
+  /// preconditioned MINRES (symmetric, possibly indefinite operator; positive definite
+  /// preconditioner) on J x = b, to a preconditioned residual <= tol times the initial one
+  bool minres(Flow_result& r, const Vector& b, Vector& x, double tol, int max_it, int& its)
+  {
+    its = 0;
+    const Eigen::Index n = b.size();
+    x.setZero(n);
+    Vector v_prev = Vector::Zero(n), v = b, z, z_next, v_next, q;
+    Vector w_prev = Vector::Zero(n), w = Vector::Zero(n), w_next;
+    if(!precondition(r, v, z)) return false;
+    double gamma_prev = 1, gamma = std::sqrt(std::max(0.0, z.dot(v)));
+    if(!(gamma > 0)) return gamma == 0;
+    const double gamma0 = gamma;
+    double eta = gamma, s_prev = 0, s = 0, c_prev = 1, c = 1;
+    while(its < max_it) {
+      ++its;
+      ++r.conjugate_gradient_iterations;
+      z /= gamma;
+      apply_operator(z, q);
+      const double delta = q.dot(z);
+      v_next = q - (delta / gamma) * v - (gamma / gamma_prev) * v_prev;
+      if(!precondition(r, v_next, z_next)) return false;
+      const double zv = z_next.dot(v_next);
+      if(!(zv >= 0)) return false; // the preconditioner is not positive definite
+      const double gamma_next = std::sqrt(zv);
+      const double a0 = c * delta - c_prev * s * gamma;
+      const double a1 = std::sqrt(a0 * a0 + gamma_next * gamma_next);
+      const double a2 = s * delta + c_prev * c * gamma;
+      const double a3 = s_prev * gamma;
+      if(!(a1 > 0)) return false;
+      c_prev = c; s_prev = s;
+      c = a0 / a1; s = gamma_next / a1;
+      w_next = (z - a3 * w_prev - a2 * w) / a1;
+      x += (c * eta) * w_next;
+      eta = -s * eta;
+      if(!(std::abs(eta) > tol * gamma0)) return x.allFinite();
+      if(!(gamma_next > 0)) return x.allFinite(); // exact solution reached
+      v_prev.swap(v); v.swap(v_next);
+      z.swap(z_next);
+      w_prev.swap(w); w.swap(w_next);
+      gamma_prev = gamma; gamma = gamma_next;
+    }
+    return false;
+  }
+  /// preconditioned conjugate gradients on J d = b to ||b - J d|| <= tol ||b||; returns false if
+  /// it fails to converge in `max_it` inner iterations or meets a non-positive curvature
+  bool pcg(Flow_result& r, const Vector& b, Vector& x, double tol, int max_it, int& its)
+  {
+    its = 0;
+    if(!precondition(r, b, x)) return false;
+    const double target = tol * b.norm();
+    Vector res, z, p, q;
+    apply_operator(x, q);
+    res = b - q;
+    if(!(res.norm() > target)) return res.allFinite();
+    if(!precondition(r, res, z)) return false;
+    p = z;
+    double rz = res.dot(z);
+    for(; its < max_it; ) {
+      ++its;
+      ++r.conjugate_gradient_iterations;
+      apply_operator(p, q);
+      const double pq = p.dot(q);
+      if(!(pq > 0)) return false;
+      const double alpha = rz / pq;
+      x += alpha * p;
+      res -= alpha * q;
+      if(!(res.norm() > target)) return x.allFinite();
+      if(!precondition(r, res, z)) return false;
+      const double rz_new = res.dot(z);
+      p = z + (rz_new / rz) * p;
+      rz = rz_new;
+    }
+    return false;
+  }
+
+  // ---- Newton ----
+
   Flow_result newton(Flow_result& r, std::vector<double>& u, double err)
   {
-    Eigen::VectorXd b, d;
+    Vector b, d;
     std::vector<double> trial;
     const std::size_t cap = settings_.iteration_cap();
     int blocked = 0; // consecutive iterations whose step was cut short by an invalid face
+    bool need_factor = true;
+    const int max_inner = 40;
     while(true) {
       if(err <= settings_.accuracy) return finish(r, Status::OK, "", u);
       if(!std::isfinite(err)) return finish(r, Status::SOLVER_FAILED, " (non-finite curvature)", u);
@@ -114,15 +282,63 @@ private:
       if(blocked >= 5)
         return finish(r, Status::TRIANGLE_INEQUALITY_VIOLATED,
                       " (5 consecutive Newton steps were cut below 1e-3 by faces about to degenerate)", u);
-      metric_.assemble(H_);
-      ++r.factorizations;
-      if(!solver_.factorize(H_)) return finish(r, Status::SOLVER_FAILED, " (the Hessian is not positive definite)", u);
+      assemble_operator(0.0, 1.0);
+      fresh_ = false;
+      if(need_factor) {
+        if(!factor_now(r, 0.0, 1.0)) return finish(r, Status::SOLVER_FAILED, " (the Newton matrix is not positive definite)", u);
+        need_factor = false;
+      }
       residual(b);
-      ++r.linear_solves;
-      if(!solver_.solve(b, d)) return finish(r, Status::SOLVER_FAILED, " (non-finite Newton direction)", u);
+      // inexact Newton: the inner tolerance follows the error (superlinear convergence)
+      // (convex case: 1e-2 err, so that the last step overshoots the accuracy; the Riemann map
+      // is not convex away from its solution, and the looser inner solves of its first steps
+      // were measured to keep it in the basin on the face meshes of the corpus, where exact
+      // early steps drift along the near-kernel of the disk automorphisms)
+      const double tol = cyclic_ ? (std::min)(1e-1, (std::max)(1e-13, err)) : (std::min)(1e-1, (std::max)(1e-14, 1e-2 * err));
+      int its = 0;
+      auto inner = [&]() { return cyclic_ ? minres(r, b, d, tol, 2 * max_inner, its) : pcg(r, b, d, tol, max_inner, its); };
+      if(!inner()) {
+        if(fresh_) return finish(r, Status::SOLVER_FAILED, " (the Newton system could not be solved)", u);
+        if(!factor_now(r, 0.0, 1.0)) return finish(r, Status::SOLVER_FAILED, " (the Newton matrix is not positive definite)", u);
+        if(!inner()) return finish(r, Status::SOLVER_FAILED, " (the Newton system could not be solved)", u);
+      }
+      if(cyclic_) {
+        // the Riemann map's functional is not convex away from the solution: a line search on
+        // the merit |goal - k|^2 of the free vertices (a descent direction for any accurate
+        // enough Newton direction); it is computed from residuals, not energy differences
+        if(its > 30) need_factor = true;
+        const double m0 = b.squaredNorm();
+        double t = 1.0;
+        bool accepted = false, hit_invalid = false;
+        Vector bt;
+        for(int ls = 0; ls < 60 && t > 1e-12; ++ls, t *= 0.5) {
+          add_step(u, d, t, trial);
+          ++r.evaluations;
+          if(!evaluate(trial)) { hit_invalid = true; bad_face_ = metric_.first_invalid_face(); continue; }
+          residual(bt);
+          const double m = bt.squaredNorm();
+          if(std::isfinite(m) && m <= (1 - 1e-4 * t) * m0) { accepted = true; break; }
+        }
+        if(!accepted) {
+          evaluate(u);
+          return finish(r, hit_invalid ? Status::TRIANGLE_INEQUALITY_VIOLATED : Status::LINE_SEARCH_FAILED,
+                        hit_invalid ? " (the Newton step leaves the valid metrics)" : "", u);
+        }
+        u.swap(trial);
+        ++r.iterations;
+        blocked = (hit_invalid && t < 1e-3) ? blocked + 1 : 0;
+        err = error();
+        r.max_curvature_error = err;
+        r.circle_radius = cyc_.radius();
+        if(!notify_iteration(r.iterations, t, err, u)) return finish(r, Status::INTERRUPTED, "", u);
+        continue;
+      }
+      // the direction is solved to the inner tolerance whatever the factor's age; refactor only
+      // when the old factor no longer preconditions well (the inner iterations grow)
+      if(its > 15) need_factor = true;
       const double g0 = -b.dot(d); // directional derivative of the energy at t = 0, < 0
       if(!(g0 < 0)) return finish(r, Status::LINE_SEARCH_FAILED, " (not a descent direction)", u);
-      // line search on the directional derivative phi'(t) = (k(u + t d) - k_target) . d:
+      // line search on the directional derivative phi'(t) = (k(u + t d) - goal) . d:
       // accept when phi'(t) <= 0.5 |phi'(0)|; shrink by a safeguarded secant step otherwise,
       // halve when a face becomes invalid (exact triangle inequality test)
       double t = 1.0;
@@ -130,7 +346,7 @@ private:
       for(int ls = 0; ls < 80 && t > 1e-12; ++ls) {
         add_step(u, d, t, trial);
         ++r.evaluations;
-        if(!metric_.evaluate(trial)) { hit_invalid = true; bad_face_ = metric_.first_invalid_face(); t *= 0.5; continue; }
+        if(!evaluate(trial)) { hit_invalid = true; bad_face_ = metric_.first_invalid_face(); t *= 0.5; continue; }
         const double g = directional_derivative(d);
         if(!std::isfinite(g)) { t *= 0.5; continue; }
         if(g <= 0.5 * (-g0)) { accepted = true; break; }
@@ -138,7 +354,7 @@ private:
         t *= (std::min)(0.9, (std::max)(0.1, secant));
       }
       if(!accepted) {
-        metric_.evaluate(u);
+        evaluate(u);
         return finish(r, hit_invalid ? Status::TRIANGLE_INEQUALITY_VIOLATED : Status::LINE_SEARCH_FAILED,
                       hit_invalid ? " (the Newton step leaves the valid metrics)" : "", u);
       }
@@ -147,16 +363,19 @@ private:
       blocked = (hit_invalid && t < 1e-3) ? blocked + 1 : 0;
       err = error();
       r.max_curvature_error = err;
+      if(cyclic_) r.circle_radius = cyc_.radius();
       if(!notify_iteration(r.iterations, t, err, u)) return finish(r, Status::INTERRUPTED, "", u);
     }
   }
+
+  // ---- gradient flow ----
 
   Flow_result gradient_flow(Flow_result& r, std::vector<double>& u, double err)
   {
     if(!(settings_.time_step > 0) || !std::isfinite(settings_.time_step))
       return finish(r, Status::INVALID_PARAMETER, " (the time step must be positive and finite)", u);
     const double dt = settings_.time_step;
-    Eigen::VectorXd b, d;
+    Vector b, d;
     std::vector<double> trial;
     const std::size_t cap = settings_.iteration_cap();
     std::size_t since_factor = 10;
@@ -165,31 +384,31 @@ private:
       if(!std::isfinite(err)) return finish(r, Status::SOLVER_FAILED, " (non-finite curvature)", u);
       if(r.iterations >= cap) return finish(r, Status::NOT_CONVERGED, "", u);
       if(seconds() > settings_.max_seconds) return finish(r, Status::TIME_LIMIT_REACHED, "", u);
-      if(since_factor >= 10) { // (I + dt H) at the current metric, reused for 10 steps
-        metric_.assemble(H_, 1.0, dt);
-        ++r.factorizations;
-        if(!solver_.factorize(H_)) return finish(r, Status::SOLVER_FAILED, " (I + dt H is not positive definite)", u);
+      // linearly implicit step (I + dt J) du = dt (goal - k), J at a metric at most 10 steps old
+      assemble_operator(1.0, dt);
+      if(since_factor >= 10) {
+        if(!factor_now(r, 1.0, dt)) return finish(r, Status::SOLVER_FAILED, " (I + dt H is not positive definite)", u);
         since_factor = 0;
       }
       residual(b);
       b *= dt;
-      ++r.linear_solves;
-      if(!solver_.solve(b, d)) return finish(r, Status::SOLVER_FAILED, " (non-finite step)", u);
+      if(!precondition(r, b, d)) return finish(r, Status::SOLVER_FAILED, " (non-finite step)", u);
       double t = 1.0;
       bool accepted = false;
       for(int ls = 0; ls < 60; ++ls, t *= 0.5) {
         add_step(u, d, t, trial);
         ++r.evaluations;
-        if(metric_.evaluate(trial)) { accepted = true; break; }
+        if(evaluate(trial)) { accepted = true; break; }
         bad_face_ = metric_.first_invalid_face();
         since_factor = 10; // the metric changed a lot: refresh the factor next time
       }
-      if(!accepted) { metric_.evaluate(u); return finish(r, Status::TRIANGLE_INEQUALITY_VIOLATED, "", u); }
+      if(!accepted) { evaluate(u); return finish(r, Status::TRIANGLE_INEQUALITY_VIOLATED, "", u); }
       u.swap(trial);
       ++r.iterations;
       ++since_factor;
       err = error();
       r.max_curvature_error = err;
+      if(cyclic_) r.circle_radius = cyc_.radius();
       if(!notify_iteration(r.iterations, t * dt, err, u)) return finish(r, Status::INTERRUPTED, "", u);
     }
   }
@@ -228,10 +447,14 @@ private:
   Flow_settings settings_;
   const Flow_callbacks& callbacks_;
   Vertex_scaling_metric metric_;
+  bool cyclic_ = false;
+  Cyclic_boundary cyc_;
   std::vector<int> free_index_;
   int n_free_ = 0;
   Index bad_face_ = Intrinsic_triangulation::null(); // last face found invalid by a trial step
-  Sparse_cholesky::Matrix H_;
+  Sparse_cholesky::Matrix A_, F_;
+  Vector w_;
+  bool fresh_ = false;
   Sparse_cholesky solver_;
   std::chrono::steady_clock::time_point start_;
 };

@@ -1,0 +1,805 @@
+// Copyright (c) 2026 Ricci_flow contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s): Ricci_flow developers
+
+// Tests of the discrete Riemann map (make_riemann_map_target, Flow_target::Kind::CYCLIC,
+// Boundary_condition::CIRCLE) and its normalisation, with oracles that do not depend on the flow:
+//  1. exactness: an irregular Delaunay disk moved by the automorphism z -> (z - a)/(1 - a z),
+//     a = 0.6, and lifted onto a spherical cap by inverse stereographic projection. Vertex scaling
+//     is Moebius invariant, so its Riemann map is the planar moved mesh up to a disk automorphism,
+//     exactly: cross-ratios and positions. Equal boundary curvatures 2 pi / m fail it by O(1);
+//  2. a planar disk whose boundary is already on the unit circle: the identity up to automorphism;
+//  3. convergence to the continuous Riemann map f^{-1} of f(D), f(z) = z + z^2/4, at three
+//     resolutions, with the observed rate;
+//  4. the mesh-level call on Surface_mesh and Polyhedron_3 (named parameters, bit-identical,
+//     user centre and anchor, INVALID_PARAMETER and WRONG_TOPOLOGY, nothing written on failure);
+//  5. the disk corpus (../shared/meshes/disk, skipped when absent), one table line per mesh;
+//  6. the first-order boundary rule k_i ~ l_{i-1,i} + l_{i,i+1} is only an approximation: its
+//     layout is not concyclic, the Riemann map's is.
+// Every Riemann map is verified here independently of the flow: boundary on the unit circle,
+// every face positively oriented (exact), boundary winding once, the length cross-ratios of the
+// layout equal those of the input (discrete conformal equivalence), the cyclic curvature rule
+// recomputed from the final lengths, and the centre / anchor normalisation.
+
+#include <CGAL/Ricci_flow.h>
+#include <CGAL/Ricci_flow/IO/read_polygon_soup.h>
+
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
+#include <CGAL/boost/graph/properties_Polyhedron_3.h>
+#include <CGAL/boost/graph/iterator.h>
+
+#include <boost/property_map/property_map.hpp>
+
+#include "ricci_flow_test.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <deque>
+#include <limits>
+#include <map>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace RF = CGAL::Ricci_flow;
+using RF::Status;
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_2 Point_2;
+typedef K::Point_3 Point_3;
+typedef CGAL::Surface_mesh<Point_3> Surface_mesh;
+typedef CGAL::Polyhedron_3<K> Polyhedron;
+typedef RF::Intrinsic_triangulation Itr;
+typedef Itr::Index Index;
+typedef std::complex<double> Cx;
+
+static const double PI = 3.14159265358979323846;
+static const double EPS = 2.220446049250313e-16;
+static const double SENTINEL = -12345.0;
+
+static std::string sci(double x) { char b[32]; std::snprintf(b, sizeof b, "%.3e", x); return b; }
+
+static double seconds_since(std::chrono::steady_clock::time_point t0)
+{ return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); }
+
+// =============================================================================================
+// planar disk meshes, generated here
+
+struct Planar_disk
+{
+  std::vector<Cx> z;                               // vertex positions in the closed unit disk
+  std::vector<std::array<std::size_t, 3> > tris;   // counterclockwise triangles
+};
+
+/// the Delaunay triangulation of `z` (all points are vertices; the convex hull is the boundary)
+static std::vector<std::array<std::size_t, 3> > delaunay(const std::vector<Cx>& z)
+{
+  typedef CGAL::Triangulation_vertex_base_with_info_2<std::size_t, K> Vb;
+  typedef CGAL::Triangulation_data_structure_2<Vb> Tds;
+  typedef CGAL::Delaunay_triangulation_2<K, Tds> Delaunay;
+  std::vector<std::pair<Point_2, std::size_t> > in;
+  for(std::size_t i = 0; i < z.size(); ++i) in.emplace_back(Point_2(z[i].real(), z[i].imag()), i);
+  Delaunay dt(in.begin(), in.end());
+  std::vector<std::array<std::size_t, 3> > tris;
+  for(auto f : dt.finite_face_handles())
+    tris.push_back({{ f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info() }});
+  std::sort(tris.begin(), tris.end()); // independent of CGAL's internal face order
+  return tris;
+}
+
+/// an irregular disk: about 2 pi / h boundary vertices on the unit circle at irregular angles, and
+/// a jittered hexagonal grid of spacing h inside (at least 0.6 h from the circle), Delaunay
+static Planar_disk make_irregular_disk(double h, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+  Planar_disk d;
+  const int m = int(std::ceil(2 * PI / h));
+  for(int k = 0; k < m; ++k) {
+    // irregular in a way no automorphism undoes: the density has two bumps (and jitter)
+    const double t = 2 * PI * (k + jitter(rng)) / m;
+    d.z.push_back(std::polar(1.0, t + 0.35 * std::sin(2 * t)));
+  }
+  const int n = int(std::ceil(1.0 / h)) + 1;
+  const double dy = h * std::sqrt(3.0) / 2;
+  for(int j = -2 * n; j <= 2 * n; ++j)
+    for(int i = -n - 1; i <= n + 1; ++i) {
+      const Cx p((i + 0.5 * (j & 1) + jitter(rng)) * h, (j + jitter(rng)) * dy);
+      if(std::abs(p) < 1 - 0.6 * h) d.z.push_back(p);
+    }
+  d.tris = delaunay(d.z);
+  return d;
+}
+
+/// a quasi-regular disk: the centre 0 (vertex 0), rings of radius j/N with 6j vertices (staggered),
+/// the boundary ring j = N through z = 1; Delaunay
+static Planar_disk make_ring_disk(int N, std::size_t* one_vertex)
+{
+  Planar_disk d;
+  d.z.push_back(Cx(0, 0));
+  for(int j = 1; j <= N; ++j)
+    for(int k = 0; k < 6 * j; ++k) {
+      if(j == N && k == 0) *one_vertex = d.z.size();
+      const double offset = 0.5 * ((N - j) % 2);
+      d.z.push_back(j == N && k == 0 ? Cx(1, 0) : std::polar(double(j) / N, 2 * PI * (k + offset) / (6 * j)));
+    }
+  d.tris = delaunay(d.z);
+  return d;
+}
+
+static RF::Polygon_soup planar_soup(const std::vector<Cx>& z, const std::vector<std::array<std::size_t, 3> >& tris)
+{
+  RF::Polygon_soup s;
+  for(const Cx& p : z) s.points.push_back({{ p.real(), p.imag(), 0.0 }});
+  for(const auto& t : tris) s.polygons.push_back({ t[0], t[1], t[2] });
+  return s;
+}
+
+/// inverse stereographic projection from the north pole of the unit sphere, of the points r z
+static RF::Polygon_soup cap_soup(const std::vector<Cx>& z, const std::vector<std::array<std::size_t, 3> >& tris, double r)
+{
+  RF::Polygon_soup s = planar_soup(z, tris);
+  for(std::size_t i = 0; i < z.size(); ++i) {
+    const Cx p = r * z[i];
+    const double q = std::norm(p);
+    s.points[i] = {{ 2 * p.real() / (1 + q), 2 * p.imag() / (1 + q), (q - 1) / (1 + q) }};
+  }
+  return s;
+}
+
+/// the disk automorphism z -> (z - a) / (1 - conj(a) z)
+static Cx automorphism(Cx z, Cx a) { return (z - a) / (1.0 - std::conj(a) * z); }
+
+static Itr soup_to_itr(const RF::Polygon_soup& soup)
+{
+  Itr itr;
+  const RF::Input_report r = RF::make_intrinsic_triangulation(soup, itr);
+  RF_CHECK_MSG(bool(r), r.message);
+  return itr;
+}
+
+/// number of triangles of `z` that are not positively oriented (exact)
+static std::size_t non_positive_triangles(const std::vector<Cx>& z, const std::vector<std::array<std::size_t, 3> >& tris)
+{
+  std::size_t bad = 0;
+  for(const auto& t : tris)
+    if(CGAL::orientation(Point_2(z[t[0]].real(), z[t[0]].imag()), Point_2(z[t[1]].real(), z[t[1]].imag()),
+                         Point_2(z[t[2]].real(), z[t[2]].imag())) != CGAL::LEFT_TURN) ++bad;
+  return bad;
+}
+
+// =============================================================================================
+// independent checks of a Riemann map
+
+static bool triangle_angles(double a, double b, double c, double out[3]) // out[k] opposite side k
+{
+  const double l[3] = { a, b, c };
+  double s[3] = { a, b, c };
+  std::sort(s, s + 3);
+  const double x = s[2], y = s[1], zz = s[0];
+  const double f = (x + (y + zz)) * (zz - (x - y)) * (zz + (x - y)) * (x + (y - zz)); // Kahan's Heron
+  if(!(f > 0) || !std::isfinite(f)) return false;
+  const double four_area = std::sqrt(f);
+  for(int k = 0; k < 3; ++k) {
+    const double p = l[(k + 1) % 3], q = l[(k + 2) % 3], o = l[k];
+    out[k] = std::atan2(four_area, p * p + q * q - o * o);
+  }
+  return true;
+}
+
+/// max over vertices of |k_v - rule_v| with rule 0 inside and the cyclic rule on the boundary,
+/// all recomputed from `lengths`; R solves sum 2 asin(l_e / 2R) = 2 pi (bisection). NaN on failure.
+static double cyclic_residual(const Itr& itr, const std::vector<double>& lengths, double* radius = nullptr)
+{
+  const std::size_t nv = itr.number_of_vertices();
+  std::vector<long double> sum(nv, 0.0L);
+  for(Index f = 0; f < Index(itr.number_of_faces()); ++f) {
+    double l[3], ang[3];
+    for(int c = 0; c < 3; ++c) l[c] = lengths[itr.edge(Itr::next(3 * f + Index(c)))];
+    if(!triangle_angles(l[0], l[1], l[2], ang)) return std::numeric_limits<double>::quiet_NaN();
+    for(int c = 0; c < 3; ++c) sum[itr.origin(3 * f + Index(c))] += ang[c];
+  }
+  const std::vector<std::vector<Index> > loops = itr.boundary_loops();
+  if(loops.size() != 1) return std::numeric_limits<double>::quiet_NaN();
+  const std::vector<Index>& loop = loops[0];
+  double lmax = 0, L = 0;
+  for(Index h : loop) { lmax = (std::max)(lmax, lengths[itr.edge(h)]); L += lengths[itr.edge(h)]; }
+  auto central = [&](double R) { long double s = 0; for(Index h : loop) s += 2 * std::asin((std::min)(1.0, lengths[itr.edge(h)] / (2 * R))); return double(s); };
+  double lo = lmax / 2, hi = L / 4; // central(lo) >= 2 pi for a centre inside the polygon; central(L/4) <= 2 pi
+  if(!(central(lo) >= 2 * PI)) return std::numeric_limits<double>::quiet_NaN();
+  for(int it = 0; it < 200; ++it) { const double mid = 0.5 * (lo + hi); (central(mid) > 2 * PI ? lo : hi) = mid; }
+  const double R = 0.5 * (lo + hi);
+  if(radius) *radius = R;
+  double worst = 0;
+  for(Index v = 0; v < Index(nv); ++v)
+    if(!itr.is_boundary_vertex(v)) worst = (std::max)(worst, double(std::abs(2 * PI - sum[v])));
+  for(std::size_t i = 0; i < loop.size(); ++i) {
+    const Index h = loop[i], g = loop[(i + loop.size() - 1) % loop.size()]; // g ends where h starts
+    const Index v = itr.origin(h);
+    const double rule = std::asin(lengths[itr.edge(g)] / (2 * R)) + std::asin(lengths[itr.edge(h)] / (2 * R));
+    worst = (std::max)(worst, std::abs(double(PI - sum[v]) - rule));
+  }
+  return worst;
+}
+
+/// the default centre: the interior vertex farthest from the boundary in edge hops, smallest index on ties
+static Index default_center(const Itr& itr)
+{
+  const std::size_t nv = itr.number_of_vertices();
+  std::vector<int> dist(nv, -1);
+  std::deque<Index> q;
+  for(Index v = 0; v < Index(nv); ++v) if(itr.is_boundary_vertex(v)) { dist[v] = 0; q.push_back(v); }
+  while(!q.empty()) {
+    const Index v = q.front(); q.pop_front();
+    itr.for_each_outgoing(v, [&](Index h) {
+      const Index w = itr.target(h);
+      if(dist[w] < 0) { dist[w] = dist[v] + 1; q.push_back(w); }
+    });
+  }
+  Index best = Itr::null();
+  for(Index v = 0; v < Index(nv); ++v)
+    if(!itr.is_boundary_vertex(v) && (best == Itr::null() || dist[v] > dist[best])) best = v;
+  return best;
+}
+
+/// the default anchor: the boundary vertex of smallest input index
+static Index default_anchor(const Itr& itr)
+{
+  Index best = Itr::null();
+  for(Index v = 0; v < Index(itr.number_of_vertices()); ++v)
+    if(itr.is_boundary_vertex(v) && (best == Itr::null() || itr.input_vertex(v) < itr.input_vertex(best))) best = v;
+  return best;
+}
+
+struct Map_run
+{
+  RF::Parameterization_result p;
+  std::vector<Cx> uv; // per intrinsic vertex (empty if the layout is not per vertex)
+  double seconds = 0;
+};
+
+static Map_run run_map(const Itr& itr, const RF::Flow_target& target)
+{
+  Map_run m;
+  const auto t0 = std::chrono::steady_clock::now();
+  m.p = RF::ricci_flow_parameterization(itr, target);
+  m.seconds = seconds_since(t0);
+  if(m.p.corner_uv.size() == itr.number_of_halfedges() && m.p.layout.per_vertex) {
+    m.uv.assign(itr.number_of_vertices(), Cx(std::numeric_limits<double>::quiet_NaN(), 0));
+    for(Index c = 0; c < Index(itr.number_of_halfedges()); ++c) m.uv[itr.origin(c)] = Cx(m.p.corner_uv[c][0], m.p.corner_uv[c][1]);
+  }
+  return m;
+}
+
+struct Map_stats { double circle = 0, lcr = 0, residual = 0, center = 0, anchor = 0; std::size_t flipped = 0; };
+
+/// everything that makes `m` the normalised discrete Riemann map of `itr`, checked independently
+static Map_stats check_riemann_map(const std::string& name, const Itr& itr, const Map_run& m,
+                                   Index center, Index anchor, double circle_tol)
+{
+  Map_stats s;
+  RF_CHECK_MSG(m.p.status == Status::OK, name + ": " + m.p.message);
+  if(m.p.status != Status::OK) return s;
+  RF_CHECK_MSG(m.p.layout.per_vertex && m.uv.size() == itr.number_of_vertices(), name + ": one uv per vertex (no cut)");
+  if(m.uv.size() != itr.number_of_vertices()) return s;
+  RF_CHECK_MSG(m.p.flow.max_curvature_error <= 1e-10, name + ": flow error " + sci(m.p.flow.max_curvature_error));
+  // the cyclic rule and flatness, recomputed from the final lengths
+  s.residual = cyclic_residual(itr, m.p.lengths);
+  RF_CHECK_MSG(s.residual <= 1e-10 + 1e-11, name + ": recomputed |k - cyclic rule| " + sci(s.residual));
+  // boundary on the unit circle, winding once counterclockwise with increasing angles
+  const std::vector<Index> loop = itr.boundary_loops().at(0);
+  double winding = 0;
+  bool increasing = true;
+  for(std::size_t i = 0; i < loop.size(); ++i) {
+    const Cx a = m.uv[itr.origin(loop[i])], b = m.uv[itr.target(loop[i])];
+    s.circle = (std::max)(s.circle, std::abs(std::abs(a) - 1.0));
+    const double d = std::arg(b / a);
+    increasing = increasing && d > 0;
+    winding += d;
+  }
+  RF_CHECK_MSG(s.circle <= circle_tol, name + ": boundary on the unit circle to " + sci(s.circle));
+  RF_CHECK_MSG(increasing && std::abs(winding - 2 * PI) <= 1e-9, name + ": boundary angles increase, winding once");
+  // every face positively oriented (exact): with the simple boundary, the layout is injective
+  for(Index f = 0; f < Index(itr.number_of_faces()); ++f) {
+    const Cx a = m.uv[itr.origin(3 * f)], b = m.uv[itr.origin(3 * f + 1)], c = m.uv[itr.origin(3 * f + 2)];
+    if(CGAL::orientation(Point_2(a.real(), a.imag()), Point_2(b.real(), b.imag()), Point_2(c.real(), c.imag())) != CGAL::LEFT_TURN) ++s.flipped;
+  }
+  RF_CHECK_MSG(s.flipped == 0 && m.p.layout.injective, name + ": injective (" + std::to_string(s.flipped) + " faces not positive)");
+  // discrete conformal equivalence to the input: length cross-ratios of every interior edge,
+  // l_jk l_il / (l_ki l_lj) around the quadrilateral i j k | j i l. A flow stopped at curvature
+  // error 1e-10 fixes the positions only to about `delta` (the layout accumulates the angle
+  // defects), so the tolerance grows with 1 / (uv edge length); a normalisation that is not a
+  // Moebius map changes these ratios by O(1)
+  const double delta = 1e-9;
+  double worst_excess = 0;
+  for(Index h = 0; h < Index(itr.number_of_halfedges()); ++h) {
+    const Index t = itr.twin(h);
+    if(t == Itr::null() || t < h) continue;
+    const Index e[4] = { itr.edge(Itr::next(h)), itr.edge(Itr::prev(h)), itr.edge(Itr::next(t)), itr.edge(Itr::prev(t)) };
+    const Index i = itr.origin(h), j = itr.target(h), k = itr.apex(h), l = itr.apex(t);
+    const double luv[4] = { std::abs(m.uv[j] - m.uv[k]), std::abs(m.uv[k] - m.uv[i]), std::abs(m.uv[i] - m.uv[l]), std::abs(m.uv[l] - m.uv[j]) };
+    const double in = (itr.length(e[0]) * itr.length(e[2])) / (itr.length(e[1]) * itr.length(e[3]));
+    const double out = (luv[0] * luv[2]) / (luv[1] * luv[3]);
+    const double rel = std::abs(out / in - 1);
+    const double rounding = (16 * EPS + delta) * (1 / luv[0] + 1 / luv[1] + 1 / luv[2] + 1 / luv[3]);
+    s.lcr = (std::max)(s.lcr, rel);
+    worst_excess = (std::max)(worst_excess, rel - rounding);
+  }
+  RF_CHECK_MSG(worst_excess <= 1e-8, name + ": length cross-ratios of the input kept (max rel " + sci(s.lcr) + ")");
+  // normalisation
+  s.center = std::abs(m.uv[center]);
+  s.anchor = std::abs(std::arg(m.uv[anchor]));
+  RF_CHECK_MSG(s.center <= 1e-12, name + ": centre vertex at 0, |uv| = " + sci(s.center));
+  RF_CHECK_MSG(s.anchor <= 1e-12 && m.uv[anchor].real() > 0, name + ": anchor at angle 0, angle " + sci(s.anchor));
+  return s;
+}
+
+static Cx complex_cross_ratio(Cx z1, Cx z2, Cx z3, Cx z4) { return (z1 - z3) * (z2 - z4) / ((z2 - z3) * (z1 - z4)); }
+
+/// max relative difference of the complex cross-ratios of `a` and `b` over 400 quadruples of
+/// vertices at pairwise distance >= `sep` in both
+static double max_cross_ratio_error(const std::vector<Cx>& a, const std::vector<Cx>& b, double sep, unsigned seed, int* count = nullptr)
+{
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<std::size_t> pick(0, a.size() - 1);
+  double worst = 0;
+  int found = 0;
+  for(int attempt = 0; attempt < 200000 && found < 400; ++attempt) {
+    std::size_t q[4];
+    for(auto& x : q) x = pick(rng);
+    bool ok = true;
+    for(int i = 0; i < 4 && ok; ++i)
+      for(int j = i + 1; j < 4 && ok; ++j)
+        ok = std::abs(a[q[i]] - a[q[j]]) >= sep && std::abs(b[q[i]] - b[q[j]]) >= sep;
+    if(!ok) continue;
+    ++found;
+    const Cx ca = complex_cross_ratio(a[q[0]], a[q[1]], a[q[2]], a[q[3]]);
+    const Cx cb = complex_cross_ratio(b[q[0]], b[q[1]], b[q[2]], b[q[3]]);
+    worst = (std::max)(worst, std::abs(ca - cb) / std::abs(cb));
+  }
+  if(count) *count = found;
+  return worst;
+}
+
+/// the automorphism of the disk sending w[center] to 0 and w[anchor] to the positive real axis
+static std::vector<Cx> normalised(const std::vector<Cx>& w, std::size_t center, std::size_t anchor)
+{
+  const Cx c = w[center];
+  const Cx rot = std::polar(1.0, -std::arg(automorphism(w[anchor], c)));
+  std::vector<Cx> out(w.size());
+  for(std::size_t i = 0; i < w.size(); ++i) out[i] = rot * automorphism(w[i], c);
+  return out;
+}
+
+static double max_distance(const std::vector<Cx>& a, const std::vector<Cx>& b)
+{
+  double d = 0;
+  for(std::size_t i = 0; i < a.size(); ++i) d = (std::max)(d, std::abs(a[i] - b[i]));
+  return d;
+}
+
+/// per intrinsic vertex, the planar point of its input vertex
+static std::vector<Cx> by_intrinsic(const Itr& itr, const std::vector<Cx>& z)
+{
+  std::vector<Cx> out(itr.number_of_vertices());
+  for(Index v = 0; v < Index(out.size()); ++v) out[v] = z[itr.input_vertex(v)];
+  return out;
+}
+
+/// the least-squares circle (algebraic fit) through the boundary uvs: (max r - min r) / mean r
+static double boundary_radius_spread(const Itr& itr, const std::vector<Cx>& uv)
+{
+  std::vector<Cx> p;
+  for(Index v = 0; v < Index(itr.number_of_vertices()); ++v) if(itr.is_boundary_vertex(v)) p.push_back(uv[v]);
+  // minimise sum (x^2 + y^2 + D x + E y + F)^2: normal equations, solved by Cramer's rule
+  double M[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, r[3] = {0, 0, 0};
+  for(const Cx& q : p) {
+    const double row[3] = { q.real(), q.imag(), 1.0 }, rhs = -std::norm(q);
+    for(int i = 0; i < 3; ++i) { r[i] += row[i] * rhs; for(int j = 0; j < 3; ++j) M[i][j] += row[i] * row[j]; }
+  }
+  auto det = [](double A[3][3]) {
+    return A[0][0] * (A[1][1] * A[2][2] - A[1][2] * A[2][1]) - A[0][1] * (A[1][0] * A[2][2] - A[1][2] * A[2][0]) +
+           A[0][2] * (A[1][0] * A[2][1] - A[1][1] * A[2][0]);
+  };
+  double sol[3];
+  const double d = det(M);
+  for(int k = 0; k < 3; ++k) {
+    double A[3][3];
+    for(int i = 0; i < 3; ++i) for(int j = 0; j < 3; ++j) A[i][j] = (j == k) ? r[i] : M[i][j];
+    sol[k] = det(A) / d;
+  }
+  const Cx c(-sol[0] / 2, -sol[1] / 2);
+  double lo = std::numeric_limits<double>::infinity(), hi = 0, mean = 0;
+  for(const Cx& q : p) { const double rr = std::abs(q - c); lo = (std::min)(lo, rr); hi = (std::max)(hi, rr); mean += rr; }
+  mean /= double(p.size());
+  return (hi - lo) / mean;
+}
+
+// =============================================================================================
+// 1. exactness oracle: an automorphism-moved disk on a spherical cap
+
+static void test_exactness()
+{
+  std::printf("1. exactness: disk moved by z -> (z - 0.6)/(1 - 0.6 z), lifted on a spherical cap\n");
+  const Planar_disk d = make_irregular_disk(0.08, 7);
+  std::vector<Cx> w(d.z.size());
+  for(std::size_t i = 0; i < w.size(); ++i) w[i] = automorphism(d.z[i], Cx(0.6, 0));
+  RF_CHECK_MSG(non_positive_triangles(d.z, d.tris) == 0 && non_positive_triangles(w, d.tris) == 0,
+               "the moved planar mesh is a valid flat disk (the oracle's premise)");
+  // the boundary sampling becomes very uneven: ratio of the longest to the shortest boundary edge
+  const Itr itr = soup_to_itr(cap_soup(w, d.tris, 0.8));
+  {
+    const std::vector<Index> loop = itr.boundary_loops().at(0);
+    double lo = 1e300, hi = 0;
+    for(Index h : loop) { lo = (std::min)(lo, itr.length(itr.edge(h))); hi = (std::max)(hi, itr.length(itr.edge(h))); }
+    std::printf("  %zu vertices, %zu faces, %zu boundary vertices, boundary edge lengths %.3g .. %.3g (ratio %.1f)\n",
+                itr.number_of_vertices(), itr.number_of_faces(), loop.size(), lo, hi, hi / lo);
+    RF_CHECK_MSG(hi / lo > 10, "the boundary sampling is very uneven");
+  }
+  const Index center = default_center(itr), anchor = default_anchor(itr);
+  const Map_run m = run_map(itr, RF::make_riemann_map_target(itr));
+  const Map_stats s = check_riemann_map("cap", itr, m, center, anchor, 1e-10);
+  if(m.uv.size() != itr.number_of_vertices()) return;
+  const std::vector<Cx> wi = by_intrinsic(itr, w);
+  int quads = 0;
+  const double cr = max_cross_ratio_error(m.uv, wi, 0.2, 11, &quads);
+  const double pos = max_distance(m.uv, normalised(wi, center, anchor));
+  std::printf("  Riemann map: %zu iterations, %zu factorizations, error %s, %.3f s; %d cross-ratios: max rel error %s;"
+              " max |uv - automorphism(w)| = %s; circle %s, length cross-ratios %s\n",
+              m.p.flow.iterations, m.p.flow.factorizations, sci(m.p.flow.max_curvature_error).c_str(), m.seconds, quads,
+              sci(cr).c_str(), sci(pos).c_str(), sci(s.circle).c_str(), sci(s.lcr).c_str());
+  RF_CHECK_MSG(quads >= 100, "enough well-separated quadruples");
+  RF_CHECK_MSG(cr <= 1e-8, "cap: cross-ratios equal the planar ones to " + sci(cr));
+  RF_CHECK_MSG(pos <= 1e-8, "cap: the layout is the normalising automorphism of the planar mesh, to " + sci(pos));
+
+  // negative control: equal boundary curvature 2 pi / m is not the Riemann map. (It fails by
+  // O(1) only because the base sampling is not an automorphism image of a uniform one: the
+  // vertex-scaling class of the cap is that of the unmoved planar disk, so with a jittered
+  // uniform base the equal-spacing solution is nearly that disk and misses by ~1e-2 only.)
+  const std::size_t nb = itr.boundary_loops().at(0).size();
+  std::vector<double> k(itr.number_of_vertices(), 0.0);
+  for(Index v = 0; v < Index(k.size()); ++v) if(itr.is_boundary_vertex(v)) k[v] = 2 * PI / double(nb);
+  const Map_run e = run_map(itr, RF::make_curvature_target(itr, k));
+  RF_CHECK_MSG(e.p.status == Status::OK && e.uv.size() == itr.number_of_vertices(), "equal spacing 2 pi/m: " + e.p.message);
+  if(e.uv.size() == itr.number_of_vertices()) {
+    const double cre = max_cross_ratio_error(e.uv, wi, 0.2, 11);
+    std::printf("  equal spacing 2 pi/m: max cross-ratio rel error %s (fails the oracle)\n", sci(cre).c_str());
+    RF_CHECK_MSG(cre > 1e-2, "equal spacing fails the cross-ratio test by O(1): " + sci(cre));
+  }
+}
+
+// =============================================================================================
+// 2. a planar disk whose boundary is the unit circle: the identity up to automorphism
+
+static void test_identity()
+{
+  std::printf("2. planar disk with its boundary on the unit circle\n");
+  const Planar_disk d = make_irregular_disk(0.07, 3);
+  const Itr itr = soup_to_itr(planar_soup(d.z, d.tris));
+  const Index center = default_center(itr), anchor = default_anchor(itr);
+  const Map_run m = run_map(itr, RF::make_riemann_map_target(itr));
+  check_riemann_map("planar disk", itr, m, center, anchor, 1e-10);
+  if(m.uv.size() != itr.number_of_vertices()) return;
+  const std::vector<Cx> zi = by_intrinsic(itr, d.z);
+  int quads = 0;
+  const double cr = max_cross_ratio_error(m.uv, zi, 0.2, 5, &quads);
+  const double pos = max_distance(m.uv, normalised(zi, center, anchor));
+  std::printf("  %zu vertices: %zu iterations, %d cross-ratios: max rel error %s; max |uv - automorphism(z)| = %s\n",
+              itr.number_of_vertices(), m.p.flow.iterations, quads, sci(cr).c_str(), sci(pos).c_str());
+  RF_CHECK_MSG(quads >= 100 && cr <= 1e-9, "planar disk: cross-ratios equal to " + sci(cr));
+  RF_CHECK_MSG(pos <= 1e-9, "planar disk: the layout is the normalising automorphism of the input, to " + sci(pos));
+  RF_CHECK_MSG(m.p.flow.iterations <= 15, "planar disk: at most 15 Newton steps");
+}
+
+// =============================================================================================
+// 3. convergence to the continuous Riemann map of f(D), f(z) = z + z^2/4
+
+static void test_convergence()
+{
+  std::printf("3. convergence: f(D), f(z) = z + z^2/4, exact map f^{-1} (f(0) -> 0, f(1) -> 1)\n");
+  const int rings[3] = { 12, 25, 50 };
+  double err[3] = { 0, 0, 0 }, hs[3] = { 0, 0, 0 };
+  bool ok = true;
+  for(int r = 0; r < 3; ++r) {
+    std::size_t one = 0;
+    const Planar_disk d = make_ring_disk(rings[r], &one);
+    std::vector<Cx> fz(d.z.size());
+    for(std::size_t i = 0; i < fz.size(); ++i) fz[i] = d.z[i] + d.z[i] * d.z[i] / 4.0;
+    RF_CHECK_MSG(non_positive_triangles(fz, d.tris) == 0, "f maps the disk mesh to a valid planar mesh");
+    const Itr itr = soup_to_itr(planar_soup(fz, d.tris));
+    // intrinsic indices of input vertices 0 (z = 0) and `one` (z = 1)
+    Index center = Itr::null(), anchor = Itr::null();
+    for(Index v = 0; v < Index(itr.number_of_vertices()); ++v) {
+      if(itr.input_vertex(v) == 0) center = v;
+      if(itr.input_vertex(v) == one) anchor = v;
+    }
+    RF::Flow_target t = RF::make_riemann_map_target(itr);
+    t.center_vertex = center;
+    t.anchor_vertex = anchor;
+    const Map_run m = run_map(itr, t);
+    const std::string name = "f(D), " + std::to_string(itr.number_of_vertices()) + " vertices";
+    check_riemann_map(name, itr, m, center, anchor, 1e-10);
+    if(m.uv.size() != itr.number_of_vertices()) { ok = false; continue; }
+    err[r] = max_distance(m.uv, by_intrinsic(itr, d.z));
+    hs[r] = 1.0 / rings[r];
+    std::printf("  %zu vertices, h = %.4f: %zu iterations, %.3f s, max |uv - f^{-1}| = %s\n", itr.number_of_vertices(), hs[r],
+                m.p.flow.iterations, m.seconds, sci(err[r]).c_str());
+  }
+  if(!ok) return;
+  const double rate1 = std::log(err[0] / err[1]) / std::log(hs[0] / hs[1]);
+  const double rate2 = std::log(err[1] / err[2]) / std::log(hs[1] / hs[2]);
+  std::printf("  observed rates: %.2f, %.2f (error ~ h^rate)\n", rate1, rate2);
+  RF_CHECK_MSG(err[1] < err[0] && err[2] < err[1], "the error decreases with refinement");
+  // the theory proves convergence on such meshes, without a sharp general rate; require > 0.5
+  RF_CHECK_MSG(rate1 > 0.5 && rate2 > 0.5, "convergence rate above 0.5: " + std::to_string(rate1) + ", " + std::to_string(rate2));
+  RF_CHECK_MSG(err[2] < 1e-2, "the finest mesh is close to f^{-1}: " + sci(err[2]));
+}
+
+// =============================================================================================
+// 4. mesh level: named parameters, Surface_mesh and Polyhedron_3
+
+template <class Mesh>
+struct Mesh_run
+{
+  Status status = Status::OK;
+  std::vector<std::array<double, 2> > uv; // by soup index
+  bool untouched = true;                  // no uv written
+  std::size_t iterations = 0;
+};
+
+template <class Mesh>
+static Mesh_run<Mesh> mesh_run(const RF::Polygon_soup& soup, int which, std::size_t center, std::size_t anchor)
+{
+  typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
+  Mesh mesh;
+  std::vector<Point_3> points;
+  for(const auto& p : soup.points) points.emplace_back(p[0], p[1], p[2]);
+  std::vector<std::vector<std::size_t> > polygons = soup.polygons;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+  std::map<std::array<double, 3>, std::size_t> index_of;
+  for(std::size_t i = 0; i < soup.points.size(); ++i) index_of[soup.points[i]] = i;
+  std::vector<vertex_descriptor> vd(soup.points.size());
+  std::map<vertex_descriptor, std::size_t> idx;
+  for(vertex_descriptor v : vertices(mesh)) {
+    const Point_3& p = get(CGAL::vertex_point, mesh, v);
+    const std::size_t i = index_of.at({{ p.x(), p.y(), p.z() }});
+    vd[i] = v; idx[v] = i;
+  }
+  std::map<vertex_descriptor, Point_2> storage;
+  for(vertex_descriptor v : vertices(mesh)) storage[v] = Point_2(SENTINEL, SENTINEL);
+  boost::associative_property_map<std::map<vertex_descriptor, Point_2> > uvmap(storage);
+  const auto circle = RF::parameters::boundary_condition(RF::Boundary_condition::CIRCLE);
+  RF::Parameterization_result p;
+  if(which == 0) p = RF::ricci_flow_parameterization(mesh, circle.vertex_uv_map(uvmap));
+  else if(which == 1) p = RF::ricci_flow_parameterization(mesh, circle.center_vertex(vd[center]).anchor_vertex(vd[anchor]).vertex_uv_map(uvmap));
+  else if(which == 2) p = RF::ricci_flow_parameterization(mesh, circle.center_vertex(vd[center]).vertex_uv_map(uvmap));
+  else p = RF::ricci_flow_parameterization(mesh, circle.anchor_vertex(vd[anchor]).vertex_uv_map(uvmap));
+  Mesh_run<Mesh> r;
+  r.status = p.status;
+  r.iterations = p.flow.iterations;
+  r.uv.resize(soup.points.size());
+  for(const auto& e : storage) {
+    r.uv[idx[e.first]] = {{ e.second.x(), e.second.y() }};
+    if(e.second.x() != SENTINEL || e.second.y() != SENTINEL) r.untouched = false;
+  }
+  return r;
+}
+
+static RF::Polygon_soup octahedron()
+{
+  RF::Polygon_soup s;
+  s.points = { {{1, 0, 0}}, {{-1, 0, 0}}, {{0, 1, 0}}, {{0, -1, 0}}, {{0, 0, 1}}, {{0, 0, -1}} };
+  s.polygons = { {0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5} };
+  return s;
+}
+
+static RF::Polygon_soup annulus()
+{
+  std::size_t one = 0;
+  const Planar_disk d = make_ring_disk(8, &one);
+  std::vector<std::array<std::size_t, 3> > kept;
+  for(const auto& t : d.tris)
+    if(std::abs(d.z[t[0]]) > 0.3 && std::abs(d.z[t[1]]) > 0.3 && std::abs(d.z[t[2]]) > 0.3) kept.push_back(t);
+  // drop the vertices no face uses (vertices inside the hole)
+  std::vector<std::size_t> renum(d.z.size(), std::size_t(-1));
+  std::vector<Cx> z;
+  for(auto& t : kept) for(auto& v : t) { if(renum[v] == std::size_t(-1)) { renum[v] = z.size(); z.push_back(d.z[v]); } v = renum[v]; }
+  return planar_soup(z, kept);
+}
+
+static void test_mesh_level()
+{
+  std::printf("4. mesh level: boundary_condition(CIRCLE), center_vertex, anchor_vertex\n");
+  const Planar_disk d = make_irregular_disk(0.12, 5);
+  std::vector<Cx> w(d.z.size());
+  for(std::size_t i = 0; i < w.size(); ++i) w[i] = automorphism(d.z[i], Cx(0.3, -0.2));
+  const RF::Polygon_soup soup = cap_soup(w, d.tris, 0.9);
+  const Itr itr = soup_to_itr(soup);
+  bool identity_numbering = true;
+  for(Index v = 0; v < Index(itr.number_of_vertices()); ++v) identity_numbering = identity_numbering && itr.input_vertex(v) == v;
+  RF_CHECK_MSG(identity_numbering && itr.number_of_vertices() == soup.points.size(), "intrinsic numbering = soup numbering");
+  // a user centre (the interior vertex nearest w = 0.4 + 0.3i) and anchor (the boundary vertex nearest angle 2)
+  std::size_t center = 0, anchor = 0, interior = 0;
+  double bc = 1e300, ba = 1e300;
+  for(std::size_t i = 0; i < w.size(); ++i) {
+    if(itr.is_boundary_vertex(Index(i))) { const double a = std::abs(std::arg(w[i]) - 2.0); if(a < ba) { ba = a; anchor = i; } }
+    else { interior = i; const double c = std::abs(w[i] - Cx(0.4, 0.3)); if(c < bc) { bc = c; center = i; } }
+  }
+  const std::size_t dc = default_center(itr), da = default_anchor(itr);
+  RF_CHECK_MSG(center != dc && anchor != da, "the user centre and anchor are not the defaults");
+
+  // reference: the mesh-independent call, default and user normalisation
+  const Map_run ref_default = run_map(itr, RF::make_riemann_map_target(itr));
+  RF::Flow_target t = RF::make_riemann_map_target(itr);
+  t.center_vertex = Index(center); t.anchor_vertex = Index(anchor);
+  const Map_run ref_user = run_map(itr, t);
+  check_riemann_map("mesh-independent, default normalisation", itr, ref_default, Index(dc), Index(da), 1e-10);
+  check_riemann_map("mesh-independent, user normalisation", itr, ref_user, Index(center), Index(anchor), 1e-10);
+  if(ref_default.uv.empty() || ref_user.uv.empty()) return;
+  // the two normalisations differ by the automorphism that moves the centre and the anchor
+  RF_CHECK_MSG(max_distance(ref_user.uv, normalised(ref_default.uv, center, anchor)) <= 1e-10,
+               "user normalisation = default one composed with the normalising automorphism");
+  // user centre only / anchor only: the other one keeps its default
+  {
+    RF::Flow_target tc = RF::make_riemann_map_target(itr);
+    tc.center_vertex = Index(center);
+    const Map_run rc = run_map(itr, tc);
+    if(rc.uv.size() == itr.number_of_vertices())
+      RF_CHECK_MSG(std::abs(rc.uv[center]) <= 1e-12 && std::abs(std::arg(rc.uv[da])) <= 1e-12, "centre only: default anchor at angle 0");
+  }
+
+  auto max_diff = [](const std::vector<std::array<double, 2> >& a, const std::vector<Cx>& b) {
+    double m = 0;
+    for(std::size_t i = 0; i < a.size(); ++i) m = (std::max)(m, std::abs(Cx(a[i][0], a[i][1]) - b[i]));
+    return m;
+  };
+  for(int which = 0; which < 4; ++which) {
+    const Mesh_run<Surface_mesh> a = mesh_run<Surface_mesh>(soup, which, center, anchor);
+    const Mesh_run<Polyhedron> b = mesh_run<Polyhedron>(soup, which, center, anchor);
+    const std::string tag = which == 0 ? "defaults" : which == 1 ? "center_vertex + anchor_vertex" : which == 2 ? "center_vertex" : "anchor_vertex";
+    RF_CHECK_MSG(a.status == Status::OK && b.status == Status::OK, tag + ": both mesh types succeed");
+    RF_CHECK_MSG(!a.untouched && a.uv == b.uv && a.iterations == b.iterations, tag + ": Surface_mesh and Polyhedron_3 bit-identical");
+    const std::size_t c = (which == 1 || which == 2) ? center : dc, an = (which == 1 || which == 3) ? anchor : da;
+    RF_CHECK_MSG(std::hypot(a.uv[c][0], a.uv[c][1]) <= 1e-12, tag + ": the centre vertex at (0,0)");
+    RF_CHECK_MSG(std::abs(a.uv[an][1]) <= 1e-12 && std::abs(a.uv[an][0] - 1) <= 1e-10, tag + ": the anchor at (1,0)");
+    const std::vector<Cx> expected = which == 1 ? ref_user.uv : normalised(ref_default.uv, c, an);
+    const double diff = max_diff(a.uv, expected);
+    RF_CHECK_MSG(diff <= 1e-10, tag + ": the mesh-independent map, to " + sci(diff));
+  }
+  // a second run gives the same bits
+  RF_CHECK_MSG(mesh_run<Surface_mesh>(soup, 1, center, anchor).uv == mesh_run<Surface_mesh>(soup, 1, center, anchor).uv, "two runs bit-identical");
+
+  // INVALID_PARAMETER: centre on the boundary, anchor inside; nothing written
+  {
+    const Mesh_run<Surface_mesh> a = mesh_run<Surface_mesh>(soup, 2, anchor, anchor); // boundary vertex as centre
+    const Mesh_run<Polyhedron> b = mesh_run<Polyhedron>(soup, 3, center, interior);   // interior vertex as anchor
+    RF_CHECK_MSG(a.status == Status::INVALID_PARAMETER && a.untouched, std::string("boundary centre: ") + RF::status_name(a.status));
+    RF_CHECK_MSG(b.status == Status::INVALID_PARAMETER && b.untouched, std::string("interior anchor: ") + RF::status_name(b.status));
+    RF::Flow_target t1 = RF::make_riemann_map_target(itr), t2 = t1, t3 = t1;
+    t1.center_vertex = Index(anchor);
+    t2.anchor_vertex = Index(interior);
+    t3.center_vertex = Index(itr.number_of_vertices());
+    RF_CHECK_MSG(RF::ricci_flow_parameterization(itr, t1).status == Status::INVALID_PARAMETER, "mesh-independent: boundary centre refused");
+    RF_CHECK_MSG(RF::ricci_flow_parameterization(itr, t2).status == Status::INVALID_PARAMETER, "mesh-independent: interior anchor refused");
+    RF_CHECK_MSG(RF::ricci_flow_parameterization(itr, t3).status == Status::INVALID_PARAMETER, "mesh-independent: centre out of range refused");
+  }
+  // WRONG_TOPOLOGY: an annulus and a closed mesh
+  for(int k = 0; k < 2; ++k) {
+    const RF::Polygon_soup s = k == 0 ? annulus() : octahedron();
+    const std::string tag = k == 0 ? "annulus" : "closed octahedron";
+    const Mesh_run<Surface_mesh> a = mesh_run<Surface_mesh>(s, 0, 0, 0);
+    const Mesh_run<Polyhedron> b = mesh_run<Polyhedron>(s, 0, 0, 0);
+    RF_CHECK_MSG(a.status == Status::WRONG_TOPOLOGY && a.untouched, tag + ", Surface_mesh: " + RF::status_name(a.status));
+    RF_CHECK_MSG(b.status == Status::WRONG_TOPOLOGY && b.untouched, tag + ", Polyhedron_3: " + RF::status_name(b.status));
+    const Itr it = soup_to_itr(s);
+    RF_CHECK_MSG(RF::ricci_flow_parameterization(it, RF::make_riemann_map_target(it)).status == Status::WRONG_TOPOLOGY,
+                 tag + ": mesh-independent WRONG_TOPOLOGY");
+  }
+}
+
+// =============================================================================================
+// 5. the disk corpus
+
+static void test_corpus()
+{
+  std::printf("5. corpus disks\n");
+  const std::string shared = ricci_flow_test::shared_meshes();
+  if(shared.empty()) { ricci_flow_test::skip("corpus disks (no ../shared/meshes)"); return; }
+  const char* files[] = { "cgal_nefertiti.off", "cgal_mushroom.off", "bff_hemisphere.obj", "cgal_lion-head.off",
+                          "bff_face.obj", "bff_face_loop1.off.gz" };
+  std::printf("  %-22s %7s %5s %5s %10s %10s %10s %7s\n", "mesh", "faces", "iter", "fact", "error", "circle", "lcr", "seconds");
+  for(const char* file : files) {
+    const std::string path = shared + "/disk/" + file;
+    RF::Polygon_soup soup;
+    std::string detail;
+    const Status rs = RF::IO::read_polygon_soup(path, soup, &detail);
+    if(rs == Status::FILE_NOT_READABLE || rs == Status::UNSUPPORTED_FILE_FORMAT) { ricci_flow_test::skip(path + ": " + detail); continue; }
+    RF_CHECK_MSG(rs == Status::OK, path + ": " + detail);
+    if(rs != Status::OK) continue;
+    const Itr itr = soup_to_itr(soup);
+    const Map_run m = run_map(itr, RF::make_riemann_map_target(itr));
+    const std::string name = std::string("disk/") + file;
+    const Map_stats s = check_riemann_map(name, itr, m, default_center(itr), default_anchor(itr), 1e-9);
+    std::printf("  %-22s %7zu %5zu %5zu %10s %10s %10s %7.3f\n", file, itr.number_of_faces(), m.p.flow.iterations,
+                m.p.flow.factorizations, sci(m.p.flow.max_curvature_error).c_str(), sci(s.circle).c_str(), sci(s.lcr).c_str(), m.seconds);
+    RF_CHECK_MSG(m.p.flow.iterations <= 15, name + ": at most 15 Newton steps, took " + std::to_string(m.p.flow.iterations));
+  }
+}
+
+// =============================================================================================
+// 6. the first-order boundary rule is an approximation, not the Riemann map
+
+static void test_first_order_rule()
+{
+  std::printf("6. first-order boundary rule k_i = 2 pi (l_{i-1,i} + l_{i,i+1}) / 2L vs the Riemann map\n");
+  std::vector<std::pair<std::string, RF::Polygon_soup> > meshes;
+  {
+    const Planar_disk d = make_irregular_disk(0.08, 7);
+    std::vector<Cx> w(d.z.size());
+    for(std::size_t i = 0; i < w.size(); ++i) w[i] = automorphism(d.z[i], Cx(0.6, 0));
+    meshes.emplace_back("cap (test 1)", cap_soup(w, d.tris, 0.8));
+    std::vector<Cx> fz(d.z.size());
+    for(std::size_t i = 0; i < fz.size(); ++i) fz[i] = d.z[i] + d.z[i] * d.z[i] / 4.0;
+    meshes.emplace_back("f(D) irregular", planar_soup(fz, d.tris));
+  }
+  RF::Polygon_soup nefertiti;
+  std::string detail;
+  if(RF::IO::read_polygon_soup(std::string(RICCI_FLOW_DATA_DIR) + "/nefertiti.off", nefertiti, &detail) == Status::OK)
+    meshes.emplace_back("nefertiti", nefertiti);
+  else RF_CHECK_MSG(false, "bundled nefertiti.off: " + detail);
+  for(const auto& entry : meshes) {
+    const Itr itr = soup_to_itr(entry.second);
+    const std::vector<Index> loop = itr.boundary_loops().at(0);
+    double L = 0;
+    for(Index h : loop) L += itr.length(itr.edge(h));
+    std::vector<double> k(itr.number_of_vertices(), 0.0);
+    for(std::size_t i = 0; i < loop.size(); ++i) {
+      const Index h = loop[i], g = loop[(i + loop.size() - 1) % loop.size()];
+      k[itr.origin(h)] = 2 * PI * (itr.length(itr.edge(g)) + itr.length(itr.edge(h))) / (2 * L);
+    }
+    const Map_run a = run_map(itr, RF::make_curvature_target(itr, k));
+    const Map_run r = run_map(itr, RF::make_riemann_map_target(itr));
+    RF_CHECK_MSG(a.p.status == Status::OK && a.uv.size() == itr.number_of_vertices(), entry.first + ", first-order rule: " + a.p.message);
+    RF_CHECK_MSG(r.p.status == Status::OK && r.uv.size() == itr.number_of_vertices(), entry.first + ", Riemann map: " + r.p.message);
+    if(a.uv.empty() || r.uv.empty()) continue;
+    const double sa = boundary_radius_spread(itr, a.uv), sr = boundary_radius_spread(itr, r.uv);
+    const double ca = cyclic_residual(itr, a.p.lengths);
+    std::printf("  %-16s boundary radius spread (max - min)/mean: first-order %s, Riemann map %s; first-order |k - cyclic rule| %s\n",
+                entry.first.c_str(), sci(sa).c_str(), sci(sr).c_str(), sci(ca).c_str());
+    RF_CHECK_MSG(sr <= 1e-10, entry.first + ": the Riemann map is concyclic, spread " + sci(sr));
+    RF_CHECK_MSG(sa > 1e-6, entry.first + ": the first-order rule is not concyclic, spread " + sci(sa));
+    RF_CHECK_MSG(ca > 1e-6, entry.first + ": the first-order rule misses the cyclic rule by " + sci(ca));
+  }
+}
+
+// =============================================================================================
+
+int main()
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  auto section = [](const char* name, void (*f)()) {
+    const auto t = std::chrono::steady_clock::now();
+    f();
+    std::printf("  (%s: %.2f s)\n", name, seconds_since(t));
+  };
+  section("exactness", test_exactness);
+  section("identity", test_identity);
+  section("convergence", test_convergence);
+  section("mesh level", test_mesh_level);
+  section("corpus", test_corpus);
+  section("first-order rule", test_first_order_rule);
+  std::printf("total %.1f s\n", seconds_since(t0));
+  return ricci_flow_test::finish();
+}
