@@ -283,7 +283,7 @@ static Map_run run_map(const Itr& itr, const RF::Flow_target& target)
   return m;
 }
 
-struct Map_stats { double circle = 0, lcr = 0, residual = 0, center = 0, anchor = 0; std::size_t flipped = 0; };
+struct Map_stats { double circle = 0, lcr = 0, length = 0, residual = 0, center = 0, anchor = 0; std::size_t flipped = 0; };
 
 /// everything that makes `m` the normalised discrete Riemann map of `itr`, checked independently
 static Map_stats check_riemann_map(const std::string& name, const Itr& itr, const Map_run& m,
@@ -295,9 +295,23 @@ static Map_stats check_riemann_map(const std::string& name, const Itr& itr, cons
   RF_CHECK_MSG(m.p.layout.per_vertex && m.uv.size() == itr.number_of_vertices(), name + ": one uv per vertex (no cut)");
   if(m.uv.size() != itr.number_of_vertices()) return s;
   RF_CHECK_MSG(m.p.flow.max_curvature_error <= 1e-10, name + ": flow error " + sci(m.p.flow.max_curvature_error));
-  // the cyclic rule and flatness, recomputed from the final lengths
-  s.residual = cyclic_residual(itr, m.p.lengths);
+  // the cyclic rule and flatness, recomputed from the final (normalised) lengths: the circle
+  // through the boundary has radius 1, and the reported error is the true one
+  double radius = 0;
+  s.residual = cyclic_residual(itr, m.p.lengths, &radius);
   RF_CHECK_MSG(s.residual <= 1e-10 + 1e-11, name + ": recomputed |k - cyclic rule| " + sci(s.residual));
+  RF_CHECK_MSG(std::abs(s.residual - m.p.flow.max_curvature_error) <= 1e-11,
+               name + ": the reported error " + sci(m.p.flow.max_curvature_error) + " is the recomputed one " + sci(s.residual));
+  RF_CHECK_MSG(std::abs(radius - 1) <= 1e-9, name + ": the final lengths are inscribed in the unit circle, R = " + std::to_string(radius));
+  RF_CHECK_MSG(std::isfinite(m.p.flow.circle_radius) && m.p.flow.circle_radius > 0, name + ": the flow reports its circle radius");
+  // u and the lengths match each other: l_e = exp((u_i + u_j) / 2) l0_e
+  double ul = 0;
+  for(Index e = 0; e < Index(itr.number_of_edges()); ++e) {
+    const Index h = itr.edge_halfedge(e);
+    const double l = std::exp(0.5 * (m.p.u[itr.origin(h)] + m.p.u[itr.target(h)])) * itr.length(e);
+    ul = (std::max)(ul, std::abs(l / m.p.lengths[e] - 1));
+  }
+  RF_CHECK_MSG(ul <= 1e-12, name + ": lengths = exp((u_i + u_j)/2) l0 to " + sci(ul));
   // boundary on the unit circle, winding once counterclockwise with increasing angles
   const std::vector<Index> loop = itr.boundary_loops().at(0);
   double winding = 0;
@@ -323,7 +337,7 @@ static Map_stats check_riemann_map(const std::string& name, const Itr& itr, cons
   // defects), so the tolerance grows with 1 / (uv edge length); a normalisation that is not a
   // Moebius map changes these ratios by O(1)
   const double delta = 1e-9;
-  double worst_excess = 0;
+  double worst_excess = 0, worst_length_excess = 0;
   for(Index h = 0; h < Index(itr.number_of_halfedges()); ++h) {
     const Index t = itr.twin(h);
     if(t == Itr::null() || t < h) continue;
@@ -333,11 +347,18 @@ static Map_stats check_riemann_map(const std::string& name, const Itr& itr, cons
     const double in = (itr.length(e[0]) * itr.length(e[2])) / (itr.length(e[1]) * itr.length(e[3]));
     const double out = (luv[0] * luv[2]) / (luv[1] * luv[3]);
     const double rel = std::abs(out / in - 1);
+    // the layout reproduces the final lengths (same tolerance model)
+    for(int q = 0; q < 2; ++q) {
+      const double lr = std::abs(luv[q] / m.p.lengths[e[q]] - 1);
+      s.length = (std::max)(s.length, lr);
+      worst_length_excess = (std::max)(worst_length_excess, lr - (16 * EPS + delta) / luv[q]);
+    }
     const double rounding = (16 * EPS + delta) * (1 / luv[0] + 1 / luv[1] + 1 / luv[2] + 1 / luv[3]);
     s.lcr = (std::max)(s.lcr, rel);
     worst_excess = (std::max)(worst_excess, rel - rounding);
   }
   RF_CHECK_MSG(worst_excess <= 1e-8, name + ": length cross-ratios of the input kept (max rel " + sci(s.lcr) + ")");
+  RF_CHECK_MSG(worst_length_excess <= 1e-8, name + ": the layout has the final lengths (max rel " + sci(s.length) + ")");
   // normalisation
   s.center = std::abs(m.uv[center]);
   s.anchor = std::abs(std::arg(m.uv[anchor]));

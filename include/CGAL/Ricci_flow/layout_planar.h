@@ -189,16 +189,26 @@ inline Layout_result layout_planar(const Intrinsic_triangulation& itr, const std
   std::vector<std::array<double, 2> > wpos(nh);
   std::vector<char> wset(nh, 0), placed(nf, 0);
   auto set_w = [&](Index c, double x, double y) { Index w = wedge[c]; if(!wset[w]) { wset[w] = 1; wpos[w] = {{x, y}}; } };
+  // Directions of the laid-out halfedges are propagated as angles (sums of corner angles), never
+  // recomputed from positions: recomputing them from the placed end points amplifies position
+  // errors by (lever / shared edge) at every face, which compounds over long placement paths
+  // (measured: relative length errors of 1e-8 at 150k faces and O(1) at 1M faces on a planar
+  // disk); with angles the errors only add up.
+  const double two_pi = 6.283185307179586476925;
+  const double pi_ = 3.141592653589793238462643;
+  std::vector<double> phi(nh, 0.0); // direction of halfedge h in the layout of its face
+  auto wrap = [&](double a) { return std::remainder(a, two_pi); };
   {
     const Index c0 = 3 * root, c1 = c0 + 1, c2 = c0 + 2;
     const double l01 = lengths[itr.edge(c0)], l02 = lengths[itr.edge(c2)];
     const double a0 = tri[root].angle[0];
     set_w(c0, 0, 0); set_w(c1, l01, 0); set_w(c2, l02 * std::cos(a0), l02 * std::sin(a0));
+    phi[c0] = 0; phi[c1] = wrap(pi_ - tri[root].angle[1]); phi[c2] = wrap(a0 + pi_);
     placed[root] = 1;
   }
-  // Dijkstra over the dual graph: crossing into a face through a short edge amplifies the
-  // position error of its apex by about (adjacent side)/(shared side), so a face is entered
-  // along the path of least accumulated amplification log(1 + lever/shared)
+  // Dijkstra over the dual graph: a face is entered along the path of least accumulated
+  // log(1 + lever/shared) (short shared edges last), which keeps the placement paths of thin
+  // faces short
   std::size_t placed_count = 1;
   typedef std::pair<double, Index> QE;
   std::priority_queue<QE, std::vector<QE>, std::greater<QE> > pq;
@@ -227,15 +237,17 @@ inline Layout_result layout_planar(const Intrinsic_triangulation& itr, const std
     const auto A = wpos[wedge[ca]];
     const auto B = wpos[wedge[cb]];
     const double lac = lengths[itr.edge(cc)], lbc = lengths[itr.edge(cb)];
+    // directions in g: t (A->B) is opposite to its placed twin; B->C turns by pi - angle at B;
+    // C->A continues A->C (angle at A from A->B) reversed
+    phi[ca] = wrap(phi[itr.twin(t)] + pi_);
+    phi[cb] = wrap(phi[ca] + pi_ - tri[g].angle[cb % 3]);
+    phi[cc] = wrap(phi[ca] + tri[g].angle[ca % 3] + pi_);
     double x, y;
-    if(lac <= lbc) { // rotate A->B by the angle at A
-      const double dx = B[0] - A[0], dy = B[1] - A[1], d = std::sqrt(dx * dx + dy * dy);
-      const double ang = tri[g].angle[ca % 3], ux = dx / d, uy = dy / d, co = std::cos(ang), si = std::sin(ang);
-      x = A[0] + lac * (co * ux - si * uy); y = A[1] + lac * (si * ux + co * uy);
-    } else {         // rotate B->A by minus the angle at B
-      const double dx = A[0] - B[0], dy = A[1] - B[1], d = std::sqrt(dx * dx + dy * dy);
-      const double ang = tri[g].angle[cb % 3], ux = dx / d, uy = dy / d, co = std::cos(ang), si = -std::sin(ang);
-      x = B[0] + lbc * (co * ux - si * uy); y = B[1] + lbc * (si * ux + co * uy);
+    if(lac <= lbc) { // from A along A->C
+      const double d = phi[ca] + tri[g].angle[ca % 3];
+      x = A[0] + lac * std::cos(d); y = A[1] + lac * std::sin(d);
+    } else {         // from B along B->C
+      x = B[0] + lbc * std::cos(phi[cb]); y = B[1] + lbc * std::sin(phi[cb]);
     }
     set_w(cc, x, y);
     placed[g] = 1;
