@@ -16,6 +16,7 @@
 #include <CGAL/Ricci_flow/make_intrinsic_triangulation.h>
 #include <CGAL/Ricci_flow/parameters.h>
 #include <CGAL/Ricci_flow/Flow_result.h>
+#include <CGAL/Ricci_flow/Sparse_symmetric_solver.h>
 #include <CGAL/Ricci_flow/Flow_settings.h>
 #include <CGAL/Ricci_flow/Flow_target.h>
 #include <CGAL/Ricci_flow/compute_ricci_flow.h>

@@ -13,6 +13,7 @@
 //    parameter; bit-identical results across mesh types and runs; nothing written on failure;
 //  - the disk corpus (../shared/meshes/disk, skipped when absent), with one table line per mesh.
 
+#include <Eigen/SparseCholesky>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Polyhedron_3.h>
@@ -1400,6 +1401,77 @@ static void test_corpus()
 
 // =============================================================================================
 
+// =============================================================================================
+// a user's sparse solver (Sparse_symmetric_solver) through Flow_settings and the named parameter
+
+struct Counting_llt_solver : RF::Sparse_symmetric_solver
+{
+  Eigen::SimplicialLLT<Matrix, Eigen::Lower> llt;
+  int analyses = 0, factorizations = 0, solves = 0, pattern_changes = 0;
+  bool analyze(const Matrix& A, bool) override { ++analyses; llt.analyzePattern(A); return llt.info() == Eigen::Success; }
+  bool factorize(const Matrix& A) override { ++factorizations; llt.factorize(A); return llt.info() == Eigen::Success; }
+  bool solve(const Vector& b, Vector& x) override { ++solves; x = llt.solve(b); return llt.info() == Eigen::Success && x.allFinite(); }
+  void pattern_changed() override { ++pattern_changes; }
+  const char* name() const override { return "counting SimplicialLLT"; }
+};
+
+static void test_user_sparse_solver()
+{
+  const RF::Polygon_soup soup = read_soup(bundled("mushroom.off"));
+  const Itr itr = soup_to_itr(soup);
+  const RF::Flow_target target = RF::make_free_boundary_target(itr);
+  std::vector<double> u_default, u_user;
+  const RF::Flow_result rd = RF::compute_ricci_flow(itr, target, u_default);
+  Counting_llt_solver solver;
+  RF::Flow_settings settings;
+  settings.solver = &solver;
+  const RF::Flow_result ru = RF::compute_ricci_flow(itr, target, u_user, settings);
+  RF_CHECK(rd.status == Status::OK && ru.status == Status::OK);
+  RF_CHECK_MSG(ru.max_curvature_error <= 1e-10, "user solver: accuracy reached " + str(ru.max_curvature_error));
+  // the flow calls the user's solver, and only it: one analysis, its factorizations and solves
+  RF_CHECK(solver.analyses == 1);
+  RF_CHECK(solver.factorizations == int(ru.factorizations) && ru.factorizations >= 1);
+  RF_CHECK(solver.solves == int(ru.linear_solves));
+  double du = 0;
+  for(std::size_t v = 0; v < u_user.size(); ++v) du = (std::max)(du, std::abs(u_user[v] - u_default[v]));
+  RF_CHECK_MSG(du <= 1e-9, "user solver: same u as the default solver, max diff " + str(du));
+  // mesh level, through the named parameter
+  Surface_mesh mesh;
+  soup_to_mesh(soup, mesh);
+  Counting_llt_solver solver2;
+  const RF::Flow_result rm = RF::compute_ricci_flow(mesh, RF::parameters::sparse_solver(&solver2));
+  RF_CHECK(rm.status == Status::OK);
+  RF_CHECK(solver2.analyses == 1 && solver2.factorizations == int(rm.factorizations) && solver2.solves == int(rm.linear_solves));
+  // the default model re-analyses after pattern_changed()
+  RF::Sparse_cholesky_solver dflt;
+  RF::Sparse_symmetric_solver::Matrix A(2, 2);
+  A.insert(0, 0) = 2; A.insert(1, 0) = -1; A.insert(1, 1) = 2;
+  A.makeCompressed();
+  RF::Sparse_symmetric_solver::Vector b(2), x;
+  b << 1, 0;
+  RF_CHECK(dflt.analyze(A, false) && dflt.factorize(A) && dflt.solve(b, x));
+  RF_CHECK_NEAR(x[0], 2.0 / 3.0, 1e-15);
+  RF_CHECK_NEAR(x[1], 1.0 / 3.0, 1e-15);
+  RF::Sparse_symmetric_solver::Matrix B(3, 3);
+  B.insert(0, 0) = 4; B.insert(1, 1) = 4; B.insert(2, 1) = 1; B.insert(2, 2) = 4;
+  B.makeCompressed();
+  dflt.pattern_changed();
+  RF::Sparse_symmetric_solver::Vector c(3);
+  c << 4, 5, 5;
+  RF_CHECK(dflt.factorize(B) && dflt.solve(c, x));
+  RF_CHECK(x.size() == 3);
+  RF_CHECK_NEAR(x[0], 1.0, 1e-14);
+  RF_CHECK_NEAR(x[1], 1.0, 1e-14);
+  RF_CHECK_NEAR(x[2], 1.0, 1e-14);
+  // an indefinite analysis factors an indefinite matrix; a definite one refuses it
+  RF::Sparse_symmetric_solver::Matrix S(2, 2);
+  S.insert(0, 0) = 1; S.insert(1, 0) = 2; S.insert(1, 1) = 1; // eigenvalues 3 and -1
+  S.makeCompressed();
+  RF::Sparse_cholesky_solver ind, def;
+  RF_CHECK(ind.analyze(S, true) && ind.factorize(S));
+  RF_CHECK(def.analyze(S, false) && !def.factorize(S));
+}
+
 int main()
 {
   const auto t0 = std::chrono::steady_clock::now();
@@ -1431,6 +1503,7 @@ int main()
   test_failure_leaves_outputs<Surface_mesh>("Surface_mesh");
   test_failure_leaves_outputs<Polyhedron>("Polyhedron_3");
   test_corpus();
+  test_user_sparse_solver();
   std::printf("total %.1f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   return ricci_flow_test::finish();
 }

@@ -9,6 +9,7 @@
 /// \file Flow_settings.h
 /// The numerical settings of a flow, as the mesh-independent functions take them.
 
+#include <CGAL/Ricci_flow/Sparse_symmetric_solver.h>
 #include <cstddef>
 #include <functional>
 #include <limits>
@@ -42,6 +43,8 @@ struct Flow_settings
   /// time step of the gradient flow: each step solves (I + step H) du = step (k_target - k),
   /// the factor of (I + step H) being refreshed every 10 steps. Must be positive.
   double time_step = 0.5;
+  /// the sparse solver (not owned); `nullptr`: a `Sparse_cholesky_solver` of the flow's own
+  Sparse_symmetric_solver* solver = nullptr;
   /// effective iteration cap
   std::size_t iteration_cap() const
   { return max_iterations != 0 ? max_iterations : (method == Flow_method::NEWTON ? 100 : 100000); }

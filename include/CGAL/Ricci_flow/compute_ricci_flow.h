@@ -113,6 +113,7 @@ Flow_settings flow_settings_from(const NamedParameters& np)
   s.max_iterations = std::size_t(choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 0));
   s.max_seconds = choose_parameter(get_parameter(np, CGAL::internal_np::maximum_running_time), std::numeric_limits<double>::infinity());
   s.time_step = choose_parameter(get_parameter(np, Ricci_flow::internal_np::time_step), 0.5);
+  s.solver = choose_parameter(get_parameter(np, Ricci_flow::internal_np::sparse_solver), static_cast<Sparse_symmetric_solver*>(nullptr));
   return s;
 }
 
@@ -249,6 +250,7 @@ satisfy Gauss-Bonnet.
   \cgalParamNBegin{number_of_iterations} \cgalParamDescription{iteration cap} \cgalParamDefault{100 (Newton), 100000 (gradient flow)} \cgalParamNEnd
   \cgalParamNBegin{maximum_running_time} \cgalParamDescription{seconds} \cgalParamDefault{no limit} \cgalParamNEnd
   \cgalParamNBegin{time_step} \cgalParamDescription{gradient-flow time step} \cgalParamDefault{0.5} \cgalParamNEnd
+  \cgalParamNBegin{sparse_solver} \cgalParamDescription{a pointer to a `Sparse_symmetric_solver` (not owned) that factors the flow's matrices} \cgalParamDefault{a `Sparse_cholesky_solver` of the flow's own} \cgalParamNEnd
   \cgalParamNBegin{visitor} \cgalParamDescription{a model of `RicciFlowVisitor` (or `std::ref` to one)} \cgalParamDefault{`Default_flow_visitor`} \cgalParamNEnd
   \cgalParamNBegin{vertex_conformal_factor_map} \cgalParamDescription{writable vertex map to `double`: u} \cgalParamDefault{not written} \cgalParamNEnd
   \cgalParamNBegin{edge_length_map} \cgalParamDescription{writable edge map to `double`: final lengths} \cgalParamDefault{not written} \cgalParamNEnd

@@ -53,6 +53,7 @@ enum scale_constraint_map_t { scale_constraint_map };
 enum target_scale_map_t { target_scale_map };
 enum center_vertex_t { center_vertex };
 enum anchor_vertex_t { anchor_vertex };
+enum sparse_solver_t { sparse_solver };
 } // namespace internal_np
 /// \endcond
 

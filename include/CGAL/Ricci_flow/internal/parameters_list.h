@@ -22,3 +22,4 @@ CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, scale_constraint_map_t,
 CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, target_scale_map_t, target_scale_map)
 CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, center_vertex_t, center_vertex)
 CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, anchor_vertex_t, anchor_vertex)
+CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, sparse_solver_t, sparse_solver)

@@ -33,7 +33,8 @@ public:
 
   Vertex_scaling_flow(const Intrinsic_triangulation& itr, const Flow_target& target,
                       const Flow_settings& settings, const Flow_callbacks& callbacks)
-    : itr_(itr), target_(target), settings_(settings), callbacks_(callbacks), metric_(itr)
+    : itr_(itr), target_(target), settings_(settings), callbacks_(callbacks), metric_(itr),
+      solver_(settings.solver ? *settings.solver : own_solver_)
   {}
 
   Flow_result run(std::vector<double>& u)
@@ -476,7 +477,8 @@ private:
   double sm_den_ = 1;
   bool sherman_morrison_ = false; // the factor is of the full Riemann-map operator
   bool fresh_ = false;
-  Sparse_cholesky solver_;
+  Sparse_cholesky_solver own_solver_;
+  Sparse_symmetric_solver& solver_;
   std::chrono::steady_clock::time_point start_;
 };
 
