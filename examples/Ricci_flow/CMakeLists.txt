@@ -4,7 +4,8 @@ set(RICCI_FLOW_EXAMPLES
   flatten_polyhedron
   flatten_with_external_point_map
   flatten_with_cones
-  record_gradient_flow)
+  record_gradient_flow
+  riemann_map)
 foreach(ex ${RICCI_FLOW_EXAMPLES})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${ex}.cpp)
     add_executable(${ex} ${ex}.cpp)

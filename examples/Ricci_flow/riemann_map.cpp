@@ -1,0 +1,119 @@
+// Copyright (c) 2026 Ricci_flow contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// The discrete Riemann map of a disk given as a CGAL::Surface_mesh: the conformal map onto the
+// round unit disk that is exact in the discrete (vertex-scaling) sense. Flat interior, boundary
+// vertices concyclic; one Newton system; normalised so that a chosen interior vertex goes to the
+// centre and a chosen boundary vertex to angle 0. Then the same mesh onto a rectangle with
+// corners at four boundary vertices (a polygon target), whose aspect ratio is the conformal
+// modulus of the quadrilateral.
+//
+// Usage: riemann_map [mesh.off]      (default: data/mushroom.off)
+// Output: riemann_map.obj and rectangle_map.obj in the current directory.
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <CGAL/Ricci_flow.h>
+#include <CGAL/Ricci_flow/IO/write_textured_obj.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <iostream>
+#include <string>
+#include <vector>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_2                                          Point_2;
+typedef K::Point_3                                          Point_3;
+typedef CGAL::Surface_mesh<Point_3>                         Mesh;
+typedef Mesh::Vertex_index                                  vertex_descriptor;
+typedef Mesh::Halfedge_index                                halfedge_descriptor;
+
+namespace RF = CGAL::Ricci_flow;
+
+static bool write_obj(const Mesh& mesh, Mesh::Property_map<vertex_descriptor, Point_2> uv, const std::string& out,
+                      const std::string& comment)
+{
+  std::vector<std::array<double, 3> > points;
+  std::vector<std::array<double, 2> > uvs;
+  for(vertex_descriptor v : vertices(mesh)) {
+    const Point_3& p = mesh.point(v);
+    points.push_back({{ p.x(), p.y(), p.z() }});
+    uvs.push_back({{ get(uv, v).x(), get(uv, v).y() }});
+  }
+  std::vector<std::array<std::size_t, 3> > triangles;
+  for(Mesh::Face_index f : faces(mesh)) {
+    std::array<std::size_t, 3> t;
+    std::size_t k = 0;
+    for(vertex_descriptor v : vertices_around_face(halfedge(f, mesh), mesh)) t[k++] = std::size_t(v);
+    triangles.push_back(t);
+  }
+  return RF::IO::write_textured_obj(out, points, triangles, uvs, comment) == RF::Status::OK;
+}
+
+int main(int argc, char* argv[])
+{
+  const std::string filename = (argc > 1) ? argv[1] : RICCI_FLOW_DATA_DIR "/mushroom.off";
+  Mesh mesh;
+  if(!CGAL::IO::read_polygon_mesh(filename, mesh) || is_empty(mesh)) {
+    std::cerr << "Error: cannot read a mesh from " << filename << std::endl;
+    return 1;
+  }
+
+  // the boundary, in order
+  halfedge_descriptor bh;
+  for(halfedge_descriptor h : halfedges(mesh)) if(is_border(h, mesh)) { bh = opposite(h, mesh); break; }
+  std::vector<vertex_descriptor> boundary;
+  for(halfedge_descriptor h : CGAL::halfedges_around_face(opposite(bh, mesh), mesh)) boundary.push_back(target(h, mesh));
+  if(boundary.size() < 4) { std::cerr << "Error: the mesh has no boundary of 4 or more vertices" << std::endl; return 1; }
+
+  // 1. The Riemann map, anchored at the first boundary vertex (the centre: the default, the
+  //    interior vertex farthest from the boundary)
+  Mesh::Property_map<vertex_descriptor, Point_2> uv =
+    mesh.add_property_map<vertex_descriptor, Point_2>("v:uv", Point_2(0, 0)).first;
+  const RF::Parameterization_result disk =
+    RF::ricci_flow_parameterization(mesh, RF::parameters::boundary_condition(RF::Boundary_condition::CIRCLE)
+                                                         .anchor_vertex(boundary.front())
+                                                         .vertex_uv_map(uv));
+  std::cout << "Riemann map: " << RF::status_name(disk.status) << " (" << disk.message << ")" << std::endl;
+  if(!disk) return 1;
+  double worst = 0; // distance of the boundary vertices from the unit circle
+  for(vertex_descriptor v : boundary) worst = (std::max)(worst, std::abs(std::hypot(get(uv, v).x(), get(uv, v).y()) - 1));
+  std::cout << "  Newton iterations: " << disk.flow.iterations << ", factorizations: " << disk.flow.factorizations
+            << ", max |k - k_target|: " << disk.flow.max_curvature_error << ", radius before normalisation: "
+            << disk.flow.circle_radius << std::endl;
+  std::cout << "  boundary on the unit circle to " << worst << ", anchor at (" << get(uv, boundary.front()).x() << ", "
+            << get(uv, boundary.front()).y() << "), injective: " << (disk.layout.injective ? "yes" : "no") << std::endl;
+  if(!write_obj(mesh, uv, "riemann_map.obj", "discrete Riemann map of " + filename)) return 1;
+  std::cout << "wrote riemann_map.obj" << std::endl;
+
+  // 2. A rectangle: corners at four boundary vertices about a quarter of the boundary apart,
+  //    curvature pi/2 there, 0 elsewhere on the boundary (straight sides) and inside
+  Mesh::Property_map<vertex_descriptor, double> k =
+    mesh.add_property_map<vertex_descriptor, double>("v:target_curvature", 0.).first;
+  std::array<vertex_descriptor, 4> corner;
+  for(int c = 0; c < 4; ++c) {
+    corner[c] = boundary[boundary.size() * std::size_t(c) / 4];
+    put(k, corner[c], 0.5 * 3.14159265358979323846);
+  }
+  const RF::Parameterization_result rect =
+    RF::ricci_flow_parameterization(mesh, RF::parameters::boundary_condition(RF::Boundary_condition::PRESCRIBED_CURVATURE)
+                                                         .target_curvature_map(k)
+                                                         .vertex_uv_map(uv));
+  std::cout << "rectangle: " << RF::status_name(rect.status) << " (" << rect.message << ")" << std::endl;
+  if(!rect) return 1;
+  auto dist = [&](vertex_descriptor a, vertex_descriptor b) {
+    return std::hypot(get(uv, a).x() - get(uv, b).x(), get(uv, a).y() - get(uv, b).y());
+  };
+  const double w = dist(corner[0], corner[1]), h = dist(corner[1], corner[2]);
+  std::cout << "  Newton iterations: " << rect.flow.iterations << ", sides " << w << " x " << h
+            << " (opposite sides " << dist(corner[2], corner[3]) << " x " << dist(corner[3], corner[0])
+            << "), conformal modulus " << w / h << std::endl;
+  if(!write_obj(mesh, uv, "rectangle_map.obj", "conformal map onto a rectangle of " + filename)) return 1;
+  std::cout << "wrote rectangle_map.obj" << std::endl;
+  return 0;
+}
