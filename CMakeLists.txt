@@ -13,6 +13,7 @@ option(RICCI_FLOW_BUILD_EXAMPLES "Build the example programs and the ricci_flow 
 option(RICCI_FLOW_BUILD_TESTS "Build the test suite (ctest)" ${RICCI_FLOW_TOP_LEVEL})
 option(RICCI_FLOW_BUILD_BENCHMARKS "Build the benchmark programs" OFF)
 option(RICCI_FLOW_USE_CHOLMOD "Use CHOLMOD (SuiteSparse) when it is found" ON)
+option(RICCI_FLOW_USE_TBB "Multithread the programs with TBB when it is found" ON)
 
 if(RICCI_FLOW_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -53,7 +54,23 @@ if(RICCI_FLOW_USE_CHOLMOD)
   endif()
 endif()
 
-# What the programs link: the package, zlib for .gz meshes, CHOLMOD if available.
+# Optional: TBB (Debian: libtbb-dev). As in CGAL, the headers multithread when
+# CGAL_LINKED_WITH_TBB is defined; the header-only target does not require it (a user's project
+# opts in by linking TBB::tbb and defining CGAL_LINKED_WITH_TBB, or CGAL::TBB_support).
+if(RICCI_FLOW_USE_TBB)
+  find_package(TBB QUIET)
+  if(TBB_FOUND AND TARGET TBB::tbb)
+    message(STATUS "Ricci_flow: TBB found (${TBB_VERSION}), multithreading the programs")
+    add_library(Ricci_flow_tbb INTERFACE)
+    target_link_libraries(Ricci_flow_tbb INTERFACE TBB::tbb)
+    target_compile_definitions(Ricci_flow_tbb INTERFACE CGAL_LINKED_WITH_TBB NOMINMAX)
+    set(RICCI_FLOW_HAS_TBB TRUE)
+  else()
+    message(STATUS "Ricci_flow: TBB not found, the programs run single-threaded")
+  endif()
+endif()
+
+# What the programs link: the package, zlib for .gz meshes, CHOLMOD and TBB if available.
 add_library(Ricci_flow_programs INTERFACE)
 target_link_libraries(Ricci_flow_programs INTERFACE CGAL_Ricci_flow)
 if(ZLIB_FOUND)
@@ -65,6 +82,9 @@ else()
 endif()
 if(RICCI_FLOW_HAS_CHOLMOD)
   target_link_libraries(Ricci_flow_programs INTERFACE Ricci_flow_cholmod)
+endif()
+if(RICCI_FLOW_HAS_TBB)
+  target_link_libraries(Ricci_flow_programs INTERFACE Ricci_flow_tbb)
 endif()
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(Ricci_flow_programs INTERFACE -Wall -Wextra)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages Ricci_flow needs, only those that are missing.
 set -euo pipefail
-PKGS="g++ make cmake libcgal-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev zlib1g-dev libsuitesparse-dev"
+PKGS="g++ make cmake libcgal-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev zlib1g-dev libsuitesparse-dev libtbb-dev"
 missing=""
 for p in $PKGS; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

@@ -11,7 +11,9 @@
 //  - targets reached (free boundary, cones, prescribed boundary curvature, Moebius oracle);
 //  - planar meshes keep their shape; the gradient flow; the visitor; every documented named
 //    parameter; bit-identical results across mesh types and runs; nothing written on failure;
-//  - the disk corpus (../shared/meshes/disk, skipped when absent), with one table line per mesh.
+//  - the disk corpus (../shared/meshes/disk, skipped when absent), with one table line per mesh;
+//  - multithreading (TBB): lengths, angles, curvature, Hessian, the first invalid face and whole
+//    flows bit-identical for 1, the default and 4 threads, and equal to the serial loops.
 
 #include <Eigen/SparseCholesky>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -31,6 +33,11 @@
 #include <Eigen/Dense>
 
 #include "ricci_flow_test.h"
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/global_control.h>
+#include <tbb/task_arena.h>
+#endif
 
 #include <algorithm>
 #include <array>
@@ -1472,6 +1479,248 @@ static void test_user_sparse_solver()
   RF_CHECK(def.analyze(S, false) && !def.factorize(S));
 }
 
+// =============================================================================================
+// 11. multithreading: with TBB, meshes above the parallel threshold compute the lengths, angles,
+// curvature and Hessian in parallel; the results must not depend on the number of threads, must
+// equal the serial loops (those of a build without TBB) bit for bit, and the first invalid face
+// must be the smallest invalid face index
+
+/// what the metric computes at u (the Hessian with a shift and a scale, every 7th vertex fixed)
+struct Metric_values
+{
+  bool valid = false;
+  Index first_invalid = Itr::null();
+  std::vector<double> lengths, angles, half_cot, curvature, hessian;
+  RF::internal::Vertex_scaling_metric::Matrix H;
+  bool operator==(const Metric_values& o) const
+  {
+    return valid == o.valid && first_invalid == o.first_invalid && lengths == o.lengths && angles == o.angles &&
+           half_cot == o.half_cot && curvature == o.curvature && hessian == o.hessian;
+  }
+};
+
+static std::vector<int> every_seventh_fixed(const Itr& itr, int& n_free)
+{
+  std::vector<int> free_index(itr.number_of_vertices(), -1);
+  n_free = 0;
+  for(std::size_t v = 0; v < free_index.size(); ++v) if(v % 7 != 3) free_index[v] = n_free++;
+  return free_index;
+}
+
+static const double HESSIAN_SHIFT = 0.25, HESSIAN_SCALE = 1.5;
+
+static Metric_values metric_values(const Itr& itr, const std::vector<double>& u)
+{
+  RF::internal::Vertex_scaling_metric m(itr);
+  Metric_values r;
+  r.valid = m.evaluate(u);
+  r.first_invalid = m.first_invalid_face();
+  r.lengths = m.lengths();
+  r.angles = m.angles();
+  if(!r.valid) return r;
+  r.curvature = m.curvature();
+  for(Index h = 0; h < Index(itr.number_of_halfedges()); ++h) r.half_cot.push_back(m.half_cot(h));
+  int n_free = 0;
+  const std::vector<int> free_index = every_seventh_fixed(itr, n_free);
+  m.build_pattern(free_index, n_free, r.H);
+  m.assemble(r.H, HESSIAN_SHIFT, HESSIAN_SCALE);
+  r.hessian.assign(r.H.valuePtr(), r.H.valuePtr() + r.H.nonZeros());
+  // once more: assemble() overwrites the values, it does not accumulate
+  m.assemble(r.H, HESSIAN_SHIFT, HESSIAN_SCALE);
+  if(!std::equal(r.hessian.begin(), r.hessian.end(), r.H.valuePtr())) r.hessian.clear();
+  return r;
+}
+
+/// the values against the serial loops of a build without TBB, written out here: curvature =
+/// 2 pi (pi on the boundary) minus the corner angles in increasing corner order; Hessian = shift
+/// on the diagonal plus scale * half cotangent weights scattered halfedge by halfedge in
+/// increasing order; lengths = exp((u_a + u_b)/2) l0
+static void check_against_serial_loops(const std::string& name, const Itr& itr, const std::vector<double>& u,
+                                       const Metric_values& x)
+{
+  RF_CHECK_MSG(x.lengths == lengths_from_u(itr, u), name + ": lengths bit-identical to exp((u_a + u_b)/2) l0");
+  if(!x.valid) return;
+  const std::size_t nv = itr.number_of_vertices(), nh = itr.number_of_halfedges();
+  std::vector<double> k(nv);
+  for(Index v = 0; v < Index(nv); ++v) k[v] = itr.is_boundary_vertex(v) ? PI : 2 * PI;
+  for(Index c = 0; c < Index(nh); ++c) k[itr.origin(c)] -= x.angles[c];
+  RF_CHECK_MSG(k == x.curvature, name + ": curvature bit-identical to the serial sum in corner order");
+  RF_CHECK_MSG(gauss_bonnet_defect(itr, x.curvature) <= gauss_bonnet_tolerance(itr), name + ": Gauss-Bonnet");
+
+  int n_free = 0;
+  const std::vector<int> fi = every_seventh_fixed(itr, n_free);
+  const RF::internal::Vertex_scaling_metric::Matrix& H = x.H;
+  auto slot = [&H](int row, int col) -> int {
+    const int* inner = H.innerIndexPtr();
+    const int* end = inner + H.outerIndexPtr()[col + 1];
+    const int* p = std::lower_bound(inner + H.outerIndexPtr()[col], end, row);
+    return (p != end && *p == row) ? int(p - inner) : -1;
+  };
+  bool slots_ok = H.rows() == n_free && H.cols() == n_free && !x.hessian.empty();
+  std::vector<double> val(std::size_t(H.nonZeros()), 0.0);
+  for(int i = 0; i < n_free && slots_ok; ++i) {
+    const int s = slot(i, i);
+    if(s < 0) slots_ok = false; else val[std::size_t(s)] = HESSIAN_SHIFT;
+  }
+  for(Index h = 0; h < Index(nh) && slots_ok; ++h) {
+    const double w = HESSIAN_SCALE * x.half_cot[h];
+    const int i = fi[itr.origin(h)], j = fi[itr.target(h)];
+    if(i >= 0) val[std::size_t(slot(i, i))] += w;
+    if(j >= 0) val[std::size_t(slot(j, j))] += w;
+    if(i >= 0 && j >= 0 && i != j) {
+      const int s = slot((std::max)(i, j), (std::min)(i, j));
+      if(s < 0) slots_ok = false; else val[std::size_t(s)] -= w;
+    } else if(i >= 0 && i == j) val[std::size_t(slot(i, i))] -= 2 * w;
+  }
+  RF_CHECK_MSG(slots_ok, name + ": the pattern holds every diagonal and edge slot");
+  RF_CHECK_MSG(slots_ok && val == x.hessian, name + ": Hessian bit-identical to the serial scatter in halfedge order");
+  // and it is the cotangent Laplacian: rows sum to the shift, minus what goes to fixed vertices
+  double worst = 0;
+  Eigen::VectorXd ones = Eigen::VectorXd::Ones(n_free), y = H.selfadjointView<Eigen::Lower>() * ones;
+  std::vector<double> to_fixed(std::size_t(n_free), 0.0);
+  for(Index h = 0; h < Index(nh); ++h) {
+    const int i = fi[itr.origin(h)], j = fi[itr.target(h)];
+    if(i >= 0 && j < 0) to_fixed[std::size_t(i)] += HESSIAN_SCALE * x.half_cot[h];
+    if(j >= 0 && i < 0) to_fixed[std::size_t(j)] += HESSIAN_SCALE * x.half_cot[h];
+  }
+  for(int i = 0; i < n_free; ++i) worst = (std::max)(worst, std::abs(y[i] - HESSIAN_SHIFT - to_fixed[std::size_t(i)]));
+  RF_CHECK_MSG(worst <= 1e-9, name + ": Hessian rows sum to the shift plus the weights to fixed vertices, off by " + str(worst));
+}
+
+#ifdef CGAL_LINKED_WITH_TBB
+/// f() with at most one thread, with the default parallelism, and in an arena of 4 threads
+/// (more than this machine may have: the blocks are then interleaved differently)
+template <class F>
+static auto with_thread_counts(const F& f) -> std::array<decltype(f()), 3>
+{
+  std::array<decltype(f()), 3> r;
+  {
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    r[0] = f();
+  }
+  r[1] = f();
+  tbb::task_arena four(4);
+  four.execute([&] { r[2] = f(); });
+  return r;
+}
+#endif
+
+/// the smallest face index whose lengths at u are not those of a triangle (checked here)
+static Index smallest_invalid_face(const Itr& itr, const std::vector<double>& u)
+{
+  const std::vector<double> l = lengths_from_u(itr, u);
+  for(Index f = 0; f < Index(itr.number_of_faces()); ++f) {
+    double a[3], ang[3];
+    for(int c = 0; c < 3; ++c) a[c] = l[itr.edge(Itr::next(3 * f + Index(c)))];
+    if(!triangle_angles(a[0], a[1], a[2], ang)) return f;
+  }
+  return Itr::null();
+}
+
+static void test_multithreading()
+{
+  std::printf("11. multithreading: results independent of the thread count\n");
+  // a bumpy disk above the parallel threshold
+  const RF::Polygon_soup soup = make_bumpy_disk(121, 29);
+  const Itr itr = soup_to_itr(soup);
+  const std::size_t nf = itr.number_of_faces(), nv = itr.number_of_vertices();
+  RF_CHECK(nf >= RF::internal::parallel_face_threshold);
+#ifdef CGAL_LINKED_WITH_TBB
+  RF_CHECK_MSG(RF::internal::runs_in_parallel(nf), "the test mesh takes the parallel path");
+  RF_CHECK(!RF::internal::runs_in_parallel(RF::internal::parallel_face_threshold - 1));
+#else
+  RF_CHECK(!RF::internal::runs_in_parallel(nf));
+#endif
+
+  // a metric far from u = 0 (smooth, of both signs), and the flow's solution
+  std::vector<double> u0(nv);
+  for(Index v = 0; v < Index(nv); ++v) {
+    const std::array<double, 3>& p = soup.points[itr.input_vertex(v)];
+    u0[v] = 0.4 * std::sin(3 * p[0] + 1) * std::cos(2 * p[1]) + 0.2 * p[0];
+  }
+  const Flow_run run = run_free_boundary(itr);
+  RF_CHECK(run.result.status == Status::OK);
+  for(const std::vector<double>* u : { static_cast<const std::vector<double>*>(&u0), &run.u }) {
+    const std::string name = u == &u0 ? "bumpy disk, smooth u" : "bumpy disk, flow solution";
+    const Metric_values x = metric_values(itr, *u);
+    RF_CHECK_MSG(x.valid && x.first_invalid == Itr::null(), name + ": valid metric");
+    check_against_serial_loops(name, itr, *u, x);
+#ifdef CGAL_LINKED_WITH_TBB
+    const std::array<Metric_values, 3> t = with_thread_counts([&] { return metric_values(itr, *u); });
+    RF_CHECK_MSG(t[0] == x && t[1] == x && t[2] == x, name + ": lengths, angles, curvature, Hessian bit-identical for 1, default and 4 threads");
+#endif
+  }
+
+  // invalid metrics: u = -10 on an independent set of vertices breaks the triangle inequality
+  // in every face around them (the two sides at the vertex shrink by e^-5) and nowhere else
+  std::mt19937 rng(5);
+  for(int trial = 0; trial < 4; ++trial) {
+    std::vector<double> u(nv, 0.0);
+    std::vector<char> blocked(nv, 0);
+    const std::size_t lo = trial == 3 ? nv - nv / 50 : nv / 4 + std::size_t(trial) * nv / 8;
+    std::uniform_int_distribution<std::size_t> pick(lo, nv - 1);
+    for(int n = 0; n < 40; ++n) {
+      const Index v = Index(pick(rng));
+      if(blocked[v] || itr.is_boundary_vertex(v)) continue;
+      u[v] = -10;
+      blocked[v] = 1;
+      itr.for_each_outgoing(v, [&](Index h) { blocked[itr.target(h)] = 1; blocked[itr.apex(h)] = 1; });
+    }
+    Index expected = Itr::null();
+    for(Index c = 0; c < Index(itr.number_of_halfedges()); ++c)
+      if(u[itr.origin(c)] < 0) expected = (std::min)(expected, Itr::face(c));
+    const std::string name = "invalid metric " + std::to_string(trial);
+    RF_CHECK_MSG(expected != Itr::null() && smallest_invalid_face(itr, u) == expected,
+                 name + ": the faces at the shrunk vertices are the invalid ones");
+    const Metric_values x = metric_values(itr, u);
+    RF_CHECK_MSG(!x.valid && x.first_invalid == expected,
+                 name + ": first invalid face " + std::to_string(x.first_invalid) + ", the smallest is " + std::to_string(expected));
+    check_against_serial_loops(name, itr, u, x);
+#ifdef CGAL_LINKED_WITH_TBB
+    const std::array<Index, 3> t = with_thread_counts([&] { return metric_values(itr, u).first_invalid; });
+    RF_CHECK_MSG(t[0] == expected && t[1] == expected && t[2] == expected, name + ": same first invalid face for 1, default and 4 threads");
+#endif
+  }
+
+#ifdef CGAL_LINKED_WITH_TBB
+  // the whole flow, on the test mesh and on corpus meshes above the threshold (one of which
+  // fails on an invalid face: the same failure and message whatever the thread count)
+  struct Outcome
+  {
+    Status status = Status::OK;
+    std::string message;
+    std::size_t iterations = 0;
+    std::vector<double> u, lengths;
+    bool operator==(const Outcome& o) const
+    { return status == o.status && message == o.message && iterations == o.iterations && u == o.u && lengths == o.lengths; }
+  };
+  auto outcome = [](const Itr& m) {
+    const Flow_run r = run_free_boundary(m);
+    Outcome o;
+    o.status = r.result.status; o.message = r.result.message; o.iterations = r.result.iterations;
+    o.u = r.u; o.lengths = r.lengths;
+    return o;
+  };
+  {
+    const std::array<Outcome, 3> t = with_thread_counts([&] { return outcome(itr); });
+    RF_CHECK_MSG(t[0].status == Status::OK && t[0].u == run.u, "bumpy disk flow: 1 thread gives the default run's result");
+    RF_CHECK_MSG(t[0] == t[1] && t[0] == t[2], "bumpy disk flow: u, lengths, iterations bit-identical for 1, default and 4 threads");
+  }
+  const std::string dir = ricci_flow_test::shared_meshes();
+  if(dir.empty()) { ricci_flow_test::skip("corpus meshes for the thread-count comparison (../shared/meshes absent)"); return; }
+  for(const char* file : { "disk/bff_face.obj", "disk/cgal_mannequin-devil.off" }) {
+    const Itr m = soup_to_itr(read_soup(dir + "/" + file));
+    RF_CHECK(RF::internal::runs_in_parallel(m.number_of_faces()));
+    const std::array<Outcome, 3> t = with_thread_counts([&] { return outcome(m); });
+    RF_CHECK_MSG(t[0] == t[1] && t[0] == t[2], std::string(file) + ": status, message, u, lengths bit-identical for 1, default and 4 threads");
+    std::printf("  %s %zu faces: %s%s\n", file, m.number_of_faces(), RF::status_name(t[0].status),
+                t[0].status == Status::OK ? "" : (" (" + t[0].message + ")").c_str());
+  }
+#else
+  ricci_flow_test::skip("thread-count comparisons (built without TBB)");
+#endif
+}
+
 int main()
 {
   const auto t0 = std::chrono::steady_clock::now();
@@ -1504,6 +1753,7 @@ int main()
   test_failure_leaves_outputs<Polyhedron>("Polyhedron_3");
   test_corpus();
   test_user_sparse_solver();
+  test_multithreading();
   std::printf("total %.1f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   return ricci_flow_test::finish();
 }

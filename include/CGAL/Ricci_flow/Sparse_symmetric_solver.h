@@ -62,8 +62,9 @@ public:
 \cgalModels `Sparse_symmetric_solver`
 
 The default solver: Eigen's SimplicialLDLT (AMD ordering), or CHOLMOD's supernodal LL^T for
-positive definite matrices when `CGAL_RICCI_FLOW_USE_CHOLMOD` is defined (the CMake target defines
-it when SuiteSparse is found).
+positive definite matrices of at least 200000 rows when `CGAL_RICCI_FLOW_USE_CHOLMOD` is defined
+(the CMake target defines it when SuiteSparse is found; below that size the simplicial
+factorization was measured faster).
 */
 class Sparse_cholesky_solver : public Sparse_symmetric_solver
 {

@@ -36,7 +36,9 @@ public:
   bool analyze(const Matrix& A, bool indefinite = false)
   {
 #ifdef CGAL_RICCI_FLOW_USE_CHOLMOD
-    use_cholmod_ = !indefinite;
+    // supernodal Cholesky pays off on large matrices only (measured with Debian's reference BLAS:
+    // slower than SimplicialLDLT at 68k unknowns, about 1.6 times faster at 500k)
+    use_cholmod_ = !indefinite && A.rows() >= cholmod_threshold;
     if(use_cholmod_) {
       cholmod_.cholmod().print = 0; // a library never prints: failures are reported by info()
       cholmod_.analyzePattern(A);
@@ -94,6 +96,9 @@ public:
 #endif
     return "Eigen SimplicialLDLT";
   }
+
+  /// matrices with at least this many rows use CHOLMOD (when compiled in and definite)
+  static constexpr Eigen::Index cholmod_threshold = 200000;
 
 private:
 #ifdef CGAL_RICCI_FLOW_USE_CHOLMOD

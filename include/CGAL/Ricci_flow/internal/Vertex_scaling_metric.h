@@ -9,6 +9,17 @@
 // Euclidean vertex scaling on an intrinsic triangulation: l_ij = exp((u_i + u_j)/2) l0_ij,
 // corner angles, curvature and the Hessian (cotangent Laplacian) assembled into a fixed sparse
 // pattern. Flat arrays only; nothing here depends on the input mesh type.
+//
+// Multithreading: with CGAL_LINKED_WITH_TBB, triangulations of at least
+// `parallel_face_threshold` faces update the lengths (per edge), the angles and the validity
+// (per face) and the curvature (per vertex) with tbb::parallel_for. Every output value is written
+// by one task only and computed by the same operations in the same order as in the serial loops
+// (the curvature gathers the corner angles of each vertex in increasing corner order, the order
+// of the serial scatter), so the results are bit-identical whatever the number of threads, and
+// identical to a build without TBB. The first invalid face is the smallest invalid face index in
+// both cases. The Hessian assembly stays serial: a deterministic gather needs per-slot term
+// tables, and building them (once per pattern, 5 ms on 136k faces) cost more than the parallel
+// assembly saved in a Newton solve of a few steps (0.4 ms per assembly with 2 threads).
 
 #include <CGAL/Ricci_flow/Intrinsic_triangulation.h>
 #include <CGAL/Ricci_flow/internal/euclidean_triangle.h>
@@ -16,14 +27,51 @@
 #include <CGAL/Ricci_flow/internal/Sparse_cholesky.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <vector>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
 
 namespace CGAL {
 namespace Ricci_flow {
 namespace internal {
 
 constexpr double pi = 3.14159265358979323846;
+
+/// the number of faces from which the metric computations run in parallel (with TBB)
+constexpr std::size_t parallel_face_threshold = 20000;
+
+/// calls `f(begin, end)` on blocks covering [0, n): in parallel with TBB when `parallel`, else
+/// once on the whole range
+template <class F>
+void for_each_block(std::size_t n, bool parallel, const F& f)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  if(parallel) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 2048),
+                      [&f](const tbb::blocked_range<std::size_t>& r) { f(r.begin(), r.end()); });
+    return;
+  }
+#else
+  (void)parallel;
+#endif
+  if(n > 0) f(std::size_t(0), n);
+}
+
+/// true when the metric computations of a triangulation with `faces` faces run in parallel
+inline bool runs_in_parallel(std::size_t faces)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  return faces >= parallel_face_threshold;
+#else
+  (void)faces;
+  return false;
+#endif
+}
 
 class Vertex_scaling_metric
 {
@@ -33,40 +81,82 @@ public:
 
   explicit Vertex_scaling_metric(const Intrinsic_triangulation& itr)
     : itr_(itr), length_(itr.number_of_edges()), angle_(itr.number_of_halfedges()),
-      cot_(itr.number_of_halfedges()), curvature_(itr.number_of_vertices())
-  {}
+      cot_(itr.number_of_halfedges()), curvature_(itr.number_of_vertices()),
+      parallel_(runs_in_parallel(itr.number_of_faces()))
+  {
+    update_connectivity();
+  }
+
+  /// rebuilds the tables that depend on the connectivity of the triangulation (the corners of
+  /// each vertex, for the parallel curvature); to be called after it changed (edge flips), before
+  /// the next evaluation. `build_pattern()` calls it.
+  void update_connectivity()
+  {
+    vertex_corner_begin_.clear(); vertex_corner_.clear();
+    if(!parallel_) return;
+    // counting sort of the corners by vertex; within a vertex, in increasing corner order
+    const std::size_t nv = itr_.number_of_vertices(), nh = itr_.number_of_halfedges();
+    vertex_corner_begin_.assign(nv + 1, 0);
+    for(Index c = 0; c < Index(nh); ++c) ++vertex_corner_begin_[itr_.origin(c) + 1];
+    for(std::size_t v = 0; v < nv; ++v) vertex_corner_begin_[v + 1] += vertex_corner_begin_[v];
+    vertex_corner_.resize(nh);
+    std::vector<Index> fill(vertex_corner_begin_.begin(), vertex_corner_begin_.end() - 1);
+    for(Index c = 0; c < Index(nh); ++c) vertex_corner_[fill[itr_.origin(c)]++] = c;
+  }
 
   /// lengths, exact validity of every face, angles and curvature at u; false if a face is invalid
   /// (the arrays are then partially updated)
   bool evaluate(const std::vector<double>& u)
   {
-    const std::size_t ne = itr_.number_of_edges();
-    for(Index e = 0; e < Index(ne); ++e) {
-      const Index h = itr_.edge_halfedge(e);
-      length_[e] = std::exp(0.5 * (u[itr_.origin(h)] + u[itr_.target(h)])) * itr_.length(e);
-    }
+    for_each_block(itr_.number_of_edges(), parallel_, [this, &u](std::size_t b, std::size_t e) {
+      for(Index i = Index(b); i < Index(e); ++i) {
+        const Index h = itr_.edge_halfedge(i);
+        length_[i] = std::exp(0.5 * (u[itr_.origin(h)] + u[itr_.target(h)])) * itr_.length(i);
+      }
+    });
     return evaluate_angles();
   }
 
-  /// angles and curvature of the current lengths (set by evaluate() or set_lengths())
+  /// angles and curvature of the current lengths (set by evaluate() or set_lengths()); false if a
+  /// face is invalid: `first_invalid_face()` is then the smallest invalid face index, the angles
+  /// are partially updated and the curvature is not
   bool evaluate_angles()
   {
     const std::size_t nf = itr_.number_of_faces();
-    first_invalid_face_ = Intrinsic_triangulation::null();
-    for(Index f = 0; f < Index(nf); ++f) {
-      double l[3];
-      // l[k] = length opposite corner 3f+k = edge of halfedge next(3f+k)
-      for(int k = 0; k < 3; ++k) l[k] = length_[itr_.edge(Intrinsic_triangulation::next(3 * f + Index(k)))];
-      Euclidean_triangle_angles t;
-      if(!is_valid_euclidean_triangle(l[0], l[1], l[2]) || !euclidean_triangle_angles(l, t)) {
-        first_invalid_face_ = f;
-        return false;
+    // the smallest invalid face found so far: a block stops at its first invalid face and is
+    // skipped when it starts after one, so every face below the final minimum is examined
+    std::atomic<Index> bad(Intrinsic_triangulation::null());
+    for_each_block(nf, parallel_, [this, &bad](std::size_t b, std::size_t e) {
+      if(bad.load(std::memory_order_relaxed) < Index(b)) return;
+      for(Index f = Index(b); f < Index(e); ++f) {
+        double l[3];
+        // l[k] = length opposite corner 3f+k = edge of halfedge next(3f+k)
+        for(int k = 0; k < 3; ++k) l[k] = length_[itr_.edge(Intrinsic_triangulation::next(3 * f + Index(k)))];
+        Euclidean_triangle_angles t;
+        if(!is_valid_euclidean_triangle(l[0], l[1], l[2]) || !euclidean_triangle_angles(l, t)) {
+          Index cur = bad.load(std::memory_order_relaxed);
+          while(f < cur && !bad.compare_exchange_weak(cur, f, std::memory_order_relaxed)) {}
+          return;
+        }
+        for(int k = 0; k < 3; ++k) { angle_[3 * f + k] = t.angle[k]; cot_[3 * f + k] = t.cot[k]; }
       }
-      for(int k = 0; k < 3; ++k) { angle_[3 * f + k] = t.angle[k]; cot_[3 * f + k] = t.cot[k]; }
-    }
+    });
+    first_invalid_face_ = bad.load();
+    if(first_invalid_face_ != Intrinsic_triangulation::null()) return false;
     const std::size_t nv = itr_.number_of_vertices();
-    for(Index v = 0; v < Index(nv); ++v) curvature_[v] = itr_.is_boundary_vertex(v) ? pi : 2 * pi;
-    for(Index c = 0; c < Index(3 * nf); ++c) curvature_[itr_.origin(c)] -= angle_[c];
+    if(!parallel_) {
+      for(Index v = 0; v < Index(nv); ++v) curvature_[v] = itr_.is_boundary_vertex(v) ? pi : 2 * pi;
+      for(Index c = 0; c < Index(3 * nf); ++c) curvature_[itr_.origin(c)] -= angle_[c];
+      return true;
+    }
+    // the same subtractions per vertex, in the same (increasing corner) order, gathered
+    for_each_block(nv, true, [this](std::size_t b, std::size_t e) {
+      for(Index v = Index(b); v < Index(e); ++v) {
+        double k = itr_.is_boundary_vertex(v) ? pi : 2 * pi;
+        for(Index i = vertex_corner_begin_[v]; i < vertex_corner_begin_[v + 1]; ++i) k -= angle_[vertex_corner_[i]];
+        curvature_[v] = k;
+      }
+    });
     return true;
   }
 
@@ -111,6 +201,7 @@ public:
       const int i = free_index[itr_.origin(h)], j = free_index[itr_.target(h)];
       if(i >= 0 && j >= 0 && i != j) off_slot_[h] = slot((std::max)(i, j), (std::min)(i, j));
     }
+    update_connectivity();
   }
 
   /// H <- identity_shift * I + scale * (Hessian of the current metric), values only
@@ -147,6 +238,8 @@ private:
   std::vector<double> length_, angle_, cot_, curvature_;
   Index first_invalid_face_ = Intrinsic_triangulation::null();
   std::vector<int> free_index_, diag_slot_, off_slot_;
+  bool parallel_;
+  std::vector<Index> vertex_corner_begin_, vertex_corner_; // corners per vertex, increasing (parallel only)
 };
 
 } // namespace internal

@@ -74,7 +74,7 @@ public:
     notify_start(0, 0.0, err, u);
     if(n_free_ == 0) return finish(r, err <= settings_.accuracy ? Status::OK : Status::NOT_CONVERGED, "", u);
     metric_.build_pattern(free_index_, n_free_, A_);
-    if(!solver_.analyze(A_, cyclic_)) return finish(r, Status::SOLVER_FAILED, " (symbolic analysis)", u);
+    if(!solver_.analyze(A_, false)) return finish(r, Status::SOLVER_FAILED, " (symbolic analysis)", u);
     return settings_.method == Flow_method::NEWTON ? newton(r, u, err) : gradient_flow(r, u, err);
   }
 
@@ -171,26 +171,15 @@ private:
   }
   /// factors the preconditioner at the current metric. Without a cyclic boundary: the operator
   /// itself (positive definite). For the Riemann map, whose operator J = A + w w^T is indefinite
-  /// away from the solution: `full == false` factors shift I + scale H without the boundary terms
-  /// (positive definite; the first step, from the cotangent Laplacian of the input), `full ==
-  /// true` factors the sparse part A (LDL^T, indefinite in the scale direction) and adds w w^T by
-  /// Sherman-Morrison, i.e. J itself at this metric, positive definite near the solution.
-  /// MINRES checks that the preconditioner is positive definite and the caller falls back.
-  bool factor_now(Flow_result& r, double shift, double scale, bool full = false)
+  /// away from the solution: shift I + scale H without the boundary terms (positive definite;
+  /// MINRES runs on the true J). Measured on the corpus and the 0.5M/1M-face disks: factoring
+  /// J itself instead (LDL^T of the indefinite sparse part plus w w^T by Sherman-Morrison) saves
+  /// inner iterations but not time, and rules out CHOLMOD's Cholesky.
+  bool factor_now(Flow_result& r, double shift, double scale)
   {
     ++r.factorizations;
     fresh_ = true;
-    sherman_morrison_ = false;
     if(!cyclic_) return solver_.factorize(A_);
-    if(full && solver_.factorize(A_)) {
-      wf_ = w_;
-      ++r.linear_solves;
-      if(solver_.solve(wf_, zwf_)) {
-        const double den = 1 + wf_.dot(zwf_);
-        if(std::isfinite(den) && std::abs(den) > 1e-12) { sm_den_ = den; sherman_morrison_ = true; return true; }
-      }
-      ++r.factorizations; // the full factor is unusable: fall back to the Laplacian
-    }
     F_ = A_;
     metric_.assemble(F_, shift, scale);
     return solver_.factorize(F_);
@@ -199,7 +188,6 @@ private:
   {
     ++r.linear_solves;
     if(!solver_.solve(x, y)) return false;
-    if(sherman_morrison_) y -= zwf_ * (wf_.dot(y) / sm_den_);
     return true;
   }
   /// preconditioned MINRES (symmetric, possibly indefinite operator; positive definite
@@ -287,8 +275,6 @@ private:
     const std::size_t cap = settings_.iteration_cap();
     int blocked = 0; // consecutive iterations whose step was cut short by an invalid face
     bool need_factor = true;
-    bool use_full = false;
-    const bool full_allowed = cyclic_;
     const int max_inner = 40;
     while(true) {
       if(err <= settings_.accuracy) return finish(r, Status::OK, "", u);
@@ -301,7 +287,7 @@ private:
       assemble_operator(0.0, 1.0);
       fresh_ = false;
       if(need_factor) {
-        if(!factor_now(r, 0.0, 1.0, use_full)) return finish(r, Status::SOLVER_FAILED, " (the Newton matrix is not positive definite)", u);
+        if(!factor_now(r, 0.0, 1.0)) return finish(r, Status::SOLVER_FAILED, " (the Newton matrix is not positive definite)", u);
         need_factor = false;
       }
       residual(b);
@@ -314,19 +300,15 @@ private:
       int its = 0;
       auto inner = [&]() { return cyclic_ ? minres(r, b, d, tol, 2 * max_inner, its) : pcg(r, b, d, tol, max_inner, its); };
       if(!inner()) {
-        if(fresh_ && !sherman_morrison_) return finish(r, Status::SOLVER_FAILED, " (the Newton system could not be solved)", u);
-        use_full = use_full && !sherman_morrison_; // a full factor that failed is not tried again
-        if(!factor_now(r, 0.0, 1.0, false)) return finish(r, Status::SOLVER_FAILED, " (the Newton matrix is not positive definite)", u);
+        if(fresh_) return finish(r, Status::SOLVER_FAILED, " (the Newton system could not be solved)", u);
+        if(!factor_now(r, 0.0, 1.0)) return finish(r, Status::SOLVER_FAILED, " (the Newton matrix is not positive definite)", u);
         if(!inner()) return finish(r, Status::SOLVER_FAILED, " (the Newton system could not be solved)", u);
       }
       if(cyclic_) {
         // the Riemann map's functional is not convex away from the solution: a line search on
         // the merit |goal - k|^2 of the free vertices (a descent direction for any accurate
         // enough Newton direction); it is computed from residuals, not energy differences
-        // after the first step (from the input's Laplacian), refactor once with the full
-        // operator, then only when the inner iterations grow again
-        if(r.iterations == 0 && full_allowed) { use_full = true; need_factor = true; }
-        else if(its > 12) need_factor = true;
+        if(its > 12) need_factor = true; // the old factor no longer preconditions well
         const double m0 = b.squaredNorm();
         double t = 1.0;
         bool accepted = false, hit_invalid = false;
@@ -473,9 +455,7 @@ private:
   int n_free_ = 0;
   Index bad_face_ = Intrinsic_triangulation::null(); // last face found invalid by a trial step
   Sparse_cholesky::Matrix A_, F_;
-  Vector w_, wf_, zwf_;           // rank-one term now, and at the last full factorization
-  double sm_den_ = 1;
-  bool sherman_morrison_ = false; // the factor is of the full Riemann-map operator
+  Vector w_;
   bool fresh_ = false;
   Sparse_cholesky_solver own_solver_;
   Sparse_symmetric_solver& solver_;
