@@ -14,6 +14,7 @@
 #include <CGAL/Ricci_flow/check_polygon_soup.h>
 #include <CGAL/Ricci_flow/Intrinsic_triangulation.h>
 #include <CGAL/Ricci_flow/make_intrinsic_triangulation.h>
+#include <CGAL/Ricci_flow/flip_to_delaunay.h>
 #include <CGAL/Ricci_flow/parameters.h>
 #include <CGAL/Ricci_flow/Flow_result.h>
 #include <CGAL/Ricci_flow/Sparse_symmetric_solver.h>

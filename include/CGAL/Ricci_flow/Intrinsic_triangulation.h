@@ -45,7 +45,11 @@ vertex `origin(c)`, and the edge opposite it is `next(c)`.
 indexed the same way (lambda-lengths, scheme coefficients, constrained flags).
 
 <b>Correspondence.</b> `input_vertex(v)` is the index of `v` in the input vertex order, and
-`input_face(f)` the index of the input face that `f` was built from (valid until the first flip).
+`input_face(f)` the index of the input face that `f` was built from (valid until the first flip:
+see `has_flips()`).
+
+<b>Flips.</b> `flip_edge(e)` turns an interior edge inside the quadrilateral of its two faces; face
+and edge indices are kept, only the connectivity changes.
 
 The class does not keep a reference to the input; it never modifies it.
 */
@@ -134,6 +138,7 @@ public:
   /// removes everything
   void clear()
   {
+    has_flips_ = false;
     origin_.clear(); twin_.clear(); edge_.clear(); edge_halfedge_.clear(); length_.clear();
     vertex_halfedge_.clear(); is_boundary_vertex_.clear(); input_vertex_.clear(); input_face_.clear();
   }
@@ -209,6 +214,70 @@ public:
     }
     return loops;
   }
+
+  /*!
+  flips the interior edge `e`. With `h = edge_halfedge(e)` going from `i` to `j` in face
+  `A = face(h)` = (i, j, k) and `twin(h)` in face `B` = (j, i, l), the edge is turned
+  counter-clockwise inside the quadrilateral (i, l, j, k): afterwards `h` goes from `k` to `l` in
+  face `A` = (k, l, j), `twin(h)` from `l` to `k` in face `B` = (l, k, i); the four sides of the
+  quadrilateral keep their edge indices and their outer twins. Face and edge indices are kept,
+  `edge_halfedge(e)` is still `h`, and `vertex_halfedge()` stays valid (boundary vertices keep
+  their outgoing boundary halfedge). Multi-edges and self-loops may result; that is allowed.
+
+  Only the connectivity changes: `length(e)` is not updated (the caller owns the metric, see
+  `flip_to_delaunay()`), and `input_face()` loses its meaning (`has_flips()` becomes true).
+
+  \return false, and nothing changes, if `e` is a boundary edge, if its two halfedges lie in the
+  same face, or if an end point of `e` is an interior vertex of degree 2 (the flip would leave it
+  with a single edge inside a face).
+  */
+  bool flip_edge(Index e)
+  {
+    const Index h = edge_halfedge_[e];
+    const Index t = twin_[h];
+    if(t == null() || face(h) == face(t)) return false;
+    const Index hn = next(h), hp = prev(h), tn = next(t), tp = prev(t);
+    if(twin_[hn] == tp || twin_[hp] == tn) return false; // j resp. i has degree 2
+    const Index i = origin_[h], j = origin_[t], k = origin_[hp], l = origin_[tp];
+
+    // the four sides move: hn (j->k) -> hp, hp (k->i) -> tn, tn (i->l) -> tp, tp (l->j) -> hn;
+    // the diagonal's halfedges h (i->j) and t (j->i) are replaced, for their origins, by tp and hp
+    const Index side[4] = { hn, hp, tn, tp };
+    const Index dest[4] = { hp, tn, tp, hn };
+    auto moved = [&](Index g) -> Index {
+      for(int s = 0; s < 4; ++s) if(side[s] == g) return dest[s];
+      if(g == h) return tp;
+      if(g == t) return hp;
+      return g;
+    };
+    Index new_twin[4], new_edge[4], old_edge_halfedge[4];
+    for(int s = 0; s < 4; ++s) {
+      const Index g = twin_[side[s]];
+      new_twin[s] = (g == null()) ? null() : moved(g);
+      new_edge[s] = edge_[side[s]];
+      old_edge_halfedge[s] = edge_halfedge_[edge_[side[s]]];
+    }
+    for(int s = 0; s < 4; ++s) {
+      const Index d = dest[s];
+      twin_[d] = new_twin[s];
+      edge_[d] = new_edge[s];
+      if(new_twin[s] != null()) twin_[new_twin[s]] = d; // outer twins (and sides glued to sides)
+      if(old_edge_halfedge[s] == side[s]) edge_halfedge_[new_edge[s]] = d;
+    }
+    origin_[h] = k; origin_[hn] = l; origin_[hp] = j;
+    origin_[t] = l; origin_[tn] = k; origin_[tp] = i;
+    const Index vs[4] = { i, j, k, l };
+    for(int a = 0; a < 4; ++a) { // each distinct vertex once (i, j, k, l need not be distinct)
+      bool repeated = false;
+      for(int b = 0; b < a; ++b) repeated = repeated || vs[b] == vs[a];
+      if(!repeated) vertex_halfedge_[vs[a]] = moved(vertex_halfedge_[vs[a]]);
+    }
+    has_flips_ = true;
+    return true;
+  }
+
+  /// true once `flip_edge()` succeeded (until `build()` or `clear()`): `input_face()` is then meaningless
+  bool has_flips() const { return has_flips_; }
   /// @}
 
   /// \name Metric and correspondence
@@ -230,6 +299,7 @@ private:
   std::vector<char> is_boundary_vertex_; // per vertex
   std::vector<Index> input_vertex_;      // per vertex
   std::vector<Index> input_face_;        // per face
+  bool has_flips_ = false;
 };
 
 } // namespace Ricci_flow

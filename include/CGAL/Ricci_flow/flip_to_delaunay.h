@@ -1,0 +1,244 @@
+// Copyright (c) 2026 Ricci_flow contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s): Ricci_flow developers
+
+#ifndef CGAL_RICCI_FLOW_FLIP_TO_DELAUNAY_H
+#define CGAL_RICCI_FLOW_FLIP_TO_DELAUNAY_H
+
+/// \file flip_to_delaunay.h
+/// Intrinsic Delaunay flips: the exact Delaunay test of an edge, and flipping to Delaunay with
+/// Ptolemy (conformal) or Euclidean (isometric) flips.
+
+#include <CGAL/Ricci_flow/Intrinsic_triangulation.h>
+#include <CGAL/Ricci_flow/Status.h>
+#include <CGAL/Ricci_flow/internal/delaunay_predicate.h>
+#include <CGAL/Ricci_flow/internal/exact_predicates.h>
+
+#include <cmath>
+#include <cstddef>
+#include <deque>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Ricci_flow {
+
+/*!
+\ingroup PkgRicciFlowRef
+How a flip sets the length of the new diagonal kl of the quadrilateral (i, l, j, k).
+*/
+enum class Flip_rule
+{
+  /// `l_kl = (l_ik l_jl + l_il l_jk) / l_ij`: keeps the discrete conformal class (Penner
+  /// coordinates of the decorated hyperbolic metric), commutes with vertex scaling; the one to
+  /// use inside a vertex-scaling flow. Changes the Euclidean metric unless the quad is cyclic.
+  PTOLEMY,
+  /// the distance of k and l in the planar layout of the two triangles: keeps the metric (angle
+  /// sums, curvature); needs valid triangles and a convex quad (true for a non-Delaunay edge)
+  EUCLIDEAN
+};
+
+/// \ingroup PkgRicciFlowRef
+/// The outcome of `flip_to_delaunay()`.
+struct Flip_result
+{
+  Status status = Status::OK; ///< `OK` iff every edge is Delaunay at the end
+  std::string message;        ///< empty for `OK`, otherwise what stopped the flips
+  std::size_t flips = 0;      ///< number of flips done (also when the status is not `OK`)
+};
+
+namespace internal {
+
+/// the five lengths of the quad of interior edge e: l_ik, l_jk (face of h), l_il, l_jl (face of twin), l_ij
+inline void quad_lengths(const Intrinsic_triangulation& itr, const std::vector<double>& lengths,
+                         Intrinsic_triangulation::Index e, double out[5])
+{
+  typedef Intrinsic_triangulation Itr;
+  const Itr::Index h = itr.edge_halfedge(e), t = itr.twin(h);
+  out[0] = lengths[itr.edge(Itr::prev(h))]; // k -> i
+  out[1] = lengths[itr.edge(Itr::next(h))]; // j -> k
+  out[2] = lengths[itr.edge(Itr::next(t))]; // i -> l
+  out[3] = lengths[itr.edge(Itr::prev(t))]; // l -> j
+  out[4] = lengths[e];
+}
+
+/// 4A of a triangle with sides (a, b, c), Kahan's ordering; NaN-free, 0 if not a triangle
+inline double four_area(double a, double b, double c)
+{
+  if(a < b) std::swap(a, b);
+  if(b < c) std::swap(b, c);
+  if(a < b) std::swap(a, b);
+  const double f = (a + (b + c)) * (c - (a - b)) * (c + (a - b)) * (a + (b - c));
+  return f > 0 ? std::sqrt(f) : 0.0;
+}
+
+/// distance of k and l after laying out (i, j, k) above and (j, i, l) below the segment ij;
+/// a negative value if a face is not a valid triangle
+inline double euclidean_flip_length(const double q[5])
+{
+  const double l_ik = q[0], l_jk = q[1], l_il = q[2], l_jl = q[3], l_ij = q[4];
+  if(!is_valid_euclidean_triangle(l_ij, l_jk, l_ik) || !is_valid_euclidean_triangle(l_ij, l_jl, l_il)) return -1;
+  const double xk = (l_ij * l_ij + l_ik * l_ik - l_jk * l_jk) / (2 * l_ij);
+  const double yk = four_area(l_ij, l_jk, l_ik) / (2 * l_ij);
+  const double xl = (l_ij * l_ij + l_il * l_il - l_jl * l_jl) / (2 * l_ij);
+  const double yl = four_area(l_ij, l_jl, l_il) / (2 * l_ij);
+  return std::hypot(xk - xl, yk + yl);
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgRicciFlowRef
+true iff the edge `e` is Delaunay for the per-edge `lengths` (indexed like the edges of `itr`):
+boundary edges always are; for an interior edge ij between the faces (i, j, k) and (j, i, l),
+iff
+  (l_ik^2 + l_jk^2 - l_ij^2) / (l_ik l_jk) + (l_il^2 + l_jl^2 - l_ij^2) / (l_il l_jl) >= 0,
+decided exactly on the double lengths (interval filter, rational fallback, no square roots).
+For Euclidean triangles this is alpha_k + alpha_l <= pi; the test is defined, and is the
+Delaunay test of Penner's lambda-lengths, also when a triangle inequality fails. Ties (= 0,
+a cyclic quad) count as Delaunay.
+\pre lengths are positive and finite.
+*/
+inline bool is_delaunay_edge(const Intrinsic_triangulation& itr, const std::vector<double>& lengths,
+                             Intrinsic_triangulation::Index e)
+{
+  if(itr.is_boundary_edge(e)) return true;
+  double q[5];
+  internal::quad_lengths(itr, lengths, e, q);
+  return internal::delaunay_sign(q[0], q[1], q[2], q[3], q[4]) != CGAL::NEGATIVE;
+}
+
+/// \ingroup PkgRicciFlowRef
+/// true iff every edge is Delaunay (`is_delaunay_edge()`)
+inline bool is_delaunay(const Intrinsic_triangulation& itr, const std::vector<double>& lengths)
+{
+  for(Intrinsic_triangulation::Index e = 0; e < Intrinsic_triangulation::Index(itr.number_of_edges()); ++e)
+    if(!is_delaunay_edge(itr, lengths, e)) return false;
+  return true;
+}
+
+/*!
+\ingroup PkgRicciFlowRef
+flips the interior edge `e` (`Intrinsic_triangulation::flip_edge()`) and sets `lengths[e]` to the
+length of the new diagonal by `rule`. Returns false, changing nothing, if the triangulation
+refuses the flip, or, for `Flip_rule::EUCLIDEAN`, if a face of the quad or of the result is not
+a valid triangle (a non-convex quad).
+*/
+inline bool flip_edge(Intrinsic_triangulation& itr, std::vector<double>& lengths,
+                      Intrinsic_triangulation::Index e, Flip_rule rule = Flip_rule::PTOLEMY)
+{
+  if(itr.is_boundary_edge(e)) return false;
+  double q[5];
+  internal::quad_lengths(itr, lengths, e, q);
+  double l_kl;
+  if(rule == Flip_rule::PTOLEMY) {
+    l_kl = (q[0] * q[3] + q[2] * q[1]) / q[4];
+  } else {
+    l_kl = internal::euclidean_flip_length(q);
+    // the new faces (k, l, j) and (l, k, i) must be triangles
+    if(!(l_kl > 0) || !internal::is_valid_euclidean_triangle(l_kl, q[3], q[1]) ||
+       !internal::is_valid_euclidean_triangle(l_kl, q[0], q[2])) return false;
+  }
+  if(!(l_kl > 0) || !std::isfinite(l_kl)) return false;
+  if(!itr.flip_edge(e)) return false;
+  lengths[e] = l_kl;
+  return true;
+}
+
+/*!
+\ingroup PkgRicciFlowRef
+flips `itr` to an intrinsic Delaunay triangulation of the per-edge `lengths` (indexed like the
+edges of `itr`, updated in place), with the exact test of `is_delaunay_edge()`: only strict
+violations are flipped.
+
+<b>Algorithm.</b> A pass starts from a queue of edges (all interior edges in the first pass),
+pops an edge, flips it (`flip_edge()` with `rule`) if it is not Delaunay, and queues the four
+sides of its quad. When the queue is empty, every edge is tested again; the edges still not
+Delaunay (flips that were refused) seed the next pass. A pass that flips nothing ends the
+function.
+
+<b>Flip cap.</b> A pass does at most `max_flips_per_pass` flips (0 means 10 times the number of
+edges; in exact arithmetic Ptolemy and Euclidean flips to Delaunay terminate, the cap guards
+against cycles caused by rounded lengths); and there are at most 16 passes. Reaching either limit
+returns `Status::NOT_CONVERGED` with a message starting "flip cap reached"; the triangulation is
+then valid but not Delaunay.
+
+\return `Flip_result::status`: `OK` iff `is_delaunay(itr, lengths)` holds at the end;
+`INVALID_PARAMETER` if `lengths` has the wrong size or a length is not positive and finite
+(nothing is flipped); `NOT_CONVERGED` at the flip cap, or if a non-Delaunay edge cannot be flipped
+(an end point of degree 2, or for `Flip_rule::EUCLIDEAN` a face that is not a triangle).
+`Flip_result::flips` counts the flips done.
+
+After a flip, `itr.input_face()` is meaningless (`itr.has_flips()`), and `itr.length()` is not
+updated: `lengths` is the metric.
+*/
+inline Flip_result flip_to_delaunay(Intrinsic_triangulation& itr, std::vector<double>& lengths,
+                                    std::size_t max_flips_per_pass = 0, Flip_rule rule = Flip_rule::PTOLEMY)
+{
+  typedef Intrinsic_triangulation Itr;
+  typedef Itr::Index Index;
+  Flip_result r;
+  const std::size_t ne = itr.number_of_edges();
+  if(lengths.size() != ne) {
+    r.status = Status::INVALID_PARAMETER;
+    r.message = "flip_to_delaunay: " + std::to_string(lengths.size()) + " lengths for " + std::to_string(ne) + " edges";
+    return r;
+  }
+  for(std::size_t e = 0; e < ne; ++e)
+    if(!(lengths[e] > 0) || !std::isfinite(lengths[e])) {
+      r.status = Status::INVALID_PARAMETER;
+      r.message = "flip_to_delaunay: the length of edge " + std::to_string(e) + " is not positive and finite";
+      return r;
+    }
+  const std::size_t cap = max_flips_per_pass > 0 ? max_flips_per_pass : 10 * ne;
+  const int max_passes = 16;
+
+  std::vector<char> queued(ne, 0);
+  std::deque<Index> queue;
+  auto push = [&](Index e) {
+    if(!queued[e] && !itr.is_boundary_edge(e)) { queued[e] = 1; queue.push_back(e); }
+  };
+  for(Index e = 0; e < Index(ne); ++e) push(e);
+
+  for(int pass = 0; pass < max_passes; ++pass) {
+    std::size_t flips_in_pass = 0;
+    while(!queue.empty()) {
+      const Index e = queue.front();
+      queue.pop_front();
+      queued[e] = 0;
+      if(is_delaunay_edge(itr, lengths, e)) continue;
+      if(flips_in_pass == cap) {
+        r.status = Status::NOT_CONVERGED;
+        r.message = "flip cap reached: " + std::to_string(cap) + " flips in pass " + std::to_string(pass + 1) +
+                    " and edges are still not Delaunay";
+        return r;
+      }
+      if(!flip_edge(itr, lengths, e, rule)) continue; // retried after the pass
+      ++flips_in_pass;
+      ++r.flips;
+      const Index h = itr.edge_halfedge(e), t = itr.twin(h);
+      push(itr.edge(Itr::next(h))); push(itr.edge(Itr::prev(h)));
+      push(itr.edge(Itr::next(t))); push(itr.edge(Itr::prev(t)));
+    }
+    Index first_bad = Itr::null();
+    for(Index e = 0; e < Index(ne); ++e)
+      if(!is_delaunay_edge(itr, lengths, e)) { if(first_bad == Itr::null()) first_bad = e; push(e); }
+    if(first_bad == Itr::null()) return r; // OK
+    if(flips_in_pass == 0) {
+      r.status = Status::NOT_CONVERGED;
+      r.message = "edge " + std::to_string(first_bad) + " is not Delaunay and cannot be flipped" +
+                  std::string(rule == Flip_rule::EUCLIDEAN ? " (an end point of degree 2, or a non-convex quad)"
+                                                           : " (an end point of degree 2)");
+      return r;
+    }
+  }
+  r.status = Status::NOT_CONVERGED;
+  r.message = "flip cap reached: " + std::to_string(max_passes) + " passes and edges are still not Delaunay";
+  return r;
+}
+
+} // namespace Ricci_flow
+} // namespace CGAL
+
+#endif // CGAL_RICCI_FLOW_FLIP_TO_DELAUNAY_H

@@ -1,0 +1,685 @@
+// Copyright (c) 2026 Ricci_flow contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s): Ricci_flow developers
+
+// Tests of intrinsic edge flips (flip_to_delaunay.h, Intrinsic_triangulation::flip_edge):
+//  (a) the exact Delaunay predicate against the angle-sum criterion, on exact and near ties,
+//      and on lengths that violate a triangle inequality (lambda-length form);
+//  (b) flip_edge: connectivity invariants after random flips, degree changes, refusals,
+//      two flips restore the triangle set, four flips restore the arrays;
+//  (c) flip_to_delaunay: planar point sets flipped (Euclidean rule) to the Delaunay
+//      triangulation of CGAL::Delaunay_triangulation_2, metric preserved; Ptolemy rule:
+//      cyclic quads, scaling invariance, flip-order independence; corpus meshes; the flip cap.
+
+#include <CGAL/Ricci_flow/flip_to_delaunay.h>
+#include <CGAL/Ricci_flow/make_intrinsic_triangulation.h>
+#include <CGAL/Ricci_flow/IO/read_polygon_soup.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/Gmpq.h>
+
+#include "ricci_flow_test.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <random>
+#include <set>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+namespace RF = CGAL::Ricci_flow;
+using RF::Status;
+typedef RF::Intrinsic_triangulation Itr;
+typedef Itr::Index Index;
+
+static const long double PI_L = 3.141592653589793238462643383279502884L;
+static const double PI = 3.14159265358979323846;
+
+// =============================================================================================
+// helpers
+
+typedef std::array<double, 2> P2;
+
+static double dist(const P2& a, const P2& b) { return std::hypot(a[0] - b[0], a[1] - b[1]); }
+
+/// angle at p of the triangle (p, q, r), long double
+static long double angle_at(const P2& p, const P2& q, const P2& r)
+{
+  const long double ux = (long double)q[0] - p[0], uy = (long double)q[1] - p[1];
+  const long double vx = (long double)r[0] - p[0], vy = (long double)r[1] - p[1];
+  return std::fabs(std::atan2(ux * vy - uy * vx, ux * vx + uy * vy));
+}
+
+/// the test's own exact evaluation: sign of X sqrt(q) + Y sqrt(p) by squaring both sides
+static int gmpq_delaunay_sign(double lik, double ljk, double lil, double ljl, double lij)
+{
+  typedef CGAL::Gmpq Q;
+  const Q a = Q(lik) * Q(lik), b = Q(ljk) * Q(ljk), c = Q(lil) * Q(lil), d = Q(ljl) * Q(ljl), e = Q(lij) * Q(lij);
+  const Q X = a + b - e, Y = c + d - e, p = a * b, q = c * d;
+  // A = X sqrt(q), B = Y sqrt(p): sign(A + B) = sign(A) if |A| > |B| else sign(B); |A|^2 = X^2 q
+  const int sa = X.sign(), sb = Y.sign();
+  const Q A2 = X * X * q, B2 = Y * Y * p;
+  if(A2 == B2) return (sa == sb) ? sa : 0;
+  return (A2 > B2) ? sa : sb;
+}
+
+/// the expression D itself, in long double (for lengths away from ties)
+static long double direct_D(long double lik, long double ljk, long double lil, long double ljl, long double lij)
+{
+  return (lik * lik + ljk * ljk - lij * lij) / (lik * ljk) + (lil * lil + ljl * ljl - lij * lij) / (lil * ljl);
+}
+
+static Itr build(std::size_t nv, const std::vector<std::array<std::size_t, 3> >& tris, const std::vector<P2>& pts,
+                 std::vector<double>* edge_lengths = nullptr)
+{
+  std::vector<double> l(3 * tris.size(), 1.0);
+  if(!pts.empty())
+    for(std::size_t f = 0; f < tris.size(); ++f)
+      for(int k = 0; k < 3; ++k) l[3 * f + k] = dist(pts[tris[f][k]], pts[tris[f][(k + 1) % 3]]);
+  Itr itr;
+  const Status s = itr.build(nv, tris, l);
+  RF_CHECK(s == Status::OK);
+  if(edge_lengths) *edge_lengths = itr.lengths();
+  return itr;
+}
+
+/// structural invariants of the halfedge arrays; returns false (and reports) on the first violation
+static bool connectivity_ok(const Itr& itr, const std::string& name)
+{
+  const Index nh = Index(itr.number_of_halfedges());
+  for(Index h = 0; h < nh; ++h) {
+    const Index t = itr.twin(h);
+    if(itr.edge(h) >= itr.number_of_edges()) { RF_CHECK_MSG(false, name + ": edge index in range"); return false; }
+    const Index eh = itr.edge_halfedge(itr.edge(h));
+    if(eh != h && eh != t) { RF_CHECK_MSG(false, name + ": edge_halfedge(edge(h)) is h or twin(h)"); return false; }
+    if(t == Itr::null()) continue;
+    if(t == h || itr.twin(t) != h) { RF_CHECK_MSG(false, name + ": twin(twin(h)) == h"); return false; }
+    if(itr.origin(t) != itr.target(h) || itr.target(t) != itr.origin(h))
+    { RF_CHECK_MSG(false, name + ": origin(twin(h)) == target(h)"); return false; }
+    if(itr.edge(t) != itr.edge(h)) { RF_CHECK_MSG(false, name + ": edge(twin(h)) == edge(h)"); return false; }
+  }
+  for(Index e = 0; e < Index(itr.number_of_edges()); ++e)
+    if(itr.edge(itr.edge_halfedge(e)) != e) { RF_CHECK_MSG(false, name + ": edge(edge_halfedge(e)) == e"); return false; }
+  // every vertex: the outgoing halfedges reached by for_each_outgoing are exactly those with origin v
+  std::vector<std::vector<Index> > out(itr.number_of_vertices());
+  for(Index h = 0; h < nh; ++h) out[itr.origin(h)].push_back(h);
+  for(Index v = 0; v < Index(itr.number_of_vertices()); ++v) {
+    std::vector<Index> seen;
+    itr.for_each_outgoing(v, [&](Index h) { if(seen.size() <= nh) seen.push_back(h); });
+    std::sort(seen.begin(), seen.end());
+    if(seen != out[v]) { RF_CHECK_MSG(false, name + ": for_each_outgoing(" + std::to_string(v) + ") reaches all outgoing halfedges"); return false; }
+    bool has_boundary = false;
+    for(Index h : out[v]) has_boundary = has_boundary || itr.is_boundary_halfedge(h);
+    if(has_boundary != itr.is_boundary_vertex(v) || (has_boundary && !itr.is_boundary_halfedge(itr.vertex_halfedge(v))))
+    { RF_CHECK_MSG(false, name + ": boundary vertex keeps its boundary halfedge"); return false; }
+  }
+  return true;
+}
+
+/// the boundary as a sorted list of directed (origin, target) pairs
+static std::vector<std::pair<Index, Index> > boundary_pairs(const Itr& itr)
+{
+  std::vector<std::pair<Index, Index> > b;
+  for(Index h = 0; h < Index(itr.number_of_halfedges()); ++h)
+    if(itr.is_boundary_halfedge(h)) b.emplace_back(itr.origin(h), itr.target(h));
+  std::sort(b.begin(), b.end());
+  return b;
+}
+
+/// the faces as a sorted multiset of cyclically normalised vertex triples
+static std::vector<std::array<Index, 3> > triangle_set(const Itr& itr)
+{
+  std::vector<std::array<Index, 3> > t;
+  for(Index f = 0; f < Index(itr.number_of_faces()); ++f) {
+    std::array<Index, 3> a = { itr.origin(3 * f), itr.origin(3 * f + 1), itr.origin(3 * f + 2) };
+    // the smallest of the three rotations (vertices may repeat: self-loops)
+    const std::array<Index, 3> r1 = { a[1], a[2], a[0] }, r2 = { a[2], a[0], a[1] };
+    t.push_back(std::min(a, std::min(r1, r2)));
+  }
+  std::sort(t.begin(), t.end());
+  return t;
+}
+
+/// the edges as a sorted set of input-vertex pairs
+static std::set<std::pair<Index, Index> > edge_set(const Itr& itr)
+{
+  std::set<std::pair<Index, Index> > s;
+  for(Index e = 0; e < Index(itr.number_of_edges()); ++e) {
+    const Index h = itr.edge_halfedge(e);
+    Index a = itr.input_vertex(itr.origin(h)), b = itr.input_vertex(itr.target(h));
+    s.emplace(std::min(a, b), std::max(a, b));
+  }
+  return s;
+}
+
+/// corner angles from lengths (Kahan's Heron for the sine); false if a face is not a triangle
+static bool angle_sums(const Itr& itr, const std::vector<double>& lengths, std::vector<long double>& sum)
+{
+  sum.assign(itr.number_of_vertices(), 0.0L);
+  for(Index f = 0; f < Index(itr.number_of_faces()); ++f) {
+    long double l[3];
+    for(int c = 0; c < 3; ++c) l[c] = lengths[itr.edge(Itr::next(3 * f + Index(c)))]; // opposite corner c
+    long double s[3] = { l[0], l[1], l[2] };
+    std::sort(s, s + 3);
+    const long double x = s[2], y = s[1], z = s[0];
+    const long double F = (x + (y + z)) * (z - (x - y)) * (z + (x - y)) * (x + (y - z));
+    if(!(F > 0)) return false;
+    const long double four_area = std::sqrt(F);
+    for(int c = 0; c < 3; ++c) {
+      const long double p = l[(c + 1) % 3], q = l[(c + 2) % 3], o = l[c];
+      sum[itr.origin(3 * f + Index(c))] += std::atan2(four_area, p * p + q * q - o * o);
+    }
+  }
+  return true;
+}
+
+static bool all_faces_strict_triangles(const Itr& itr, const std::vector<double>& lengths)
+{
+  for(Index f = 0; f < Index(itr.number_of_faces()); ++f)
+    if(!RF::internal::is_valid_euclidean_triangle(lengths[itr.edge(3 * f)], lengths[itr.edge(3 * f + 1)],
+                                                  lengths[itr.edge(3 * f + 2)])) return false;
+  return true;
+}
+
+// =============================================================================================
+// (a) the predicate
+
+static void test_predicate()
+{
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> ux(-1, 2), uy(0.05, 1.5);
+  // random planar quads: i = (0,0), j = (1,0), k above, l below
+  int n = 0, mismatches = 0, non_delaunay = 0;
+  for(int it = 0; it < 20000; ++it) {
+    const P2 i = { 0, 0 }, j = { 1, 0 }, k = { ux(rng), uy(rng) }, l = { ux(rng), -uy(rng) };
+    const long double s = angle_at(k, i, j) + angle_at(l, i, j);
+    if(std::fabs(s - PI_L) < 1e-9L) continue;
+    ++n;
+    const CGAL::Sign sg = RF::internal::delaunay_sign(dist(i, k), dist(j, k), dist(i, l), dist(j, l), dist(i, j));
+    if((sg != CGAL::NEGATIVE) != (s <= PI_L)) ++mismatches;
+    if(s > PI_L) ++non_delaunay;
+  }
+  RF_CHECK_MSG(n > 19000 && mismatches == 0, std::to_string(mismatches) + " mismatches of " + std::to_string(n));
+  RF_CHECK_MSG(non_delaunay > 200 && non_delaunay < n - 200, std::to_string(non_delaunay)); // both outcomes occur
+
+  // exact ties. A 3x4 rectangle (diagonals 5, X = Y = 0): Delaunay both ways
+  RF_CHECK(RF::internal::delaunay_sign(3, 4, 4, 3, 5) == CGAL::ZERO);
+  {
+    const std::vector<P2> pts = { { 0, 0 }, { 4, 0 }, { 4, 3 }, { 0, 3 } };
+    std::vector<double> len;
+    Itr itr = build(4, { { 0, 1, 2 }, { 0, 2, 3 } }, pts, &len);
+    Index diag = Itr::null();
+    for(Index e = 0; e < Index(itr.number_of_edges()); ++e) if(!itr.is_boundary_edge(e)) diag = e;
+    RF_CHECK(diag != Itr::null() && len[diag] == 5.0);
+    RF_CHECK(RF::is_delaunay_edge(itr, len, diag) && RF::is_delaunay(itr, len));
+    RF_CHECK(RF::flip_edge(itr, len, diag, RF::Flip_rule::PTOLEMY));
+    RF_CHECK(len[diag] == 5.0); // Ptolemy on a cyclic quad: (3*3 + 4*4)/5 = 5, exactly the other diagonal
+    RF_CHECK(RF::is_delaunay_edge(itr, len, diag) && RF::is_delaunay(itr, len));
+    const RF::Flip_result r = RF::flip_to_delaunay(itr, len);
+    RF_CHECK(r.status == Status::OK && r.flips == 0); // ties are not flipped
+  }
+  // a cyclic quad on the circle of radius 25 with integer sides, the diagonal not a diameter:
+  // i = (25,0), j = (-7,24), k = (7,24), l = (-25,0); X = -504 < 0 < Y = 1800 and X^2 q = Y^2 p
+  RF_CHECK(RF::internal::delaunay_sign(30, 14, 50, 30, 40) == CGAL::ZERO);
+  RF_CHECK(gmpq_delaunay_sign(30, 14, 50, 30, 40) == 0);
+  {
+    const std::vector<P2> pts = { { 25, 0 }, { 7, 24 }, { -7, 24 }, { -25, 0 } }; // convex, counter-clockwise
+    std::vector<double> len;
+    Itr itr = build(4, { { 0, 2, 3 }, { 0, 1, 2 } }, pts, &len); // diagonal 0-2 (i-j), length 40
+    Index diag = Itr::null();
+    for(Index e = 0; e < Index(itr.number_of_edges()); ++e) if(!itr.is_boundary_edge(e)) diag = e;
+    RF_CHECK(len[diag] == 40.0 && RF::is_delaunay(itr, len));
+    std::vector<double> len_e = len;
+    Itr itr_e = itr;
+    RF_CHECK(RF::flip_edge(itr, len, diag, RF::Flip_rule::PTOLEMY));
+    RF_CHECK(RF::flip_edge(itr_e, len_e, diag, RF::Flip_rule::EUCLIDEAN));
+    RF_CHECK(len[diag] == 40.0);                      // (30*30 + 50*14)/40 = |(7,24) - (-25,0)| = 40
+    RF_CHECK(std::fabs(len_e[diag] - 40.0) < 1e-12); // the isometric flip gives the same diagonal
+    RF_CHECK(RF::is_delaunay(itr, len));
+  }
+
+  // near ties: cyclic quads with double lengths, perturbed by a few ulps; the predicate agrees
+  // with the exact polynomial, and with D in long double where |D| is resolvable
+  {
+    std::uniform_real_distribution<double> ang(0, 2 * PI);
+    std::uniform_int_distribution<int> ulps(-3, 3), which(0, 4);
+    int agree = 0, total = 0, zero = 0, signs[3] = { 0, 0, 0 };
+    for(int it = 0; it < 5000; ++it) {
+      double t[4];
+      for(double& a : t) a = ang(rng);
+      std::sort(t, t + 4);
+      // quad i, l, j, k counter-clockwise on the unit circle: i = t0, l = t1, j = t2, k = t3
+      const P2 i = { std::cos(t[0]), std::sin(t[0]) }, l = { std::cos(t[1]), std::sin(t[1]) },
+               j = { std::cos(t[2]), std::sin(t[2]) }, k = { std::cos(t[3]), std::sin(t[3]) };
+      double q[5] = { dist(i, k), dist(j, k), dist(i, l), dist(j, l), dist(i, j) };
+      const int w = which(rng), u = ulps(rng);
+      for(int s = 0; s < std::abs(u); ++s) q[w] = std::nextafter(q[w], u > 0 ? 10.0 : 0.0);
+      const CGAL::Sign sg = RF::internal::delaunay_sign(q[0], q[1], q[2], q[3], q[4]);
+      const int ex = gmpq_delaunay_sign(q[0], q[1], q[2], q[3], q[4]);
+      ++total;
+      if(int(sg) == ex) ++agree;
+      if(ex == 0) ++zero;
+      ++signs[ex + 1];
+    }
+    RF_CHECK_MSG(agree == total, std::to_string(total - agree) + " near-tie disagreements with the exact polynomial");
+    RF_CHECK_MSG(signs[0] > 100 && signs[2] > 100, "near ties fall on both sides: " + std::to_string(signs[0]) + " / " +
+                 std::to_string(signs[2]) + " (exact zeros " + std::to_string(zero) + ")");
+  }
+
+  // any positive lengths, triangle inequalities violated included: the sign of D itself
+  {
+    std::uniform_real_distribution<double> lg(-1.5, 1.5);
+    int n2 = 0, mism = 0, violated = 0;
+    for(int it = 0; it < 20000; ++it) {
+      double q[5];
+      for(double& x : q) x = std::exp(lg(rng));
+      const long double D = direct_D(q[0], q[1], q[2], q[3], q[4]);
+      if(std::fabs(D) < 1e-12L) continue;
+      ++n2;
+      if(!RF::internal::is_valid_euclidean_triangle(q[4], q[1], q[0]) ||
+         !RF::internal::is_valid_euclidean_triangle(q[4], q[3], q[2])) ++violated;
+      const CGAL::Sign sg = RF::internal::delaunay_sign(q[0], q[1], q[2], q[3], q[4]);
+      if(int(sg) != (D > 0 ? 1 : -1)) ++mism;
+    }
+    RF_CHECK_MSG(mism == 0, std::to_string(mism) + " mismatches with the sign of D of " + std::to_string(n2));
+    RF_CHECK(violated > 5000); // the test really covers non-triangles
+    // l_ij longer than l_ik + l_jk and l_il + l_jl: each term is below -2, not Delaunay
+    RF_CHECK(RF::internal::delaunay_sign(1, 1, 1, 1, 2.5) == CGAL::NEGATIVE);
+    // l_ij tiny with two long, unequal sides per face: each term is near 2 (a >> e), Delaunay
+    RF_CHECK(RF::internal::delaunay_sign(10, 0.5, 10, 0.5, 1e-3) == CGAL::POSITIVE);
+    // huge and tiny magnitudes: the filter overflows, the exact fallback decides
+    // (3, 4, 5 times 2^660 are exact doubles whose products overflow; times 2^-600 they underflow)
+    const double H = std::ldexp(1.0, 660), T = std::ldexp(1.0, -600);
+    RF_CHECK(RF::internal::delaunay_sign(3 * H, 4 * H, 4 * H, 3 * H, 5 * H) == CGAL::ZERO);
+    RF_CHECK(RF::internal::delaunay_sign(3 * H, 4 * H, 4 * H, 3 * H, std::nextafter(5 * H, 0.0)) == CGAL::POSITIVE);
+    RF_CHECK(RF::internal::delaunay_sign(3 * T, 4 * T, 4 * T, 3 * T, 5.000001 * T) == CGAL::NEGATIVE);
+    RF_CHECK(RF::internal::delaunay_sign(3 * T, 4 * T, 4 * T, 3 * T, 5 * T) == CGAL::ZERO);
+  }
+}
+
+// =============================================================================================
+// (b) flip_edge
+
+/// the connectivity of an n x n grid with random diagonals (a disk)
+static std::vector<std::array<std::size_t, 3> > grid_triangles(int n, std::mt19937& rng)
+{
+  std::vector<std::array<std::size_t, 3> > t;
+  std::uniform_int_distribution<int> coin(0, 1);
+  for(int y = 0; y + 1 < n; ++y)
+    for(int x = 0; x + 1 < n; ++x) {
+      const std::size_t a = y * n + x, b = a + 1, c = a + n + 1, d = a + n;
+      if(coin(rng)) { t.push_back({ a, b, c }); t.push_back({ a, c, d }); }
+      else { t.push_back({ a, b, d }); t.push_back({ b, c, d }); }
+    }
+  return t;
+}
+
+/// a jittered n x n grid on [0,1]^2 (a convex domain, so that its intrinsic Delaunay
+/// triangulation is the Delaunay triangulation of the points)
+static std::vector<P2> grid_points(int n, std::mt19937& rng, double jitter)
+{
+  std::uniform_real_distribution<double> jt(-jitter, jitter);
+  std::vector<P2> p;
+  for(int y = 0; y < n; ++y)
+    for(int x = 0; x < n; ++x) { // boundary points move along their side only: the domain stays convex
+      const double dx = jt(rng), dy = jt(rng);
+      p.push_back({ (x + ((x == 0 || x == n - 1) ? 0.0 : dx)) / (n - 1), (y + ((y == 0 || y == n - 1) ? 0.0 : dy)) / (n - 1) });
+    }
+  return p;
+}
+
+/// an n x m torus grid (closed, chi = 0)
+static std::vector<std::array<std::size_t, 3> > torus_triangles(int n, int m)
+{
+  std::vector<std::array<std::size_t, 3> > t;
+  for(int y = 0; y < m; ++y)
+    for(int x = 0; x < n; ++x) {
+      const std::size_t a = y * n + x, b = y * n + (x + 1) % n, c = ((y + 1) % m) * n + (x + 1) % n,
+                        d = ((y + 1) % m) * n + x;
+      t.push_back({ a, b, c }); t.push_back({ a, c, d });
+    }
+  return t;
+}
+
+static void random_flips(Itr itr, const std::string& name, std::mt19937& rng)
+{
+  const long chi = itr.euler_characteristic();
+  const std::size_t loops = itr.number_of_boundary_loops();
+  const auto bnd = boundary_pairs(itr);
+  std::uniform_int_distribution<Index> pick(0, Index(itr.number_of_edges() - 1));
+  int done = 0, refused_boundary = 0, degree_ok = 0, attempts = 0;
+  bool ok = true;
+  for(int it = 0; it < 3000 && ok; ++it) {
+    const Index e = pick(rng);
+    std::vector<int> deg(itr.number_of_vertices(), 0);
+    for(Index h = 0; h < Index(itr.number_of_halfedges()); ++h) ++deg[itr.origin(h)];
+    const Index h = itr.edge_halfedge(e);
+    const Index i = itr.origin(h), j = itr.target(h), k = itr.apex(h);
+    const Index l = itr.is_boundary_halfedge(h) ? Itr::null() : itr.apex(itr.twin(h));
+    const Itr before = itr;
+    ++attempts;
+    if(!itr.flip_edge(e)) {
+      if(itr.is_boundary_edge(e)) ++refused_boundary;
+      ok = triangle_set(itr) == triangle_set(before) && boundary_pairs(itr) == bnd; // unchanged
+      RF_CHECK_MSG(ok, name + ": a refused flip changes nothing");
+      continue;
+    }
+    ++done;
+    std::vector<int> expect = deg;
+    --expect[i]; --expect[j]; ++expect[k]; ++expect[l];
+    std::vector<int> now(itr.number_of_vertices(), 0);
+    for(Index g = 0; g < Index(itr.number_of_halfedges()); ++g) ++now[itr.origin(g)];
+    if(now == expect) ++degree_ok;
+    // the flipped edge now joins k and l
+    const Index g = itr.edge_halfedge(e);
+    if(!(itr.origin(g) == k && itr.target(g) == l)) { RF_CHECK_MSG(false, name + ": the new edge goes from k to l"); ok = false; }
+    if(it % 50 == 0 || it < 30) ok = ok && connectivity_ok(itr, name);
+  }
+  RF_CHECK_MSG(ok && connectivity_ok(itr, name), name + ": invariants after random flips");
+  RF_CHECK_MSG(done > 1000 && degree_ok == done, name + ": " + std::to_string(done) + " flips, degrees i,j -1 and k,l +1 in " +
+               std::to_string(degree_ok));
+  RF_CHECK(itr.has_flips());
+  RF_CHECK(itr.euler_characteristic() == chi);
+  RF_CHECK(itr.number_of_boundary_loops() == loops);
+  RF_CHECK(boundary_pairs(itr) == bnd);
+  if(loops > 0) RF_CHECK_MSG(refused_boundary > 0, name + ": boundary edges are refused");
+  for(Index e = 0; e < Index(itr.number_of_edges()); ++e)
+    if(itr.is_boundary_edge(e)) { RF_CHECK(!itr.flip_edge(e)); break; }
+
+  // two flips of the same edge restore the triangle set, four restore the arrays
+  int restored2 = 0, restored4 = 0, tried = 0;
+  for(Index e = 0; e < Index(itr.number_of_edges()) && tried < 200; ++e) {
+    const Itr before = itr;
+    if(!itr.flip_edge(e)) continue;
+    ++tried;
+    bool ok2 = itr.flip_edge(e) && triangle_set(itr) == triangle_set(before);
+    if(ok2) ++restored2;
+    bool ok4 = ok2 && itr.flip_edge(e) && itr.flip_edge(e);
+    for(Index h = 0; ok4 && h < Index(itr.number_of_halfedges()); ++h)
+      ok4 = itr.origin(h) == before.origin(h) && itr.twin(h) == before.twin(h) && itr.edge(h) == before.edge(h);
+    if(ok4) ++restored4;
+    itr = before;
+  }
+  RF_CHECK_MSG(tried > 0 && restored2 == tried && restored4 == tried,
+               name + ": double flips " + std::to_string(restored2) + "/" + std::to_string(tried) + ", quadruple " + std::to_string(restored4));
+}
+
+static void test_flip_edge()
+{
+  std::mt19937 rng(11);
+  {
+    std::vector<P2> none;
+    Itr itr = build(100, grid_triangles(10, rng), none);
+    RF_CHECK(!itr.has_flips());
+    random_flips(itr, "grid disk", rng);
+  }
+  {
+    std::vector<P2> none;
+    Itr itr = build(48, torus_triangles(8, 6), none);
+    RF_CHECK(itr.euler_characteristic() == 0 && itr.number_of_boundary_loops() == 0);
+    random_flips(itr, "torus", rng);
+  }
+  { // the tetrahedron: a flip creates a degree-2 vertex, whose edges are then refused
+    std::vector<P2> none;
+    Itr itr = build(4, { { 0, 2, 1 }, { 0, 1, 3 }, { 0, 3, 2 }, { 1, 2, 3 } }, none);
+    RF_CHECK(itr.euler_characteristic() == 2);
+    const Index e = 0, h = itr.edge_halfedge(e);
+    const Index i = itr.origin(h);
+    RF_CHECK(itr.flip_edge(e) && connectivity_ok(itr, "tetrahedron"));
+    int deg_i = 0;
+    itr.for_each_outgoing(i, [&](Index) { ++deg_i; });
+    RF_CHECK(deg_i == 2);
+    int refused = 0, total = 0;
+    const Itr before = itr;
+    itr.for_each_outgoing(i, [&](Index g) { ++total; Itr copy = itr; if(!copy.flip_edge(itr.edge(g))) ++refused; });
+    RF_CHECK(total == 2 && refused == 2);
+    RF_CHECK(triangle_set(itr) == triangle_set(before));
+    RF_CHECK(itr.euler_characteristic() == 2);
+  }
+}
+
+// =============================================================================================
+// (c) flip_to_delaunay
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Triangulation_vertex_base_with_info_2<std::size_t, K> Vb;
+typedef CGAL::Triangulation_data_structure_2<Vb> Tds;
+typedef CGAL::Delaunay_triangulation_2<K, Tds> DT;
+
+static std::set<std::pair<Index, Index> > delaunay_edges(const std::vector<P2>& pts)
+{
+  std::vector<std::pair<K::Point_2, std::size_t> > in;
+  for(std::size_t i = 0; i < pts.size(); ++i) in.emplace_back(K::Point_2(pts[i][0], pts[i][1]), i);
+  DT dt(in.begin(), in.end());
+  std::set<std::pair<Index, Index> > s;
+  for(auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
+    const Index a = Index(e->first->vertex(DT::cw(e->second))->info());
+    const Index b = Index(e->first->vertex(DT::ccw(e->second))->info());
+    s.emplace(std::min(a, b), std::max(a, b));
+  }
+  return s;
+}
+
+static void planar_case(const std::string& name, const std::vector<P2>& pts, const std::vector<std::array<std::size_t, 3> >& tris)
+{
+  std::vector<double> len;
+  Itr itr = build(pts.size(), tris, pts, &len);
+  const auto dt_edges = delaunay_edges(pts);
+  const auto before_edges = edge_set(itr);
+  RF_CHECK_MSG(before_edges != dt_edges, name + ": the input is not the Delaunay triangulation (non-trivial case)");
+  RF_CHECK_MSG(RF::is_delaunay(itr, len) == (before_edges == dt_edges), name + ": is_delaunay before agrees with CGAL");
+  std::vector<long double> sum0, sum1;
+  RF_CHECK(angle_sums(itr, len, sum0));
+
+  // Euclidean (isometric) flips
+  {
+    Itr a = itr;
+    std::vector<double> la = len;
+    const RF::Flip_result r = RF::flip_to_delaunay(a, la, 0, RF::Flip_rule::EUCLIDEAN);
+    RF_CHECK_MSG(r.status == Status::OK && r.flips > 0, name + ": " + r.message);
+    RF_CHECK(connectivity_ok(a, name + " euclidean"));
+    RF_CHECK(RF::is_delaunay(a, la));
+    RF_CHECK_MSG(edge_set(a) == dt_edges, name + ": the flipped triangulation is CGAL's Delaunay triangulation");
+    double worst = 0;
+    for(Index e = 0; e < Index(a.number_of_edges()); ++e) {
+      const Index h = a.edge_halfedge(e);
+      const double d = dist(pts[a.input_vertex(a.origin(h))], pts[a.input_vertex(a.target(h))]);
+      worst = std::max(worst, std::fabs(la[e] - d) / d);
+    }
+    RF_CHECK_MSG(worst <= 1e-12, name + ": flipped lengths are the point distances, rel. error " + std::to_string(worst));
+    RF_CHECK(angle_sums(a, la, sum1));
+    double dk = 0;
+    for(std::size_t v = 0; v < sum0.size(); ++v) dk = std::max(dk, double(std::fabs(sum1[v] - sum0[v])));
+    RF_CHECK_MSG(dk <= 1e-12, name + ": angle sums unchanged, max change " + std::to_string(dk));
+    RF_CHECK(a.euler_characteristic() == itr.euler_characteristic() && boundary_pairs(a) == boundary_pairs(itr));
+  }
+  // Ptolemy flips: Delaunay for the (changed) lengths, triangles, and independent of the flip order
+  {
+    Itr a = itr;
+    std::vector<double> la = len;
+    const RF::Flip_result r = RF::flip_to_delaunay(a, la);
+    RF_CHECK_MSG(r.status == Status::OK && r.flips > 0, name + " ptolemy: " + r.message);
+    RF_CHECK(connectivity_ok(a, name + " ptolemy"));
+    RF_CHECK(RF::is_delaunay(a, la));
+    RF_CHECK_MSG(all_faces_strict_triangles(a, la), name + ": Ptolemy-Delaunay faces are triangles");
+    // the same conformal class reached through random Ptolemy flips first: same final triangulation
+    Itr b = itr;
+    std::vector<double> lb = len;
+    std::mt19937 rng(5);
+    std::uniform_int_distribution<Index> pick(0, Index(b.number_of_edges() - 1));
+    for(int it = 0; it < 200; ++it) RF::flip_edge(b, lb, pick(rng), RF::Flip_rule::PTOLEMY);
+    RF_CHECK(!RF::is_delaunay(b, lb));
+    const RF::Flip_result rb = RF::flip_to_delaunay(b, lb);
+    RF_CHECK(rb.status == Status::OK);
+    std::vector<std::tuple<Index, Index, double> > ea, eb;
+    for(Index e = 0; e < Index(a.number_of_edges()); ++e) {
+      Index p = a.origin(a.edge_halfedge(e)), q = a.target(a.edge_halfedge(e));
+      ea.emplace_back(std::min(p, q), std::max(p, q), la[e]);
+      p = b.origin(b.edge_halfedge(e)); q = b.target(b.edge_halfedge(e));
+      eb.emplace_back(std::min(p, q), std::max(p, q), lb[e]);
+    }
+    std::sort(ea.begin(), ea.end()); std::sort(eb.begin(), eb.end());
+    bool same = true;
+    for(std::size_t m = 0; m < ea.size(); ++m)
+      same = same && std::get<0>(ea[m]) == std::get<0>(eb[m]) && std::get<1>(ea[m]) == std::get<1>(eb[m]) &&
+             std::fabs(std::get<2>(ea[m]) - std::get<2>(eb[m])) <= 1e-9 * std::get<2>(ea[m]);
+    RF_CHECK_MSG(same, name + ": Ptolemy flips to Delaunay end in the same triangulation and lengths from any start");
+  }
+  // already Delaunay (CGAL's triangulation): nothing to flip, with either rule
+  {
+    std::vector<std::array<std::size_t, 3> > dtris;
+    std::vector<std::pair<K::Point_2, std::size_t> > in;
+    for(std::size_t i = 0; i < pts.size(); ++i) in.emplace_back(K::Point_2(pts[i][0], pts[i][1]), i);
+    DT dt(in.begin(), in.end());
+    for(auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f)
+      dtris.push_back({ f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info() });
+    std::vector<double> ld;
+    Itr d = build(pts.size(), dtris, pts, &ld);
+    RF_CHECK(RF::is_delaunay(d, ld));
+    std::vector<double> ld2 = ld;
+    RF_CHECK(RF::flip_to_delaunay(d, ld).flips == 0 && RF::flip_to_delaunay(d, ld2, 0, RF::Flip_rule::EUCLIDEAN).flips == 0);
+    RF_CHECK(!d.has_flips());
+  }
+}
+
+static void test_planar()
+{
+  std::mt19937 rng(3);
+  {
+    const std::vector<P2> pts = grid_points(9, rng, 0.3);
+    planar_case("jittered grid", pts, grid_triangles(9, rng));
+  }
+  { // fan triangulation of a convex polygon (points on an ellipse): slivers everywhere
+    std::uniform_real_distribution<double> ang(0, 2 * PI);
+    std::vector<double> t(40);
+    for(double& a : t) a = ang(rng);
+    std::sort(t.begin(), t.end());
+    std::vector<P2> pts;
+    for(double a : t) pts.push_back({ 2.0 * std::cos(a), 0.7 * std::sin(a) });
+    std::vector<std::array<std::size_t, 3> > fan;
+    for(std::size_t i = 1; i + 1 < pts.size(); ++i) fan.push_back({ 0, i, i + 1 });
+    planar_case("ellipse fan", pts, fan);
+  }
+  { // scaling commutes with Ptolemy flips: l' = e^{(u_i+u_j)/2} l stays so along any flip sequence
+    const std::vector<P2> pts = grid_points(7, rng, 0.3);
+    std::vector<double> l;
+    Itr a = build(pts.size(), grid_triangles(7, rng), pts, &l);
+    std::uniform_real_distribution<double> uu(-1, 1);
+    std::vector<double> u(a.number_of_vertices());
+    for(double& x : u) x = uu(rng);
+    auto scale = [&](const Itr& t, Index e) { const Index h = t.edge_halfedge(e); return std::exp(0.5 * (u[t.origin(h)] + u[t.target(h)])); };
+    std::vector<double> ls(l.size());
+    for(Index e = 0; e < Index(l.size()); ++e) ls[e] = l[e] * scale(a, e);
+    Itr b = a;
+    std::uniform_int_distribution<Index> pick(0, Index(l.size() - 1));
+    int flips = 0;
+    bool same = true;
+    for(int it = 0; it < 300; ++it) {
+      const Index e = pick(rng);
+      const bool fa = RF::flip_edge(a, l, e), fb = RF::flip_edge(b, ls, e);
+      same = same && fa == fb;
+      flips += fa;
+    }
+    double worst = 0;
+    for(Index e = 0; e < Index(l.size()); ++e) worst = std::max(worst, std::fabs(ls[e] / (l[e] * scale(a, e)) - 1));
+    RF_CHECK_MSG(same && flips > 100 && worst < 1e-12, "Ptolemy flips commute with vertex scaling, rel. error " + std::to_string(worst));
+  }
+  { // Ptolemy relation and involution on a single convex quad
+    const std::vector<P2> pts = { { 0, 0 }, { 3, 0.2 }, { 2.5, 2 }, { 0.3, 1.1 } };
+    std::vector<double> l;
+    Itr a = build(4, { { 0, 1, 2 }, { 0, 2, 3 } }, pts, &l);
+    Index diag = 0;
+    for(Index e = 0; e < Index(a.number_of_edges()); ++e) if(!a.is_boundary_edge(e)) diag = e;
+    const double l02 = l[diag];
+    RF_CHECK(RF::flip_edge(a, l, diag));
+    const double p = (dist(pts[0], pts[1]) * dist(pts[2], pts[3]) + dist(pts[1], pts[2]) * dist(pts[3], pts[0])) / l02;
+    RF_CHECK(std::fabs(l[diag] - p) <= 1e-15 * p);
+    RF_CHECK(l[diag] > dist(pts[1], pts[3])); // Ptolemy's inequality: strict for a non-cyclic quad
+    RF_CHECK(RF::flip_edge(a, l, diag));
+    RF_CHECK(std::fabs(l[diag] - l02) <= 1e-15 * l02);
+  }
+}
+
+static void test_corpus()
+{
+  const std::string dir = ricci_flow_test::shared_meshes();
+  for(const std::string name : { "cgal_mannequin-devil.off", "igl_camelhead.off" }) {
+    const std::string path = dir.empty() ? std::string() : dir + "/disk/" + name;
+    std::ifstream probe(path);
+    if(dir.empty() || !probe) { ricci_flow_test::skip(name + " (shared corpus absent)"); continue; }
+    RF::Polygon_soup soup;
+    std::string detail;
+    RF_CHECK_MSG(RF::IO::read_polygon_soup(path, soup, &detail) == Status::OK, detail);
+    Itr itr;
+    const RF::Input_report rep = RF::make_intrinsic_triangulation(soup, itr);
+    RF_CHECK_MSG(bool(rep), rep.message);
+    if(!rep) continue;
+    const std::vector<double> len0 = itr.lengths();
+    std::vector<long double> s0, s1;
+    RF_CHECK(angle_sums(itr, len0, s0));
+    const bool delaunay_before = RF::is_delaunay(itr, len0);
+    for(int rule = 0; rule < 2; ++rule) {
+      const RF::Flip_rule fr = rule ? RF::Flip_rule::EUCLIDEAN : RF::Flip_rule::PTOLEMY;
+      const std::string tag = name + (rule ? " euclidean" : " ptolemy");
+      Itr a = itr;
+      std::vector<double> l = len0;
+      const auto t0 = std::chrono::steady_clock::now();
+      const RF::Flip_result r = RF::flip_to_delaunay(a, l, 0, fr);
+      const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::cout << tag << ": " << status_name(r.status) << ", " << r.flips << " flips, " << secs << " s\n";
+      RF_CHECK_MSG(r.status == Status::OK, tag + ": " + r.message);
+      RF_CHECK(delaunay_before == (r.flips == 0));
+      RF_CHECK(RF::is_delaunay(a, l));
+      RF_CHECK(connectivity_ok(a, tag));
+      RF_CHECK_MSG(all_faces_strict_triangles(a, l), tag + ": all faces are strict triangles");
+      if(fr == RF::Flip_rule::EUCLIDEAN) {
+        RF_CHECK(angle_sums(a, l, s1));
+        double dk = 0;
+        for(std::size_t v = 0; v < s0.size(); ++v) dk = std::max(dk, double(std::fabs(s1[v] - s0[v])));
+        RF_CHECK_MSG(dk <= 1e-10, tag + ": angle sums unchanged, max change " + std::to_string(dk));
+      }
+      if(r.flips > 1) { // a tiny cap: a status, not a hang
+        Itr c = itr;
+        std::vector<double> lc = len0;
+        const RF::Flip_result rc = RF::flip_to_delaunay(c, lc, 1, fr);
+        RF_CHECK(rc.status == Status::NOT_CONVERGED && rc.message.find("flip cap") != std::string::npos);
+        RF_CHECK(rc.flips >= 1 && rc.flips <= 16 && connectivity_ok(c, tag + " capped"));
+      }
+    }
+  }
+}
+
+static void test_parameters()
+{
+  std::vector<double> l;
+  const std::vector<P2> pts = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1.2 } };
+  Itr a = build(4, { { 0, 1, 2 }, { 0, 2, 3 } }, pts, &l);
+  std::vector<double> shorter(l.begin(), l.end() - 1);
+  RF_CHECK(RF::flip_to_delaunay(a, shorter).status == Status::INVALID_PARAMETER);
+  std::vector<double> bad = l;
+  bad[0] = -1;
+  RF_CHECK(RF::flip_to_delaunay(a, bad).status == Status::INVALID_PARAMETER);
+  bad[0] = std::nan("");
+  RF_CHECK(RF::flip_to_delaunay(a, bad).status == Status::INVALID_PARAMETER && !a.has_flips());
+}
+
+int main()
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  test_predicate();
+  test_flip_edge();
+  test_planar();
+  test_parameters();
+  test_corpus();
+  std::cout << "time " << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n";
+  return ricci_flow_test::finish();
+}
