@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Installs the Debian packages Ricci_flow needs, only those that are missing.
+#   scripts/install_dependencies.sh          build and test
+#   scripts/install_dependencies.sh --ci     also clang and its sanitizer/libFuzzer runtimes
 set -euo pipefail
 PKGS="g++ make cmake libcgal-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev zlib1g-dev libsuitesparse-dev libtbb-dev"
+if [ "${1:-}" = "--ci" ]; then PKGS="$PKGS clang libclang-rt-14-dev"; fi
 missing=""
 for p in $PKGS; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
