@@ -304,14 +304,14 @@ private:
         if(!factor_now(r, 0.0, 1.0)) return finish(r, Status::SOLVER_FAILED, " (the Newton matrix is not positive definite)", u);
         if(!inner()) return finish(r, Status::SOLVER_FAILED, " (the Newton system could not be solved)", u);
       }
+      double t = 1.0;
+      bool accepted = false, hit_invalid = false;
       if(cyclic_) {
         // the Riemann map's functional is not convex away from the solution: a line search on
         // the merit |goal - k|^2 of the free vertices (a descent direction for any accurate
         // enough Newton direction); it is computed from residuals, not energy differences
         if(its > 12) need_factor = true; // the old factor no longer preconditions well
         const double m0 = b.squaredNorm();
-        double t = 1.0;
-        bool accepted = false, hit_invalid = false;
         Vector bt;
         for(int ls = 0; ls < 60 && t > 1e-12; ++ls, t *= 0.5) {
           add_step(u, d, t, trial);
@@ -321,39 +321,25 @@ private:
           const double m = bt.squaredNorm();
           if(std::isfinite(m) && m <= (1 - 1e-4 * t) * m0) { accepted = true; break; }
         }
-        if(!accepted) {
-          evaluate(u);
-          return finish(r, hit_invalid ? Status::TRIANGLE_INEQUALITY_VIOLATED : Status::LINE_SEARCH_FAILED,
-                        hit_invalid ? " (the Newton step leaves the valid metrics)" : "", u);
+      } else {
+        // the direction is solved to the inner tolerance whatever the factor's age; refactor
+        // only when the old factor no longer preconditions well (the inner iterations grow)
+        if(its > 15) need_factor = true;
+        const double g0 = -b.dot(d); // directional derivative of the energy at t = 0, < 0
+        if(!(g0 < 0)) return finish(r, Status::LINE_SEARCH_FAILED, " (not a descent direction)", u);
+        // line search on the directional derivative phi'(t) = (k(u + t d) - goal) . d:
+        // accept when phi'(t) <= 0.5 |phi'(0)|; shrink by a safeguarded secant step otherwise,
+        // halve when a face becomes invalid (exact triangle inequality test)
+        for(int ls = 0; ls < 80 && t > 1e-12; ++ls) {
+          add_step(u, d, t, trial);
+          ++r.evaluations;
+          if(!evaluate(trial)) { hit_invalid = true; bad_face_ = metric_.first_invalid_face(); t *= 0.5; continue; }
+          const double g = directional_derivative(d);
+          if(!std::isfinite(g)) { t *= 0.5; continue; }
+          if(g <= 0.5 * (-g0)) { accepted = true; break; }
+          const double secant = (-g0) / (g - g0); // root of the linear model of phi' on [0, t]
+          t *= (std::min)(0.9, (std::max)(0.1, secant));
         }
-        u.swap(trial);
-        ++r.iterations;
-        blocked = (hit_invalid && t < 1e-3) ? blocked + 1 : 0;
-        err = error();
-        r.max_curvature_error = err;
-        r.circle_radius = cyc_.radius();
-        if(!notify_iteration(r.iterations, t, err, u)) return finish(r, Status::INTERRUPTED, "", u);
-        continue;
-      }
-      // the direction is solved to the inner tolerance whatever the factor's age; refactor only
-      // when the old factor no longer preconditions well (the inner iterations grow)
-      if(its > 15) need_factor = true;
-      const double g0 = -b.dot(d); // directional derivative of the energy at t = 0, < 0
-      if(!(g0 < 0)) return finish(r, Status::LINE_SEARCH_FAILED, " (not a descent direction)", u);
-      // line search on the directional derivative phi'(t) = (k(u + t d) - goal) . d:
-      // accept when phi'(t) <= 0.5 |phi'(0)|; shrink by a safeguarded secant step otherwise,
-      // halve when a face becomes invalid (exact triangle inequality test)
-      double t = 1.0;
-      bool accepted = false, hit_invalid = false;
-      for(int ls = 0; ls < 80 && t > 1e-12; ++ls) {
-        add_step(u, d, t, trial);
-        ++r.evaluations;
-        if(!evaluate(trial)) { hit_invalid = true; bad_face_ = metric_.first_invalid_face(); t *= 0.5; continue; }
-        const double g = directional_derivative(d);
-        if(!std::isfinite(g)) { t *= 0.5; continue; }
-        if(g <= 0.5 * (-g0)) { accepted = true; break; }
-        const double secant = (-g0) / (g - g0); // root of the linear model of phi' on [0, t]
-        t *= (std::min)(0.9, (std::max)(0.1, secant));
       }
       if(!accepted) {
         evaluate(u);
