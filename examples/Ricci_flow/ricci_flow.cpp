@@ -425,99 +425,9 @@ std::size_t reorient_consistently(RF::Polygon_soup& soup)
 }
 
 // ------------------------------------------------------------------------------------------------
-// cones file
+// cones, corners and scale files: 'VERTEX_INDEX VALUE' per vertex
 
-struct Cone_spec
-{
-  std::size_t input_vertex;
-  double curvature;
-  std::size_t line;
-};
-
-/// reads and validates the cones file against the triangulation; fills the interior curvature
-/// per intrinsic vertex. Returns OK or the status, with a message naming the line.
-RF::Status read_cones(const std::string& filename, const RF::Polygon_soup& soup,
-                      const RF::Intrinsic_triangulation& itr, std::vector<double>& interior,
-                      std::size_t& cone_count, std::string& message)
-{
-  typedef RF::Intrinsic_triangulation::Index Index;
-  const double two_pi = 2 * 3.14159265358979323846;
-  cone_count = 0;
-  std::ifstream in(filename.c_str(), std::ios::binary);
-  if(!in) {
-    message = std::string(RF::status_message(RF::Status::FILE_NOT_READABLE)) + " (cones file '" + filename + "')";
-    return RF::Status::FILE_NOT_READABLE;
-  }
-  auto invalid = [&](std::size_t line, const std::string& what) {
-    message = std::string(RF::status_message(RF::Status::INVALID_PARAMETER)) + " (cones file '" + filename +
-              "' line " + std::to_string(line) + ": " + what + ")";
-    return RF::Status::INVALID_PARAMETER;
-  };
-  // input vertex -> intrinsic vertex
-  std::vector<Index> intrinsic(soup.points.size(), RF::Intrinsic_triangulation::null());
-  for(Index v = 0; v < Index(itr.number_of_vertices()); ++v) intrinsic[itr.input_vertex(v)] = v;
-  interior.assign(itr.number_of_vertices(), 0.0);
-  std::vector<std::size_t> seen_on_line(soup.points.size(), 0);
-  std::string text;
-  std::size_t line = 0;
-  while(std::getline(in, text)) {
-    ++line;
-    const std::size_t hash = text.find('#');
-    if(hash != std::string::npos) text.resize(hash);
-    std::istringstream tokens(text);
-    std::vector<std::string> tok;
-    std::string t;
-    while(tokens >> t) tok.push_back(t);
-    if(tok.empty()) continue;
-    if(tok.size() != 2)
-      return invalid(line, "expected 'VERTEX_INDEX CURVATURE', found " + std::to_string(tok.size()) + " fields");
-    std::size_t vi = 0;
-    {
-      const std::string& s = tok[0];
-      bool ok = !s.empty() && s.size() <= 18;
-      for(char c : s) ok = ok && c >= '0' && c <= '9';
-      if(!ok) return invalid(line, "'" + s + "' is not a vertex index (a non-negative integer)");
-      for(char c : s) vi = 10 * vi + std::size_t(c - '0');
-    }
-    double k = 0;
-    {
-      const std::string& s = tok[1];
-      errno = 0;
-      char* end = nullptr;
-      k = std::strtod(s.c_str(), &end);
-      if(end == s.c_str() || *end != '\0')
-        return invalid(line, "'" + s + "' is not a number");
-    }
-    if(vi >= soup.points.size())
-      return invalid(line, "vertex " + std::to_string(vi) + " does not exist (the mesh has " +
-                           std::to_string(soup.points.size()) + " vertices)");
-    if(intrinsic[vi] == RF::Intrinsic_triangulation::null())
-      return invalid(line, "vertex " + std::to_string(vi) + " is not used by any face");
-    if(itr.is_boundary_vertex(intrinsic[vi]))
-      return invalid(line, "vertex " + std::to_string(vi) + " is on the boundary (cones must be interior vertices)");
-    if(seen_on_line[vi] != 0)
-      return invalid(line, "vertex " + std::to_string(vi) + " already has a cone (line " + std::to_string(seen_on_line[vi]) + ")");
-    seen_on_line[vi] = line;
-    if(!std::isfinite(k) || !(k < two_pi)) {
-      message = std::string(RF::status_message(RF::Status::TARGET_CURVATURE_OUT_OF_BOUNDS)) + " (cones file '" + filename +
-                "' line " + std::to_string(line) + ": vertex " + std::to_string(vi) + ": curvature " + tok[1] +
-                " is not below 2 pi)";
-      return RF::Status::TARGET_CURVATURE_OUT_OF_BOUNDS;
-    }
-    interior[intrinsic[vi]] = k;
-    if(k != 0.0) ++cone_count;
-  }
-  if(in.bad()) {
-    message = std::string(RF::status_message(RF::Status::FILE_NOT_READABLE)) + " (cones file '" + filename + "': read error)";
-    return RF::Status::FILE_NOT_READABLE;
-  }
-  return RF::Status::OK;
-}
-
-// ------------------------------------------------------------------------------------------------
-// corners and scale files: 'VERTEX_INDEX VALUE' per boundary vertex
-
-struct Boundary_value
+struct Vertex_value
 {
   RF::Intrinsic_triangulation::Index vertex; // intrinsic
   std::size_t input_vertex;
@@ -527,12 +437,14 @@ struct Boundary_value
 };
 
 /// reads a file of 'VERTEX_INDEX VALUE' lines ('#' comments, blank lines ignored) naming distinct
-/// boundary vertices; `what` names the file in messages ("corners", "scale"), `value_name` the
-/// second field. Returns OK or INVALID_PARAMETER / FILE_NOT_READABLE with a message naming the line;
-/// the values themselves are checked by the caller.
-RF::Status read_boundary_values(const std::string& what, const char* value_name, const std::string& filename,
-                                const RF::Polygon_soup& soup, const RF::Intrinsic_triangulation& itr,
-                                std::vector<Boundary_value>& values, std::string& message)
+/// vertices used by faces, all on the boundary (`on_boundary`) or all interior; `what` names the
+/// file in messages ("cones", "corners", "scale"), `value_name` the second field. Returns OK or
+/// INVALID_PARAMETER / FILE_NOT_READABLE with a message naming the line; the values themselves are
+/// checked by the caller.
+RF::Status read_vertex_values(const std::string& what, const char* value_name, bool on_boundary,
+                              const std::string& filename, const RF::Polygon_soup& soup,
+                              const RF::Intrinsic_triangulation& itr, std::vector<Vertex_value>& values,
+                              std::string& message)
 {
   typedef RF::Intrinsic_triangulation::Index Index;
   values.clear();
@@ -583,12 +495,14 @@ RF::Status read_boundary_values(const std::string& what, const char* value_name,
                            std::to_string(soup.points.size()) + " vertices)");
     if(intrinsic[vi] == RF::Intrinsic_triangulation::null())
       return invalid(line, "vertex " + std::to_string(vi) + " is not used by any face");
-    if(!itr.is_boundary_vertex(intrinsic[vi]))
+    if(on_boundary && !itr.is_boundary_vertex(intrinsic[vi]))
       return invalid(line, "vertex " + std::to_string(vi) + " is not on the boundary (" + what + " must be boundary vertices)");
+    if(!on_boundary && itr.is_boundary_vertex(intrinsic[vi]))
+      return invalid(line, "vertex " + std::to_string(vi) + " is on the boundary (" + what + " must be interior vertices)");
     if(seen_on_line[vi] != 0)
       return invalid(line, "vertex " + std::to_string(vi) + " is listed twice (also line " + std::to_string(seen_on_line[vi]) + ")");
     seen_on_line[vi] = line;
-    values.push_back(Boundary_value{intrinsic[vi], vi, x, tok[1], line});
+    values.push_back(Vertex_value{intrinsic[vi], vi, x, tok[1], line});
   }
   if(in.bad()) {
     message = std::string(RF::status_message(RF::Status::FILE_NOT_READABLE)) + " (" + what + " file '" + filename + "': read error)";
@@ -597,15 +511,41 @@ RF::Status read_boundary_values(const std::string& what, const char* value_name,
   return RF::Status::OK;
 }
 
+/// reads and validates the cones file ('VERTEX_INDEX CURVATURE' per interior vertex) against the
+/// triangulation; fills the interior curvature per intrinsic vertex. Returns OK or the status,
+/// with a message naming the line.
+RF::Status read_cones(const std::string& filename, const RF::Polygon_soup& soup,
+                      const RF::Intrinsic_triangulation& itr, std::vector<double>& interior,
+                      std::size_t& cone_count, std::string& message)
+{
+  const double two_pi = 2 * 3.14159265358979323846;
+  cone_count = 0;
+  std::vector<Vertex_value> values;
+  const RF::Status st = read_vertex_values("cones", "CURVATURE", false, filename, soup, itr, values, message);
+  if(st != RF::Status::OK) return st;
+  interior.assign(itr.number_of_vertices(), 0.0);
+  for(const Vertex_value& b : values) {
+    if(!std::isfinite(b.value) || !(b.value < two_pi)) {
+      message = std::string(RF::status_message(RF::Status::TARGET_CURVATURE_OUT_OF_BOUNDS)) + " (cones file '" + filename +
+                "' line " + std::to_string(b.line) + ": vertex " + std::to_string(b.input_vertex) + ": curvature " + b.text +
+                " is not below 2 pi)";
+      return RF::Status::TARGET_CURVATURE_OUT_OF_BOUNDS;
+    }
+    interior[b.vertex] = b.value;
+    if(b.value != 0.0) ++cone_count;
+  }
+  return RF::Status::OK;
+}
+
 /// the polygon target of a corners file (angles in degrees, 0 < angle < 360)
 RF::Status read_corners(const std::string& filename, const RF::Polygon_soup& soup, const RF::Intrinsic_triangulation& itr,
                         const std::vector<double>& interior, RF::Flow_target& target, std::string& message)
 {
-  std::vector<Boundary_value> values;
-  const RF::Status st = read_boundary_values("corners", "ANGLE_DEGREES", filename, soup, itr, values, message);
+  std::vector<Vertex_value> values;
+  const RF::Status st = read_vertex_values("corners", "ANGLE_DEGREES", true, filename, soup, itr, values, message);
   if(st != RF::Status::OK) return st;
   std::vector<std::pair<RF::Intrinsic_triangulation::Index, double> > corners;
-  for(const Boundary_value& b : values) {
+  for(const Vertex_value& b : values) {
     if(!std::isfinite(b.value) || !(b.value > 0 && b.value < 360)) {
       message = std::string(RF::status_message(RF::Status::TARGET_CURVATURE_OUT_OF_BOUNDS)) + " (corners file '" + filename +
                 "' line " + std::to_string(b.line) + ": vertex " + std::to_string(b.input_vertex) + ": angle " + b.text +
@@ -623,13 +563,13 @@ RF::Status read_corners(const std::string& filename, const RF::Polygon_soup& sou
 RF::Status read_scale(const std::string& filename, const RF::Polygon_soup& soup, const RF::Intrinsic_triangulation& itr,
                       const std::vector<double>& interior, RF::Flow_target& target, std::string& message)
 {
-  std::vector<Boundary_value> values;
-  const RF::Status st = read_boundary_values("scale", "U", filename, soup, itr, values, message);
+  std::vector<Vertex_value> values;
+  const RF::Status st = read_vertex_values("scale", "U", true, filename, soup, itr, values, message);
   if(st != RF::Status::OK) return st;
   std::vector<double> k(itr.number_of_vertices(), 0.0);
   for(std::size_t v = 0; v < k.size() && !interior.empty(); ++v) k[v] = interior[v];
   target = RF::make_curvature_target(itr, k);
-  for(const Boundary_value& b : values) {
+  for(const Vertex_value& b : values) {
     if(!std::isfinite(b.value)) {
       message = std::string(RF::status_message(RF::Status::INVALID_PARAMETER)) + " (scale file '" + filename + "' line " +
                 std::to_string(b.line) + ": vertex " + std::to_string(b.input_vertex) + ": u " + b.text + " is not finite)";
