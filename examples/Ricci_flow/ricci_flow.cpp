@@ -90,6 +90,12 @@ const char* const usage_text =
   "  --max-iterations N     iteration cap (default 100 for newton, 100000 for gradient)\n"
   "  --time-step DT         time step of the gradient flow (default 0.5)\n"
   "  --max-seconds S        wall-clock limit of the flow (default none)\n"
+  "  --flips on|off         intrinsic Delaunay edge flips inside the flow (default off): the\n"
+  "                         input metric is flipped to its intrinsic Delaunay triangulation, then\n"
+  "                         every evaluation of the curvature flips to the Delaunay triangulation\n"
+  "                         of the current metric (Ptolemy flips); boundary edges never flip. The\n"
+  "                         OBJ keeps the input faces with the intrinsic layout's vertex positions;\n"
+  "                         the report counts the input faces that fold (input_faces_flipped)\n"
   "  --repair               if the faces are not consistently oriented, re-orient them (the\n"
   "                         repair is recorded in the report); nothing else is ever repaired\n"
   "  --reject-unreferenced  refuse vertices used by no face (UNREFERENCED_VERTICES); by default\n"
@@ -109,7 +115,8 @@ const char* const short_usage =
   "usage: ricci_flow disk INPUT [--boundary free|circle|polygon|mixed] [--corners FILE]\n"
   "                  [--scale FILE] [--cones FILE] [--solver newton|gradient]\n"
   "                  [--tolerance T] [--max-iterations N] [--time-step DT] [--max-seconds S]\n"
-  "                  [--repair] [--reject-unreferenced] [-o OUT.obj] [--report REPORT.json] [--quiet]\n"
+  "                  [--flips on|off] [--repair] [--reject-unreferenced] [-o OUT.obj]\n"
+  "                  [--report REPORT.json] [--quiet]\n"
   "       ricci_flow --help | --version\n";
 
 struct Usage_error
@@ -135,6 +142,7 @@ struct Options
   std::size_t max_iterations = 0;
   double time_step = 0.5;
   double max_seconds = std::numeric_limits<double>::infinity();
+  bool flips = false;
   bool repair = false;
   bool reject_unreferenced = false;
   bool quiet = false;
@@ -253,6 +261,11 @@ bool parse_command_line(int argc, char** argv, Options& o)
       const std::string v = value();
       if(!parse_positive_double(v, o.max_seconds))
         throw Usage_error{"--max-seconds needs a positive finite number, got '" + v + "'"};
+    }
+    else if(name == "--flips") {
+      const std::string v = value();
+      if(v != "on" && v != "off") throw Usage_error{"unknown --flips '" + v + "' (use on or off)"};
+      o.flips = v == "on";
     }
     else if(name == "--repair") { flag(); o.repair = true; }
     else if(name == "--reject-unreferenced") { flag(); o.reject_unreferenced = true; }
@@ -602,6 +615,7 @@ struct Run_state
   RF::Flow_result flow;
   bool layout_done = false;
   RF::Layout_result layout;
+  std::size_t input_faces_flipped = 0;
   std::size_t cones = 0;
   std::vector<std::string> repairs;
   bool output_written = false;
@@ -631,6 +645,8 @@ std::string report_text(const Run_state& s)
   o.set("iterations", s.flow.iterations);
   o.set("factorizations", s.flow.factorizations);
   o.set("linear_solves", s.flow.linear_solves);
+  o.set("flips_enabled", s.options.flips);
+  o.set("flips", s.flow.flips);
   o.set("max_curvature_error", s.flow.max_curvature_error); // NaN (not computed) -> null
   o.set("seconds_total", seconds_since(s.start));
   o.set("seconds_flow", s.flow.seconds);
@@ -639,9 +655,11 @@ std::string report_text(const Run_state& s)
   if(s.layout_done) {
     o.set("flipped_faces", s.layout.flipped_faces);
     o.set("max_relative_length_error", s.layout.max_relative_length_error);
+    o.set("input_faces_flipped", s.input_faces_flipped);
   } else {
     o.set_null("flipped_faces");
     o.set_null("max_relative_length_error");
+    o.set_null("input_faces_flipped");
   }
   o.set("cones", s.cones);
   if(s.have_soup) o.set("unreferenced_vertices", s.unreferenced); else o.set_null("unreferenced_vertices");
@@ -821,6 +839,7 @@ int run_disk(Run_state& s)
   settings.accuracy = o.tolerance;
   settings.max_iterations = o.max_iterations;
   settings.max_seconds = o.max_seconds;
+  settings.flips = o.flips;
   settings.time_step = o.time_step;
   RF::Flow_callbacks callbacks;
   bool printed_progress = false;
@@ -850,9 +869,10 @@ int run_disk(Run_state& s)
   // flow, cut, layout
   const RF::Parameterization_result pr = RF::ricci_flow_parameterization(itr, target, settings, callbacks);
   s.flow = pr.flow;
-  if(pr.flow.status == RF::Status::OK && pr.corner_uv.size() == itr.number_of_halfedges()) {
+  if(pr.flow.status == RF::Status::OK && pr.input_corner_uv.size() == itr.number_of_halfedges()) {
     s.layout_done = true;
     s.layout = pr.layout;
+    s.input_faces_flipped = pr.input_faces_flipped;
     s.cones = pr.cones.size();
   }
   if(!pr)
@@ -869,14 +889,14 @@ int run_disk(Run_state& s)
   if(pr.layout.per_vertex) {
     std::vector<std::array<double, 2> > vertex_uv(soup.points.size(), std::array<double, 2>{{0.0, 0.0}});
     for(Index c = 0; c < Index(itr.number_of_halfedges()); ++c)
-      vertex_uv[itr.input_vertex(itr.origin(c))] = pr.corner_uv[c];
+      vertex_uv[itr.input_vertex(itr.origin(c))] = pr.input_corner_uv[c];
     ws = RF::IO::write_textured_obj(s.output_path, soup.points, triangles, vertex_uv, header);
   } else {
     std::vector<std::array<std::size_t, 3> > uv_index(soup.polygons.size());
     for(Index f = 0; f < Index(itr.number_of_faces()); ++f)
       for(int k = 0; k < 3; ++k) uv_index[itr.input_face(f)][std::size_t(k)] = std::size_t(3 * f + Index(k));
     // intrinsic corner 3f+k is corner k of input face input_face(f)
-    ws = RF::IO::write_textured_obj(s.output_path, soup.points, triangles, pr.corner_uv, uv_index, header);
+    ws = RF::IO::write_textured_obj(s.output_path, soup.points, triangles, pr.input_corner_uv, uv_index, header);
   }
   if(ws != RF::Status::OK)
     return fail(s, ws, std::string(RF::status_message(ws)) + " (" + s.output_path + ")");

@@ -17,11 +17,14 @@
 #include <CGAL/Ricci_flow/flip_to_delaunay.h>
 #include <CGAL/Ricci_flow/parameters.h>
 #include <CGAL/Ricci_flow/Flow_result.h>
+#include <CGAL/Ricci_flow/Flow_geometry.h>
 #include <CGAL/Ricci_flow/Sparse_symmetric_solver.h>
 #include <CGAL/Ricci_flow/Flow_settings.h>
 #include <CGAL/Ricci_flow/Flow_target.h>
 #include <CGAL/Ricci_flow/compute_ricci_flow.h>
 #include <CGAL/Ricci_flow/layout_planar.h>
 #include <CGAL/Ricci_flow/ricci_flow_parameterization.h>
+#include <CGAL/Ricci_flow/common_subdivision.h>
+#include <CGAL/Ricci_flow/convex_cap_embedding.h>
 
 #endif // CGAL_RICCI_FLOW_H

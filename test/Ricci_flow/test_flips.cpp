@@ -13,6 +13,7 @@
 //      cyclic quads, scaling invariance, flip-order independence; corpus meshes; the flip cap.
 
 #include <CGAL/Ricci_flow/flip_to_delaunay.h>
+#include <CGAL/Ricci_flow/ricci_flow_parameterization.h>
 #include <CGAL/Ricci_flow/make_intrinsic_triangulation.h>
 #include <CGAL/Ricci_flow/IO/read_polygon_soup.h>
 
@@ -672,6 +673,140 @@ static void test_parameters()
   RF_CHECK(RF::flip_to_delaunay(a, bad).status == Status::INVALID_PARAMETER && !a.has_flips());
 }
 
+
+// =============================================================================================
+// flips inside the flow
+
+/// checks a successful parameterization with flips on its final triangulation: the lengths are the
+/// vertex scaling of the final triangulation's base lengths, the curvature recomputed here reaches
+/// the target, boundary edges and u = 0 on the boundary are kept (free boundary), the triangulation
+/// is Delaunay up to near-ties, the layout is injective, and the input corners sit at their vertices
+static void check_flipped_result(const std::string& tag, const Itr& input, const RF::Flow_target& target,
+                                 const RF::Parameterization_result& p, std::size_t flip_events)
+{
+  const Itr& T = p.triangulation;
+  RF_CHECK_MSG(T.number_of_vertices() == input.number_of_vertices() && T.number_of_faces() == input.number_of_faces(),
+               tag + ": same vertices and face count");
+  RF_CHECK_MSG(p.flow.flips > 0 && T.has_flips(), tag + ": flips reported, " + std::to_string(p.flow.flips));
+  RF_CHECK_MSG(flip_events == p.flow.flips, tag + ": one visitor event per flip (" + std::to_string(flip_events) + ")");
+  RF_CHECK_MSG(p.flow.iterations <= 20, tag + ": at most 20 Newton steps, " + std::to_string(p.flow.iterations));
+  double dl = 0;
+  for(Index e = 0; e < Index(T.number_of_edges()); ++e) {
+    const Index h = T.edge_halfedge(e);
+    const double l = std::exp(0.5 * (p.u[T.origin(h)] + p.u[T.target(h)])) * T.length(e);
+    dl = std::max(dl, std::fabs(l - p.lengths[e]) / l);
+  }
+  RF_CHECK_MSG(dl <= 1e-14, tag + ": lengths = exp((u_i + u_j)/2) times the final base lengths, " + std::to_string(dl));
+  std::vector<long double> sums;
+  const bool valid = angle_sums(T, p.lengths, sums);
+  RF_CHECK_MSG(valid && all_faces_strict_triangles(T, p.lengths), tag + ": every final face is a strict triangle");
+  if(!valid) return;
+  const long double PI_L = 3.14159265358979323846264338327950288L;
+  double err = 0;
+  long double total = 0;
+  for(Index v = 0; v < Index(T.number_of_vertices()); ++v) {
+    const long double k = (T.is_boundary_vertex(v) ? PI_L : 2 * PI_L) - sums[v];
+    total += k;
+    if(target.kind[v] == RF::Flow_target::Kind::CURVATURE) err = std::max(err, double(std::fabs(k - target.value[v])));
+  }
+  RF_CHECK_MSG(err <= 1e-10 + 1e-12, tag + ": target curvature reached (recomputed) " + std::to_string(err));
+  RF_CHECK_MSG(std::fabs(double(total - 2 * PI_L * T.euler_characteristic())) <= 1e-9, tag + ": Gauss-Bonnet");
+  bool boundary_kept = true;
+  for(Index e = 0; e < Index(T.number_of_edges()); ++e)
+    if(T.is_boundary_edge(e) && (p.input_edge[e] != e || !input.is_boundary_edge(e))) boundary_kept = false;
+  RF_CHECK_MSG(boundary_kept, tag + ": boundary edges are never flipped");
+  std::size_t non_delaunay = 0;
+  for(Index e = 0; e < Index(T.number_of_edges()); ++e) {
+    if(RF::is_delaunay_edge(T, p.lengths, e)) continue;
+    double q[5];
+    RF::internal::quad_lengths(T, p.lengths, e, q);
+    const double d = (q[0] * q[0] + q[1] * q[1] - q[4] * q[4]) / (q[0] * q[1]) + (q[2] * q[2] + q[3] * q[3] - q[4] * q[4]) / (q[2] * q[3]);
+    if(d < -1e-12) ++non_delaunay;
+  }
+  RF_CHECK_MSG(non_delaunay == 0, tag + ": the final triangulation is Delaunay up to near-ties, " + std::to_string(non_delaunay));
+  RF_CHECK_MSG(p.layout.injective && p.layout.flipped_faces == 0, tag + ": the intrinsic layout is injective (exact)");
+  RF_CHECK_MSG(p.layout.max_relative_length_error <= 1e-9, tag + ": the layout has the final lengths");
+  bool corners = p.input_corner_uv.size() == input.number_of_halfedges();
+  if(corners && p.layout.per_vertex) {
+    std::vector<std::array<double, 2> > at(T.number_of_vertices());
+    for(Index c = 0; c < Index(T.number_of_halfedges()); ++c) at[T.origin(c)] = p.corner_uv[c];
+    for(Index c = 0; c < Index(input.number_of_halfedges()); ++c) if(p.input_corner_uv[c] != at[input.origin(c)]) corners = false;
+  }
+  RF_CHECK_MSG(corners, tag + ": input corners take their vertex's position in the intrinsic layout");
+  RF_CHECK_MSG(p.input_faces_flipped <= input.number_of_faces(), tag + ": input_faces_flipped counted");
+  std::printf("  %s: OK, %zu Newton, %zu flips, error %.2e, %.3f s, %zu input faces fold\n", tag.c_str(), p.flow.iterations,
+              p.flow.flips, p.flow.max_curvature_error, p.flow.seconds, p.input_faces_flipped);
+}
+
+static RF::Parameterization_result run_with_flips(const Itr& itr, const RF::Flow_target& t, bool flips, std::size_t& events)
+{
+  RF::Flow_settings s;
+  s.flips = flips;
+  events = 0;
+  RF::Flow_callbacks cb;
+  cb.on_flip = [&events](const RF::Flip_event&) { ++events; };
+  return RF::ricci_flow_parameterization(itr, t, s, cb);
+}
+
+static void test_flow_with_flips()
+{
+  std::printf("flips inside the flow\n");
+  // (a) a planar disk that is not Delaunay stays flat: the Euclidean flips keep the metric
+  {
+    std::vector<P2> pts;
+    std::vector<std::array<std::size_t, 3> > tris;
+    const int n = 8;
+    for(int j = 0; j <= n; ++j) for(int i = 0; i <= n; ++i) pts.push_back({ { double(i) + 0.3 * double(j % 2), 0.35 * double(j) } });
+    for(int j = 0; j < n; ++j) for(int i = 0; i < n; ++i) {
+      const std::size_t a = std::size_t(j * (n + 1) + i), b = a + 1, c = a + std::size_t(n + 1), d = c + 1;
+      tris.push_back({ { a, b, d } }); tris.push_back({ { a, d, c } }); // long diagonals: not Delaunay
+    }
+    const Itr itr = build(pts.size(), tris, pts, nullptr);
+    RF_CHECK(!RF::is_delaunay(itr, itr.lengths()));
+    std::size_t events = 0;
+    const RF::Parameterization_result p = run_with_flips(itr, RF::make_free_boundary_target(itr), true, events);
+    RF_CHECK_MSG(p.status == Status::OK, "planar with flips: " + p.message);
+    double umax = 0;
+    for(double x : p.u) umax = std::max(umax, std::fabs(x));
+    RF_CHECK_MSG(p.flow.flips > 0 && p.flow.iterations == 0 && umax == 0.0,
+                 "planar with flips: Euclidean flips only, u = 0, " + std::to_string(p.flow.flips) + " flips");
+    RF_CHECK_MSG(p.layout.injective && p.input_faces_flipped == 0, "planar with flips: the input faces keep their layout");
+    double dx = 0; // the layout is the plane itself up to a rigid motion: compare distances
+    for(Index c = 0; c < Index(itr.number_of_halfedges()); ++c) {
+      const Index d = Itr::next(c);
+      const P2 &a = pts[itr.input_vertex(itr.origin(c))], &b = pts[itr.input_vertex(itr.origin(d))];
+      const double lin = std::hypot(a[0] - b[0], a[1] - b[1]);
+      const double lout = std::hypot(p.input_corner_uv[c][0] - p.input_corner_uv[d][0], p.input_corner_uv[c][1] - p.input_corner_uv[d][1]);
+      dx = std::max(dx, std::fabs(lin - lout) / lin);
+    }
+    RF_CHECK_MSG(dx <= 1e-12, "planar with flips: input edge lengths reproduced in the layout, " + std::to_string(dx));
+  }
+  // (b) meshes on which the fixed triangulation fails and the flips succeed
+  std::vector<std::pair<std::string, std::string> > meshes;
+  const std::string dir = ricci_flow_test::shared_meshes();
+  if(dir.empty()) ricci_flow_test::skip("flow with flips on corpus disks (shared corpus absent)");
+  else for(const char* f : { "cgal_mannequin-devil.off", "igl_camelhead.off" }) meshes.emplace_back(f, dir + "/disk/" + f);
+  for(const auto& m : meshes) {
+    std::ifstream probe(m.second);
+    if(!probe) { ricci_flow_test::skip(m.first); continue; }
+    RF::Polygon_soup soup;
+    RF_CHECK(RF::IO::read_polygon_soup(m.second, soup) == Status::OK);
+    Itr itr;
+    RF_CHECK(bool(RF::make_intrinsic_triangulation(soup, itr)));
+    for(int bc = 0; bc < 2; ++bc) {
+      const RF::Flow_target t = bc == 0 ? RF::make_free_boundary_target(itr) : RF::make_riemann_map_target(itr);
+      const std::string tag = m.first + (bc == 0 ? " free boundary" : " Riemann map");
+      std::size_t events = 0;
+      const RF::Parameterization_result fixed = run_with_flips(itr, t, false, events);
+      RF_CHECK_MSG(fixed.status == Status::TRIANGLE_INEQUALITY_VIOLATED && events == 0,
+                   tag + " without flips: a clean TRIANGLE_INEQUALITY_VIOLATED, got " + RF::status_name(fixed.status));
+      const RF::Parameterization_result p = run_with_flips(itr, t, true, events);
+      RF_CHECK_MSG(p.status == Status::OK, tag + " with flips: " + p.message);
+      if(p) check_flipped_result(tag, itr, t, p, events);
+    }
+  }
+}
+
 int main()
 {
   const auto t0 = std::chrono::steady_clock::now();
@@ -680,6 +815,7 @@ int main()
   test_planar();
   test_parameters();
   test_corpus();
+  test_flow_with_flips();
   std::cout << "time " << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n";
   return ricci_flow_test::finish();
 }

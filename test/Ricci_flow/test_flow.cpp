@@ -480,20 +480,30 @@ struct Flow_run
 {
   RF::Flow_result result;
   std::vector<double> u, lengths;
+  RF::Flow_geometry geometry;
 };
 
 static Flow_run run_free_boundary(const Itr& itr, const RF::Flow_settings& settings = RF::Flow_settings())
 {
   Flow_run run;
   const RF::Flow_target target = RF::make_free_boundary_target(itr);
-  run.result = RF::compute_ricci_flow(itr, target, run.u, settings, RF::Flow_callbacks(), &run.lengths);
+  run.result = RF::compute_ricci_flow(itr, target, run.u, settings, RF::Flow_callbacks(), &run.lengths, &run.geometry);
   return run;
 }
 
-/// checks a successful free-boundary run: boundary u exactly 0, boundary lengths kept, the final
-/// lengths are those of u, Gauss-Bonnet, and the interior curvature recomputed here within accuracy
-static void check_free_boundary_result(const std::string& name, const Itr& itr, const Flow_run& run, double accuracy)
+/// checks a successful free-boundary run on the flow's final triangulation (the input's without
+/// flips): boundary u exactly 0, boundary lengths kept, the final lengths are those of u on the
+/// final triangulation's base lengths, Gauss-Bonnet, and the interior curvature recomputed here
+/// within accuracy
+static void check_free_boundary_result(const std::string& name, const Itr& input, const Flow_run& run, double accuracy)
 {
+  RF_CHECK_MSG(run.geometry.triangulation.number_of_faces() == input.number_of_faces() &&
+               run.geometry.triangulation.number_of_vertices() == input.number_of_vertices(),
+               name + ": the final triangulation has the input's vertices and face count");
+  const Itr& itr = run.geometry.triangulation;
+  if(itr.number_of_faces() != input.number_of_faces()) return;
+  RF_CHECK_MSG((run.result.flips == 0) == !itr.has_flips(), name + ": flips reported = flips in the final triangulation");
+  RF_CHECK_MSG(run.lengths == run.geometry.lengths, name + ": final_lengths = geometry lengths");
   const std::size_t nv = itr.number_of_vertices();
   RF_CHECK_MSG(run.u.size() == nv && run.lengths.size() == itr.number_of_edges(), name + ": output sizes");
   if(run.u.size() != nv || run.lengths.size() != itr.number_of_edges()) return;
@@ -627,7 +637,8 @@ static void test_bundled_free_boundary(const std::string& label, const std::stri
   check_gauss_bonnet_at_zero(name, itr);
 
   Mesh_maps<Mesh> maps(mesh);
-  const RF::Flow_result r = RF::compute_ricci_flow(mesh, RF::parameters::vertex_conformal_factor_map(maps.u).edge_length_map(maps.l));
+  // (without flips: the edge length map then holds the metric on the input triangulation)
+  const RF::Flow_result r = RF::compute_ricci_flow(mesh, RF::parameters::vertex_conformal_factor_map(maps.u).edge_length_map(maps.l).edge_flips(false));
   RF_CHECK_MSG(r.status == Status::OK, name + ": " + r.message);
   RF_CHECK_MSG(r.max_curvature_error <= 1e-10, name + ": default accuracy 1e-10, got " + str(r.max_curvature_error));
   bool boundary_zero = true, all_written = true;
@@ -672,7 +683,7 @@ static void test_cones(const std::string& label)
   for(vertex_descriptor v : vs) if(CGAL::is_border(v, mesh)) put(maps.k, v, 0.3); // ignored by FREE
   for(Index c : cones) { target[c] = PI / 2; put(maps.k, vs[itr.input_vertex(c)], PI / 2); }
   const RF::Flow_result r = RF::compute_ricci_flow(mesh,
-      RF::parameters::target_curvature_map(maps.k).vertex_conformal_factor_map(maps.u).edge_length_map(maps.l));
+      RF::parameters::target_curvature_map(maps.k).vertex_conformal_factor_map(maps.u).edge_length_map(maps.l).edge_flips(false));
   const std::string name = label + " nefertiti with 4 cones pi/2";
   RF_CHECK_MSG(r.status == Status::OK, name + ": " + r.message);
   if(!r) return;
@@ -728,7 +739,7 @@ static void test_prescribed_boundary(const std::string& label)
   RF_CHECK_MSG(std::abs(double(target_sum) - 2 * PI) <= 1e-12, name + ": the target satisfies Gauss-Bonnet");
   const RF::Flow_result r = RF::compute_ricci_flow(mesh,
       RF::parameters::target_curvature_map(maps.k).boundary_condition(RF::Boundary_condition::PRESCRIBED_CURVATURE)
-                     .vertex_conformal_factor_map(maps.u).edge_length_map(maps.l));
+                     .vertex_conformal_factor_map(maps.u).edge_length_map(maps.l).edge_flips(false));
   RF_CHECK_MSG(r.status == Status::OK, name + ": " + r.message);
   if(!r) return;
   bool valid = false;
@@ -775,7 +786,8 @@ static void test_moebius_oracle()
   {
     RF::Flow_target t = RF::make_curvature_target(ia, kb);
     std::vector<double> u, lengths;
-    const RF::Flow_result r = RF::compute_ricci_flow(ia, t, u, RF::Flow_settings(), RF::Flow_callbacks(), &lengths);
+    RF::Flow_geometry g;
+    const RF::Flow_result r = RF::compute_ricci_flow(ia, t, u, RF::Flow_settings(), RF::Flow_callbacks(), &lengths, &g);
     RF_CHECK_MSG(r.status == Status::OK, "Moebius, prescribed curvature: " + r.message);
     double du = 0;
     for(std::size_t v = 0; v < u.size(); ++v) du = (std::max)(du, std::abs((u[v] - u[0]) - (u_exact[v] - u_exact[0])));
@@ -783,9 +795,9 @@ static void test_moebius_oracle()
     std::printf("  prescribed curvature: %zu iterations, max |(u - u_0) - exact| = %s\n", r.iterations, str(du).c_str());
     RF_CHECK_MSG(du <= 1e-8, "Moebius, prescribed curvature: u - u_0 exact to " + str(du));
     std::vector<double> k;
-    RF_CHECK(curvature_from_lengths(ia, lengths, k));
-    RF_CHECK_MSG(max_target_error(t, k) <= 1e-10 + 1e-12, "Moebius: target reached (recomputed)");
-    RF_CHECK_MSG(gauss_bonnet_defect(ia, k) <= gauss_bonnet_tolerance(ia), "Moebius: Gauss-Bonnet at the result");
+    RF_CHECK(curvature_from_lengths(g.triangulation, lengths, k));
+    RF_CHECK_MSG(max_target_error(t, k) <= 1e-10 + 1e-12, "Moebius: target reached (recomputed on the final triangulation)");
+    RF_CHECK_MSG(gauss_bonnet_defect(g.triangulation, k) <= gauss_bonnet_tolerance(ia), "Moebius: Gauss-Bonnet at the result");
   }
   // (b) Dirichlet: u prescribed on the boundary, flat inside: u is the exact one
   {
@@ -1073,7 +1085,10 @@ static void test_named_parameters(const std::string& mesh_name, Call call)
                                           .visitor(std::ref(v_rev)).vertex_conformal_factor_map(m.u));
     RF_CHECK_MSG(a.status == Status::OK && b.status == Status::OK, tag + "vertex_index_map: " + b.message);
     std::vector<double> reversed(v_def.first_curvature.rbegin(), v_def.first_curvature.rend());
-    RF_CHECK_MSG(!reversed.empty() && v_rev.first_curvature == reversed, tag + "vertex_index_map numbers the vertices");
+    // (equal up to rounding: the Delaunay flips of the input metric may break ties differently)
+    double dk = reversed.size() == v_rev.first_curvature.size() ? 0.0 : 1.0;
+    for(std::size_t i = 0; i < reversed.size() && dk < 1; ++i) dk = (std::max)(dk, std::abs(reversed[i] - v_rev.first_curvature[i]));
+    RF_CHECK_MSG(!reversed.empty() && dk <= 1e-12, tag + "vertex_index_map numbers the vertices, " + str(dk));
     double du = 0;
     for(vertex_descriptor v : vs) du = (std::max)(du, std::abs(get(m.u, v) - get(ref.u, v)));
     RF_CHECK_MSG(du <= 1e-9, tag + "vertex_index_map: same u per vertex, " + str(du));
@@ -1184,7 +1199,7 @@ static void test_uv_maps(const std::string& mesh_name)
   soup_to_mesh(soup, mesh);
   Mesh_maps<Mesh> m(mesh);
   const RF::Parameterization_result p = RF::ricci_flow_parameterization(mesh,
-      RF::parameters::vertex_uv_map(m.vuv).halfedge_uv_map(m.huv).edge_length_map(m.l).vertex_conformal_factor_map(m.u));
+      RF::parameters::vertex_uv_map(m.vuv).halfedge_uv_map(m.huv).edge_length_map(m.l).vertex_conformal_factor_map(m.u).edge_flips(false));
   RF_CHECK_MSG(p.status == Status::OK && p.layout.per_vertex && p.cones.empty(), tag + p.message);
   if(!p) return;
   bool vuv_written = true, consistent = true, oriented = true;
@@ -1209,7 +1224,7 @@ static void test_uv_maps(const std::string& mesh_name)
   RF_CHECK_MSG(worst <= 1e-9, tag + "uv edge lengths = final lengths, " + str(worst));
   // the uv of the parameterization and the u of compute_ricci_flow agree
   Mesh_maps<Mesh> f(mesh);
-  RF_CHECK(RF::compute_ricci_flow(mesh, RF::parameters::vertex_conformal_factor_map(f.u)).status == Status::OK);
+  RF_CHECK(RF::compute_ricci_flow(mesh, RF::parameters::vertex_conformal_factor_map(f.u).edge_flips(false)).status == Status::OK);
   RF_CHECK_MSG(f.u_storage == m.u_storage, tag + "same u as compute_ricci_flow, bit for bit");
 }
 
@@ -1392,12 +1407,15 @@ static void test_corpus()
     const double kbar = 2 * PI * double(itr.euler_characteristic()) / double(itr.number_of_vertices());
     const RF::Flow_target t = RF::make_curvature_target(itr, std::vector<double>(itr.number_of_vertices(), kbar));
     std::vector<double> u, lengths;
+    RF::Flow_geometry g;
     const auto t0 = std::chrono::steady_clock::now();
-    const RF::Flow_result r = RF::compute_ricci_flow(itr, t, u, RF::Flow_settings(), RF::Flow_callbacks(), &lengths);
+    const RF::Flow_result r = RF::compute_ricci_flow(itr, t, u, RF::Flow_settings(), RF::Flow_callbacks(), &lengths, &g);
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("  %s %zu %s %zu %.3e %.3f\n", file, itr.number_of_faces(), RF::status_name(r.status), r.iterations, r.max_curvature_error, secs);
+    std::printf("  %s %zu %s %zu it, %zu flips, %.3e %.3f s\n", file, itr.number_of_faces(), RF::status_name(r.status), r.iterations,
+                r.flips, r.max_curvature_error, secs);
     std::vector<double> k;
-    const bool valid = curvature_from_lengths(itr, lengths_from_u(itr, u), k);
+    // on the final (flipped) triangulation, whose base lengths scale by u
+    const bool valid = curvature_from_lengths(g.triangulation, lengths_from_u(g.triangulation, u), k);
     RF_CHECK_MSG(valid || r.status != Status::OK, std::string(file) + ": the result is a valid metric");
     if(valid) RF_CHECK_MSG(gauss_bonnet_defect(itr, k) <= gauss_bonnet_tolerance(itr), std::string(file) + ": Gauss-Bonnet at the flow's result");
     if(r.status == Status::OK) RF_CHECK_MSG(valid && max_target_error(t, k) <= 1e-10 + 1e-12, std::string(file) + ": uniform curvature reached");

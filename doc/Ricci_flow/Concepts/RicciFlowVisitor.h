@@ -90,5 +90,11 @@ public:
   */
   void on_finish(const CGAL::Ricci_flow::Flow_result& r);
 
+  /*!
+  called after every intrinsic edge flip of a flow with flips (`Flow_settings::flips`). Optional:
+  a visitor without this member is accepted, and its flips are not reported.
+  */
+  void on_flip(const CGAL::Ricci_flow::Flip_event& e);
+
   /// @}
 };

@@ -19,6 +19,8 @@
 namespace CGAL {
 namespace Ricci_flow {
 
+class Intrinsic_triangulation;
+
 /*!
 \ingroup PkgRicciFlowRef
 The outcome of a Ricci flow.
@@ -37,6 +39,10 @@ struct Flow_result
   double circle_radius = std::numeric_limits<double>::quiet_NaN();
   double max_curvature_error = std::numeric_limits<double>::quiet_NaN(); ///< final max |k - k_target| over vertices with a curvature target
   double seconds = 0;                  ///< wall-clock seconds of the flow
+  /// intrinsic edge flips done by the flow (`Flow_settings::flips`): the Euclidean flips to the
+  /// intrinsic Delaunay triangulation of the input metric, then the Ptolemy flips to the Delaunay
+  /// triangulation of the metric at every evaluation, line-search trial points included
+  std::size_t flips = 0;
   explicit operator bool() const { return status == Status::OK; } ///< `status == Status::OK`
 };
 
@@ -47,12 +53,27 @@ intrinsic triangulation's vertex and edge indices and are valid only during the 
 */
 struct Flow_state
 {
+  /// the triangulation the arrays refer to: the flow's current one, which has the input's vertices
+  /// and differs from the input triangulation once edges were flipped; valid only during the call
+  const Intrinsic_triangulation* triangulation = nullptr;
   std::size_t iteration = 0;                 ///< 0 for the initial state, then 1, 2, ...
   double step = 0;                           ///< accepted step length t (Newton) or time step (gradient flow)
   double max_curvature_error = 0;            ///< max |k - k_target| over vertices with a curvature target
-  const std::vector<double>* u = nullptr;           ///< conformal factors, per vertex
-  const std::vector<double>* lengths = nullptr;     ///< current edge lengths, per edge
-  const std::vector<double>* curvature = nullptr;   ///< current curvature k, per vertex
+  const std::vector<double>* u = nullptr;           ///< conformal factors, per vertex of the input triangulation
+  const std::vector<double>* lengths = nullptr;     ///< current edge lengths, per edge of `triangulation`
+  const std::vector<double>* curvature = nullptr;   ///< current curvature k, per vertex of the input triangulation
+};
+
+/*!
+\ingroup PkgRicciFlowRef
+One intrinsic edge flip of a flow, as the visitor sees it (`on_flip()`).
+*/
+struct Flip_event
+{
+  std::size_t edge = 0;           ///< the flipped edge, in the flow's current triangulation
+  std::size_t from = 0, to = 0;   ///< input vertex indices of the new edge's end points
+  std::size_t evaluation = 0;     ///< the evaluation of k(u) that flipped it (0: the input metric, before the flow)
+  bool euclidean = false;         ///< a Euclidean flip of the input metric (before the flow), not a Ptolemy flip
 };
 
 /*!
@@ -70,6 +91,8 @@ struct Default_flow_visitor
   bool on_iteration(const Flow_state&) { return true; }
   /// called once at the end, also on failure
   void on_finish(const Flow_result&) {}
+  /// called after every intrinsic edge flip
+  void on_flip(const Flip_event&) {}
 };
 
 } // namespace Ricci_flow

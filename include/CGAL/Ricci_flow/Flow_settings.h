@@ -45,6 +45,16 @@ struct Flow_settings
   double time_step = 0.5;
   /// the sparse solver (not owned); `nullptr`: a `Sparse_cholesky_solver` of the flow's own
   Sparse_symmetric_solver* solver = nullptr;
+  /// `true`: intrinsic Delaunay flips inside the flow: the input metric is first flipped to its intrinsic
+  /// Delaunay triangulation (Euclidean flips, which keep it), then every evaluation of k(u),
+  /// line-search trial points included, flips the triangulation to the Delaunay triangulation of
+  /// the metric at u (Ptolemy flips, exact Delaunay test; quads within 1e-12 of cocircular are
+  /// ties and stay). Boundary edges are never flipped.
+  /// `false` (the default for now): the triangulation is fixed, and a metric leaving it is
+  /// `Status::TRIANGLE_INEQUALITY_VIOLATED`.
+  bool flips = false;
+  /// keep the sequence of flips (`Flow_geometry::flip_sequence`), for the common subdivision
+  bool record_flips = false;
   /// effective iteration cap
   std::size_t iteration_cap() const
   { return max_iterations != 0 ? max_iterations : (method == Flow_method::NEWTON ? 100 : 100000); }
@@ -59,6 +69,7 @@ struct Flow_callbacks
   std::function<void(const Flow_state&)> on_start;      ///< initial state
   std::function<bool(const Flow_state&)> on_iteration;  ///< after each step; false stops the flow
   std::function<void(const Flow_result&)> on_finish;    ///< at the end, also on failure
+  std::function<void(const Flip_event&)> on_flip;       ///< after every intrinsic edge flip
 };
 
 } // namespace Ricci_flow

@@ -10,6 +10,7 @@
 /// Vertex-scaling (discrete Yamabe) Ricci flow to a prescribed curvature, by Newton's method or
 /// the gradient flow; on an intrinsic triangulation or directly on a `TriangleMesh`.
 
+#include <CGAL/Ricci_flow/Flow_geometry.h>
 #include <CGAL/Ricci_flow/Flow_result.h>
 #include <CGAL/Ricci_flow/Flow_settings.h>
 #include <CGAL/Ricci_flow/Flow_target.h>
@@ -22,6 +23,7 @@
 #include <functional>
 #include <new>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -38,8 +40,23 @@ differs) and the result on output; vertices with a `SCALE` target keep their pre
 When no vertex has a `SCALE` target the Hessian has the constant vector as kernel: Newton keeps
 the first vertex with a curvature target at its starting value (the gauge). Once the flow has
 started, `final_lengths` (if given) receives the edge lengths of the metric of the returned `u`
-(the solution on success, the last accepted iterate on failure); it is left untouched when the
-call fails before the flow starts (parameter or target checks, `OUT_OF_MEMORY`).
+(the solution on success, the last accepted iterate on failure), per edge of the flow's final
+triangulation, and `geometry` (if given) that triangulation with its lengths: it is `itr` when
+the result has no flips (`Flow_result::flips == 0`), otherwise the intrinsic Delaunay
+triangulation of the final metric on the same vertices (`Flow_geometry`). Both are left untouched
+when the call fails before the flow starts (parameter or target checks, `OUT_OF_MEMORY`), and
+empty if a flow on the symmetric double could not be cut back.
+
+<b>Flips</b> (`Flow_settings::flips`, named parameter `edge_flips`, off by default): the input metric is first flipped to its
+intrinsic Delaunay triangulation (Euclidean flips: the metric, and so the conformal class the flow
+starts from, is the input's), then every evaluation of k(u), line-search trial points included,
+flips the flow's triangulation to the intrinsic Delaunay triangulation of the metric at u (Ptolemy
+flips, `flip_to_delaunay()`), so that the metric does not leave the valid ones: for closed surfaces,
+vertex scaling with flips has a solution for every target with k_target < 2 pi that satisfies
+Gauss-Bonnet (Gu, Luo, Sun, Wu 2018; Springborn 2020). Boundary edges are never flipped: a surface
+with boundary flips its interior edges only (the symmetric double, whose flips may cross the
+boundary, is not used yet), so a boundary triangle can still degenerate
+(`TRIANGLE_INEQUALITY_VIOLATED`).
 
 Newton: the Hessian is the cotangent Laplacian of the current metric (exact for vertex scaling),
 assembled into a pattern analysed once; the line search accepts a step when the directional
@@ -56,7 +73,8 @@ accepted iterate.
 inline Flow_result compute_ricci_flow(const Intrinsic_triangulation& itr, const Flow_target& target,
                                       std::vector<double>& u, const Flow_settings& settings = Flow_settings(),
                                       const Flow_callbacks& callbacks = Flow_callbacks(),
-                                      std::vector<double>* final_lengths = nullptr)
+                                      std::vector<double>* final_lengths = nullptr,
+                                      Flow_geometry* geometry = nullptr)
 {
   Flow_result r;
   std::string msg;
@@ -75,7 +93,8 @@ inline Flow_result compute_ricci_flow(const Intrinsic_triangulation& itr, const 
   try {
     internal::Vertex_scaling_flow flow(itr, target, settings, callbacks);
     r = flow.run(u);
-    if(final_lengths) *final_lengths = flow.metric().lengths();
+    if(final_lengths) *final_lengths = flow.geometry().lengths;
+    if(geometry) *geometry = std::move(flow.geometry());
   } catch(const std::bad_alloc&) {
     r = Flow_result();
     r.status = Status::OUT_OF_MEMORY;
@@ -90,6 +109,11 @@ template <class V> V& unwrap_visitor(V& v) { return v; }
 template <class V> V& unwrap_visitor(std::reference_wrapper<V>& v) { return v.get(); }
 template <class V> V& unwrap_visitor(const std::reference_wrapper<V>& v) { return v.get(); }
 
+/// true if V has on_flip(const Flip_event&) (visitors written before flips existed need not)
+template <class V, class = void> struct Has_on_flip : std::false_type {};
+template <class V>
+struct Has_on_flip<V, std::void_t<decltype(std::declval<V&>().on_flip(std::declval<const Flip_event&>()))> > : std::true_type {};
+
 /// wraps a visitor (or a `std::reference_wrapper` to one) into type-erased callbacks
 template <class Visitor>
 Flow_callbacks make_callbacks(Visitor& visitor)
@@ -98,6 +122,9 @@ Flow_callbacks make_callbacks(Visitor& visitor)
   cb.on_start = [&visitor](const Flow_state& s) { unwrap_visitor(visitor).on_start(s); };
   cb.on_iteration = [&visitor](const Flow_state& s) { return bool(unwrap_visitor(visitor).on_iteration(s)); };
   cb.on_finish = [&visitor](const Flow_result& r) { unwrap_visitor(visitor).on_finish(r); };
+  typedef std::remove_reference_t<decltype(unwrap_visitor(visitor))> V;
+  if constexpr(Has_on_flip<V>::value)
+    cb.on_flip = [&visitor](const Flip_event& e) { unwrap_visitor(visitor).on_flip(e); };
   return cb;
 }
 
@@ -114,6 +141,7 @@ Flow_settings flow_settings_from(const NamedParameters& np)
   s.max_seconds = choose_parameter(get_parameter(np, CGAL::internal_np::maximum_running_time), std::numeric_limits<double>::infinity());
   s.time_step = choose_parameter(get_parameter(np, Ricci_flow::internal_np::time_step), 0.5);
   s.solver = choose_parameter(get_parameter(np, Ricci_flow::internal_np::sparse_solver), static_cast<Sparse_symmetric_solver*>(nullptr));
+  s.flips = choose_parameter(get_parameter(np, Ricci_flow::internal_np::edge_flips), false);
   return s;
 }
 
@@ -250,10 +278,11 @@ satisfy Gauss-Bonnet.
   \cgalParamNBegin{number_of_iterations} \cgalParamDescription{iteration cap} \cgalParamDefault{100 (Newton), 100000 (gradient flow)} \cgalParamNEnd
   \cgalParamNBegin{maximum_running_time} \cgalParamDescription{seconds} \cgalParamDefault{no limit} \cgalParamNEnd
   \cgalParamNBegin{time_step} \cgalParamDescription{gradient-flow time step} \cgalParamDefault{0.5} \cgalParamNEnd
+  \cgalParamNBegin{edge_flips} \cgalParamDescription{`bool`: intrinsic Delaunay flips inside the flow (`Flow_settings::flips`)} \cgalParamDefault{`false`} \cgalParamNEnd
   \cgalParamNBegin{sparse_solver} \cgalParamDescription{a pointer to a `Sparse_symmetric_solver` (not owned) that factors the flow's matrices} \cgalParamDefault{a `Sparse_cholesky_solver` of the flow's own} \cgalParamNEnd
   \cgalParamNBegin{visitor} \cgalParamDescription{a model of `RicciFlowVisitor` (or `std::ref` to one)} \cgalParamDefault{`Default_flow_visitor`} \cgalParamNEnd
   \cgalParamNBegin{vertex_conformal_factor_map} \cgalParamDescription{writable vertex map to `double`: u} \cgalParamDefault{not written} \cgalParamNEnd
-  \cgalParamNBegin{edge_length_map} \cgalParamDescription{writable edge map to `double`: final lengths} \cgalParamDefault{not written} \cgalParamNEnd
+  \cgalParamNBegin{edge_length_map} \cgalParamDescription{writable edge map to `double`: final lengths (after flips: the vertex-scaled length exp((u_i + u_j)/2) l_ij of each input edge, its lambda-length, which is not the length of a curve of the flipped triangulation)} \cgalParamDefault{not written} \cgalParamNEnd
   \cgalParamNBegin{allow_isolated_vertices} \cgalParamDescription{accept vertices without faces (left unwritten)} \cgalParamDefault{`false`} \cgalParamNEnd
 \cgalNamedParamsEnd
 */
@@ -271,9 +300,20 @@ Flow_result compute_ricci_flow(const TriangleMesh& tm, const NamedParameters& np
   if(ts != Status::OK) { r.status = ts; r.message = msg; return r; }
   auto visitor = internal::visitor_from(np);
   const Flow_callbacks cb = internal::make_callbacks(visitor);
-  std::vector<double> u, lengths;
-  r = compute_ricci_flow(itr, target, u, internal::flow_settings_from(np), cb, &lengths);
-  if(r) internal::write_metric(tm, itr, corr, u, lengths, np);
+  std::vector<double> u;
+  Flow_geometry g;
+  r = compute_ricci_flow(itr, target, u, internal::flow_settings_from(np), cb, nullptr, &g);
+  if(r) {
+    std::vector<double> lengths = g.lengths;
+    if(g.triangulation.has_flips()) { // the vertex-scaled lengths of the input edges
+      lengths.resize(itr.number_of_edges());
+      for(Intrinsic_triangulation::Index e = 0; e < Intrinsic_triangulation::Index(itr.number_of_edges()); ++e) {
+        const Intrinsic_triangulation::Index h = itr.edge_halfedge(e);
+        lengths[e] = std::exp(0.5 * (u[itr.origin(h)] + u[itr.target(h)])) * itr.length(e);
+      }
+    }
+    internal::write_metric(tm, itr, corr, u, lengths, np);
+  }
   return r;
 }
 

@@ -146,6 +146,82 @@ inline bool flip_edge(Intrinsic_triangulation& itr, std::vector<double>& lengths
   return true;
 }
 
+namespace internal {
+
+/// `flip_to_delaunay()` with edges that are never flipped (`is_constrained(e)`, treated as
+/// Delaunay) and a callback `on_flip(e)` after each flip (the triangulation and `lengths` are
+/// already updated when it is called)
+template <class Constrained, class On_flip>
+Flip_result flip_to_delaunay_impl(Intrinsic_triangulation& itr, std::vector<double>& lengths,
+                                  std::size_t max_flips_per_pass, Flip_rule rule,
+                                  const Constrained& is_constrained, On_flip&& on_flip)
+{
+  typedef Intrinsic_triangulation Itr;
+  typedef Itr::Index Index;
+  Flip_result r;
+  const std::size_t ne = itr.number_of_edges();
+  if(lengths.size() != ne) {
+    r.status = Status::INVALID_PARAMETER;
+    r.message = "flip_to_delaunay: " + std::to_string(lengths.size()) + " lengths for " + std::to_string(ne) + " edges";
+    return r;
+  }
+  for(std::size_t e = 0; e < ne; ++e)
+    if(!(lengths[e] > 0) || !std::isfinite(lengths[e])) {
+      r.status = Status::INVALID_PARAMETER;
+      r.message = "flip_to_delaunay: the length of edge " + std::to_string(e) + " is not positive and finite";
+      return r;
+    }
+  const std::size_t cap = max_flips_per_pass > 0 ? max_flips_per_pass : 10 * ne;
+  const int max_passes = 16;
+  auto delaunay = [&](Index e) { return is_constrained(e) || is_delaunay_edge(itr, lengths, e); };
+
+  std::vector<char> queued(ne, 0);
+  std::deque<Index> queue;
+  auto push = [&](Index e) {
+    if(!queued[e] && !itr.is_boundary_edge(e)) { queued[e] = 1; queue.push_back(e); }
+  };
+  for(Index e = 0; e < Index(ne); ++e) push(e);
+
+  for(int pass = 0; pass < max_passes; ++pass) {
+    std::size_t flips_in_pass = 0;
+    while(!queue.empty()) {
+      const Index e = queue.front();
+      queue.pop_front();
+      queued[e] = 0;
+      if(delaunay(e)) continue;
+      if(flips_in_pass == cap) {
+        r.status = Status::NOT_CONVERGED;
+        r.message = "flip cap reached: " + std::to_string(cap) + " flips in pass " + std::to_string(pass + 1) +
+                    " and edges are still not Delaunay";
+        return r;
+      }
+      if(!flip_edge(itr, lengths, e, rule)) continue; // retried after the pass
+      ++flips_in_pass;
+      ++r.flips;
+      on_flip(e);
+      const Index h = itr.edge_halfedge(e), t = itr.twin(h);
+      push(itr.edge(Itr::next(h))); push(itr.edge(Itr::prev(h)));
+      push(itr.edge(Itr::next(t))); push(itr.edge(Itr::prev(t)));
+    }
+    Index first_bad = Itr::null();
+    for(Index e = 0; e < Index(ne); ++e)
+      if(!delaunay(e)) { if(first_bad == Itr::null()) first_bad = e; push(e); }
+    if(first_bad == Itr::null()) return r; // OK
+    if(flips_in_pass == 0) {
+      r.status = Status::NOT_CONVERGED;
+      r.message = "edge " + std::to_string(first_bad) + " is not Delaunay and cannot be flipped" +
+                  std::string(rule == Flip_rule::EUCLIDEAN ? " (an end point of degree 2, or a non-convex quad)"
+                                                           : " (an end point of degree 2)");
+      return r;
+    }
+  }
+  r.status = Status::NOT_CONVERGED;
+  r.message = "flip cap reached: " + std::to_string(max_passes) + " passes and edges are still not Delaunay";
+  return r;
+}
+
+} // namespace internal
+
 /*!
 \ingroup PkgRicciFlowRef
 flips `itr` to an intrinsic Delaunay triangulation of the per-edge `lengths` (indexed like the
@@ -176,66 +252,9 @@ updated: `lengths` is the metric.
 inline Flip_result flip_to_delaunay(Intrinsic_triangulation& itr, std::vector<double>& lengths,
                                     std::size_t max_flips_per_pass = 0, Flip_rule rule = Flip_rule::PTOLEMY)
 {
-  typedef Intrinsic_triangulation Itr;
-  typedef Itr::Index Index;
-  Flip_result r;
-  const std::size_t ne = itr.number_of_edges();
-  if(lengths.size() != ne) {
-    r.status = Status::INVALID_PARAMETER;
-    r.message = "flip_to_delaunay: " + std::to_string(lengths.size()) + " lengths for " + std::to_string(ne) + " edges";
-    return r;
-  }
-  for(std::size_t e = 0; e < ne; ++e)
-    if(!(lengths[e] > 0) || !std::isfinite(lengths[e])) {
-      r.status = Status::INVALID_PARAMETER;
-      r.message = "flip_to_delaunay: the length of edge " + std::to_string(e) + " is not positive and finite";
-      return r;
-    }
-  const std::size_t cap = max_flips_per_pass > 0 ? max_flips_per_pass : 10 * ne;
-  const int max_passes = 16;
-
-  std::vector<char> queued(ne, 0);
-  std::deque<Index> queue;
-  auto push = [&](Index e) {
-    if(!queued[e] && !itr.is_boundary_edge(e)) { queued[e] = 1; queue.push_back(e); }
-  };
-  for(Index e = 0; e < Index(ne); ++e) push(e);
-
-  for(int pass = 0; pass < max_passes; ++pass) {
-    std::size_t flips_in_pass = 0;
-    while(!queue.empty()) {
-      const Index e = queue.front();
-      queue.pop_front();
-      queued[e] = 0;
-      if(is_delaunay_edge(itr, lengths, e)) continue;
-      if(flips_in_pass == cap) {
-        r.status = Status::NOT_CONVERGED;
-        r.message = "flip cap reached: " + std::to_string(cap) + " flips in pass " + std::to_string(pass + 1) +
-                    " and edges are still not Delaunay";
-        return r;
-      }
-      if(!flip_edge(itr, lengths, e, rule)) continue; // retried after the pass
-      ++flips_in_pass;
-      ++r.flips;
-      const Index h = itr.edge_halfedge(e), t = itr.twin(h);
-      push(itr.edge(Itr::next(h))); push(itr.edge(Itr::prev(h)));
-      push(itr.edge(Itr::next(t))); push(itr.edge(Itr::prev(t)));
-    }
-    Index first_bad = Itr::null();
-    for(Index e = 0; e < Index(ne); ++e)
-      if(!is_delaunay_edge(itr, lengths, e)) { if(first_bad == Itr::null()) first_bad = e; push(e); }
-    if(first_bad == Itr::null()) return r; // OK
-    if(flips_in_pass == 0) {
-      r.status = Status::NOT_CONVERGED;
-      r.message = "edge " + std::to_string(first_bad) + " is not Delaunay and cannot be flipped" +
-                  std::string(rule == Flip_rule::EUCLIDEAN ? " (an end point of degree 2, or a non-convex quad)"
-                                                           : " (an end point of degree 2)");
-      return r;
-    }
-  }
-  r.status = Status::NOT_CONVERGED;
-  r.message = "flip cap reached: " + std::to_string(max_passes) + " passes and edges are still not Delaunay";
-  return r;
+  return internal::flip_to_delaunay_impl(itr, lengths, max_flips_per_pass, rule,
+                                         [](Intrinsic_triangulation::Index) { return false; },
+                                         [](Intrinsic_triangulation::Index) {});
 }
 
 } // namespace Ricci_flow

@@ -13,6 +13,7 @@
 #include <CGAL/Ricci_flow/Intrinsic_triangulation.h>
 #include <CGAL/Ricci_flow/Status.h>
 #include <CGAL/Ricci_flow/internal/euclidean_triangle.h>
+#include <CGAL/Ricci_flow/internal/exact_predicates.h>
 #include <CGAL/Ricci_flow/internal/layout_checks.h>
 
 #include <algorithm>
@@ -54,13 +55,17 @@ struct Layout_result
 marks a cut graph that connects every vertex of `cones` to the boundary: cone after cone (nearest
 first), the shortest edge path (Dijkstra on `lengths`) from the cone to the boundary or to the
 part of the cut already built. Cutting along it leaves a disk, on which a metric that is flat
-away from the cones lays out in the plane. Returns one flag per edge.
+away from the cones lays out in the plane. Returns one flag per edge. With `allowed_edges` (one
+flag per edge; empty = all) the paths use only allowed edges (after flips: the edges that are
+also input edges, so that input corners can be assigned to the sides of the cut); a cone that
+cannot reach the boundary through them is left uncut (the layout then reports it).
 
 \pre `itr` is a topological disk and the cones are interior vertices.
 */
 inline std::vector<char> cut_cones_to_boundary(const Intrinsic_triangulation& itr,
                                                const std::vector<double>& lengths,
-                                               const std::vector<Intrinsic_triangulation::Index>& cones)
+                                               const std::vector<Intrinsic_triangulation::Index>& cones,
+                                               const std::vector<char>& allowed_edges = std::vector<char>())
 {
   typedef Intrinsic_triangulation::Index Index;
   const std::size_t nv = itr.number_of_vertices();
@@ -85,6 +90,7 @@ inline std::vector<char> cut_cones_to_boundary(const Intrinsic_triangulation& it
       if(is_cone[v] && !in_tree[v]) { reached = v; break; }
       itr.for_each_outgoing(v, [&](Index h) {
         auto relax = [&](Index g) { // g goes from v to w
+          if(!allowed_edges.empty() && !allowed_edges[itr.edge(g)]) return;
           const Index w = itr.target(g);
           const double d = dist[v] + lengths[itr.edge(g)];
           if(d < dist[w]) { dist[w] = d; via[w] = g; q.emplace(d, w); }
@@ -92,7 +98,7 @@ inline std::vector<char> cut_cones_to_boundary(const Intrinsic_triangulation& it
         relax(h);
         // boundary vertices: the incoming boundary halfedge's edge is not an outgoing halfedge
         const Index p = Intrinsic_triangulation::prev(h);
-        if(itr.is_boundary_halfedge(p)) {
+        if(itr.is_boundary_halfedge(p) && (allowed_edges.empty() || allowed_edges[itr.edge(p)])) {
           const Index w = itr.origin(p);
           const double d = dist[v] + lengths[itr.edge(p)];
           if(d < dist[w]) { dist[w] = d; via[w] = p; q.emplace(d, w); }

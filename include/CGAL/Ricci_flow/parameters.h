@@ -54,6 +54,8 @@ enum target_scale_map_t { target_scale_map };
 enum center_vertex_t { center_vertex };
 enum anchor_vertex_t { anchor_vertex };
 enum sparse_solver_t { sparse_solver };
+enum edge_flips_t { edge_flips };
+enum mollification_t { mollification };
 } // namespace internal_np
 /// \endcond
 

@@ -34,10 +34,23 @@ struct Parameterization_result
   Status status = Status::OK;         ///< the first failing stage's status, or OK
   std::string message;                ///< its message
   Flow_result flow;                   ///< the flow stage
-  Layout_result layout;               ///< the layout stage
-  std::vector<double> u;              ///< conformal factors, per intrinsic vertex
-  std::vector<double> lengths;        ///< final edge lengths, per intrinsic edge
-  std::vector<std::array<double, 2> > corner_uv; ///< per intrinsic corner (= halfedge)
+  Layout_result layout;               ///< the layout stage (of `triangulation`)
+  std::vector<double> u;              ///< conformal factors, per vertex
+  /// the flow's final intrinsic triangulation (`Flow_geometry`): the input triangulation without
+  /// flips, otherwise the Delaunay triangulation of the final metric on the same vertices
+  Intrinsic_triangulation triangulation;
+  std::vector<double> lengths;        ///< final edge lengths, per edge of `triangulation`
+  std::vector<std::array<double, 2> > corner_uv; ///< per corner (= halfedge) of `triangulation`
+  /// per edge of `triangulation`: the input edge it is, or `Intrinsic_triangulation::null()` (flipped)
+  std::vector<Intrinsic_triangulation::Index> input_edge;
+  /// per corner of the input triangulation: the position of its vertex, on the side of the cut that
+  /// the input corner lies on (input vertices keep their positions in the intrinsic layout)
+  std::vector<std::array<double, 2> > input_corner_uv;
+  /// input faces that are not positively oriented when drawn with `input_corner_uv` (exact test);
+  /// 0 whenever there were no flips and the layout is injective. Injectivity (`layout`) refers to
+  /// `triangulation`; input faces drawn straight between their vertices' positions may fold where
+  /// the flips changed the triangulation.
+  std::size_t input_faces_flipped = 0;
   std::vector<Intrinsic_triangulation::Index> cones; ///< interior vertices with a non-zero target, cut to the boundary
   explicit operator bool() const { return status == Status::OK; } ///< `status == Status::OK`
 };
@@ -80,6 +93,72 @@ inline std::array<double, 2> circumcenter(const std::array<double, 2>& a, const 
   const double d = 2 * (bx * cy - by * cx);
   const double b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
   return {{a[0] + (cy * b2 - by * c2) / d, a[1] + (bx * c2 - cx * b2) / d}};
+}
+
+/*
+The position of every input corner in a layout of the flipped triangulation T of the same
+vertices: a vertex off the cut has one position; around a vertex on the cut, the cut edges (input
+edges: the cut uses only edges that were never flipped) split the corners into sectors in the same
+rotational order in both triangulations, and an input corner takes the position of T's corners of
+its sector. Returns false if a sector of the input is not found in T.
+*/
+inline bool input_corner_positions(const Intrinsic_triangulation& in, const Intrinsic_triangulation& T,
+                                   const std::vector<Intrinsic_triangulation::Index>& input_edge,
+                                   const std::vector<char>& cut, const std::vector<std::array<double, 2> >& corner_uv,
+                                   std::vector<std::array<double, 2> >& out)
+{
+  typedef Intrinsic_triangulation Itr;
+  typedef Itr::Index Index;
+  const Index null = Itr::null();
+  out.assign(in.number_of_halfedges(), std::array<double, 2>{{0.0, 0.0}});
+  if(!T.has_flips()) { out = corner_uv; return out.size() == in.number_of_halfedges(); }
+  std::vector<char> input_cut(in.number_of_edges(), 0);
+  for(Index e = 0; e < Index(T.number_of_edges()); ++e)
+    if(!cut.empty() && cut[e]) {
+      if(input_edge[e] == null) return false;
+      input_cut[input_edge[e]] = 1;
+    }
+  // label of each outgoing halfedge (= corner): the input edge of the last cut edge at or before it
+  // in rotational order (wrapping around interior vertices), or null before the first (boundary)
+  auto labels = [](const Itr& t, Index v, auto is_cut_edge, auto edge_id, std::vector<std::pair<Index, Index> >& out_labels) {
+    std::vector<Index> hs;
+    t.for_each_outgoing(v, [&](Index h) { hs.push_back(h); });
+    Index label = null;
+    if(!t.is_boundary_vertex(v))
+      for(Index h : hs) if(is_cut_edge(t.edge(h))) label = edge_id(t.edge(h)); // the last one, for the wrap-around
+    for(Index h : hs) {
+      if(is_cut_edge(t.edge(h))) label = edge_id(t.edge(h));
+      out_labels.emplace_back(h, label);
+    }
+  };
+  std::vector<std::pair<Index, Index> > lt, li;
+  for(Index v = 0; v < Index(T.number_of_vertices()); ++v) {
+    lt.clear(); li.clear();
+    labels(T, v, [&](Index e) { return !cut.empty() && cut[e] != 0; }, [&](Index e) { return input_edge[e]; }, lt);
+    labels(in, v, [&](Index e) { return input_cut[e] != 0; }, [](Index e) { return e; }, li);
+    for(const auto& a : li) {
+      bool found = false;
+      for(const auto& b : lt)
+        if(b.second == a.second) { out[a.first] = corner_uv[b.first]; found = true; break; }
+      if(!found) return false;
+    }
+  }
+  return true;
+}
+
+/// per input edge: the final length without flips; after flips the vertex-scaled length
+/// exp((u_i + u_j)/2) l_ij of the input edge (its lambda-length in the final discrete conformal
+/// metric, not the length of a curve of the flipped triangulation)
+inline std::vector<double> input_edge_lengths(const Intrinsic_triangulation& in, const Intrinsic_triangulation& T,
+                                              const std::vector<double>& lengths, const std::vector<double>& u)
+{
+  if(!T.has_flips() && T.number_of_edges() == in.number_of_edges()) return lengths;
+  std::vector<double> l(in.number_of_edges());
+  for(Intrinsic_triangulation::Index e = 0; e < Intrinsic_triangulation::Index(in.number_of_edges()); ++e) {
+    const Intrinsic_triangulation::Index h = in.edge_halfedge(e);
+    l[e] = std::exp(0.5 * (u[in.origin(h)] + u[in.target(h)])) * in.length(e);
+  }
+  return l;
 }
 
 /*
@@ -188,16 +267,31 @@ inline Parameterization_result ricci_flow_parameterization(const Intrinsic_trian
                 (loops == 0 ? " (a closed surface was given; a disk map needs exactly one boundary loop)"
                             : " (a disk map needs genus 0 and exactly one boundary loop; found " + std::to_string(loops) +
                               " boundary loops and Euler characteristic " + std::to_string(itr.euler_characteristic()) + ")"));
-  r.flow = compute_ricci_flow(itr, target, r.u, settings, callbacks, &r.lengths);
+  Flow_geometry g;
+  r.flow = compute_ricci_flow(itr, target, r.u, settings, callbacks, nullptr, &g);
   if(!r.flow) return fail(r.flow.status, r.flow.message);
+  r.triangulation = std::move(g.triangulation);
+  r.lengths = std::move(g.lengths);
+  r.input_edge = std::move(g.input_edge);
+  const Intrinsic_triangulation& T = r.triangulation;
   for(Index v = 0; v < Index(itr.number_of_vertices()); ++v)
     if(!itr.is_boundary_vertex(v) && target.kind[v] == Flow_target::Kind::CURVATURE && target.value[v] != 0.0)
       r.cones.push_back(v);
   try {
-    std::vector<char> cut;
-    if(!r.cones.empty()) cut = cut_cones_to_boundary(itr, r.lengths, r.cones);
-    r.layout = layout_planar(itr, r.lengths, r.corner_uv, cut);
-    if(r.layout && target.has_cyclic_boundary()) internal::normalise_riemann_map(itr, target, cut, r);
+    std::vector<char> cut, allowed;
+    if(T.has_flips()) { // cut along input edges only, so that input corners know their side
+      allowed.resize(T.number_of_edges());
+      for(std::size_t e = 0; e < allowed.size(); ++e) allowed[e] = r.input_edge[e] != Intrinsic_triangulation::null();
+    }
+    if(!r.cones.empty()) cut = cut_cones_to_boundary(T, r.lengths, r.cones, allowed);
+    r.layout = layout_planar(T, r.lengths, r.corner_uv, cut);
+    if(r.layout && target.has_cyclic_boundary()) internal::normalise_riemann_map(T, target, cut, r);
+    if(!internal::input_corner_positions(itr, T, r.input_edge, cut, r.corner_uv, r.input_corner_uv)) {
+      r.input_corner_uv.clear();
+      return fail(Status::INTERNAL_ERROR, std::string(status_message(Status::INTERNAL_ERROR)) +
+                                          " (the input corners could not be matched to the sides of the cut)");
+    }
+    r.input_faces_flipped = internal::count_non_positive_faces(r.input_corner_uv, itr.number_of_faces());
   } catch(const std::bad_alloc&) {
     r.corner_uv.clear();
     return fail(Status::OUT_OF_MEMORY, status_message(Status::OUT_OF_MEMORY));
@@ -243,19 +337,19 @@ Parameterization_result ricci_flow_parameterization(const TriangleMesh& tm,
   const Flow_callbacks cb = internal::make_callbacks(visitor);
   r = ricci_flow_parameterization(itr, target, internal::flow_settings_from(np), cb);
   if(!r) return r;
-  internal::write_metric(tm, itr, corr, r.u, r.lengths, np);
+  internal::write_metric(tm, itr, corr, r.u, internal::input_edge_lengths(itr, r.triangulation, r.lengths, r.u), np);
   if constexpr(internal::Has_parameter<NamedParameters, internal_np::halfedge_uv_map_t>::value) {
     auto hmap = get_parameter(np, internal_np::halfedge_uv_map);
     typedef typename boost::property_traits<decltype(hmap)>::value_type Point_2;
     for(Index c = 0; c < Index(itr.number_of_halfedges()); ++c)
-      put(hmap, corr.corner_halfedges[c], Point_2(r.corner_uv[c][0], r.corner_uv[c][1]));
+      put(hmap, corr.corner_halfedges[c], Point_2(r.input_corner_uv[c][0], r.input_corner_uv[c][1]));
   }
   if constexpr(internal::Has_parameter<NamedParameters, internal_np::vertex_uv_map_t>::value) {
     if(r.layout.per_vertex) {
       auto vmap = get_parameter(np, internal_np::vertex_uv_map);
       typedef typename boost::property_traits<decltype(vmap)>::value_type Point_2;
       for(Index c = 0; c < Index(itr.number_of_halfedges()); ++c)
-        put(vmap, corr.vertices[itr.input_vertex(itr.origin(c))], Point_2(r.corner_uv[c][0], r.corner_uv[c][1]));
+        put(vmap, corr.vertices[itr.input_vertex(itr.origin(c))], Point_2(r.input_corner_uv[c][0], r.input_corner_uv[c][1]));
     }
   }
   return r;

@@ -108,13 +108,19 @@ public:
   /// (the arrays are then partially updated)
   bool evaluate(const std::vector<double>& u)
   {
+    compute_lengths(u);
+    return evaluate_angles();
+  }
+
+  /// the lengths at u only (l_ij = exp((u_i + u_j)/2) times the triangulation's length of ij)
+  void compute_lengths(const std::vector<double>& u)
+  {
     for_each_block(itr_.number_of_edges(), parallel_, [this, &u](std::size_t b, std::size_t e) {
       for(Index i = Index(b); i < Index(e); ++i) {
         const Index h = itr_.edge_halfedge(i);
         length_[i] = std::exp(0.5 * (u[itr_.origin(h)] + u[itr_.target(h)])) * itr_.length(i);
       }
     });
-    return evaluate_angles();
   }
 
   /// angles and curvature of the current lengths (set by evaluate() or set_lengths()); false if a
@@ -167,6 +173,7 @@ public:
   double half_cot(Index h) const { return 0.5 * cot_[Intrinsic_triangulation::prev(h)]; }
 
   const std::vector<double>& lengths() const { return length_; }       ///< per edge
+  std::vector<double>& mutable_lengths() { return length_; }           ///< per edge, for flips in place
   const std::vector<double>& angles() const { return angle_; }         ///< per corner
   const std::vector<double>& curvature() const { return curvature_; }  ///< per vertex
   Index first_invalid_face() const { return first_invalid_face_; }      ///< after a failed evaluation

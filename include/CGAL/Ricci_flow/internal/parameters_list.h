@@ -23,3 +23,5 @@ CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, target_scale_map_t, tar
 CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, center_vertex_t, center_vertex)
 CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, anchor_vertex_t, anchor_vertex)
 CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, sparse_solver_t, sparse_solver)
+CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, edge_flips_t, edge_flips)
+CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, mollification_t, mollification)

@@ -6,18 +6,27 @@
 #ifndef CGAL_RICCI_FLOW_INTERNAL_VERTEX_SCALING_FLOW_H
 #define CGAL_RICCI_FLOW_INTERNAL_VERTEX_SCALING_FLOW_H
 
-// Newton's method and the linearly implicit gradient flow for Euclidean vertex scaling.
+// Newton's method and the linearly implicit gradient flow for Euclidean vertex scaling, with
+// intrinsic Delaunay (Ptolemy) flips at every evaluation of k(u).
 // Instantiated once: it depends on neither the input mesh type nor the visitor type.
+//
+// The flow works on its own copy W of the input triangulation, with the same vertices. W's stored
+// lengths are the Penner coordinates at u = 0: Ptolemy flips commute with vertex scaling, so a
+// flipped edge's base length is its Ptolemy length at u times exp(-(u_k + u_l)/2). Boundary edges
+// are never flipped (the flips of a surface with boundary are those of its interior).
 
 #include <CGAL/Ricci_flow/Flow_result.h>
 #include <CGAL/Ricci_flow/Flow_settings.h>
+#include <CGAL/Ricci_flow/Flow_geometry.h>
 #include <CGAL/Ricci_flow/Flow_target.h>
 #include <CGAL/Ricci_flow/Intrinsic_triangulation.h>
+#include <CGAL/Ricci_flow/flip_to_delaunay.h>
 #include <CGAL/Ricci_flow/internal/Cyclic_boundary.h>
 #include <CGAL/Ricci_flow/internal/Vertex_scaling_metric.h>
 
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -33,23 +42,29 @@ public:
 
   Vertex_scaling_flow(const Intrinsic_triangulation& itr, const Flow_target& target,
                       const Flow_settings& settings, const Flow_callbacks& callbacks)
-    : itr_(itr), target_(target), settings_(settings), callbacks_(callbacks), metric_(itr),
-      solver_(settings.solver ? *settings.solver : own_solver_)
+    : itr_(itr), target_(target), settings_(settings), callbacks_(callbacks), W_(itr),
+      metric_(new Vertex_scaling_metric(W_)), solver_(settings.solver ? *settings.solver : own_solver_)
   {}
 
   Flow_result run(std::vector<double>& u)
   {
     start_ = std::chrono::steady_clock::now();
     Flow_result r;
+    r_ = &r;
     const std::size_t nv = itr_.number_of_vertices();
     if(u.size() != nv) u.assign(nv, 0.0);
     bool has_scale = false;
     for(std::size_t v = 0; v < nv; ++v)
       if(target_.kind[v] == Flow_target::Kind::SCALE) { u[v] = target_.value[v]; has_scale = true; }
     cyclic_ = target_.has_cyclic_boundary();
-    if(cyclic_) cyc_.init(itr_);
-    if(!metric_.evaluate(u)) return finish(r, Status::TRIANGLE_INEQUALITY_VIOLATED, " (at the initial metric)", u);
-    if(cyclic_ && !cyc_.update(metric_.lengths()))
+    if(cyclic_) cyc_.init(W_);
+    ever_flipped_.assign(W_.number_of_edges(), 0);
+    flips_on_ = settings_.flips;
+    if(flips_on_) delaunay_input();
+    const Eval e0 = evaluate_metric(u);
+    if(e0 == Eval::FLIPS_FAILED) return finish(r, Status::NOT_CONVERGED, " (intrinsic Delaunay flips at the initial metric: " + flip_message_ + ")", u);
+    if(e0 == Eval::INVALID_FACE) return finish(r, Status::TRIANGLE_INEQUALITY_VIOLATED, " (at the initial metric)", u);
+    if(e0 == Eval::NO_CIRCLE)
       return finish(r, Status::TARGET_CURVATURE_OUT_OF_BOUNDS,
                     " (the concyclic boundary rule is not defined at the initial metric: the circle through the boundary"
                     " would not contain its centre)", u);
@@ -73,7 +88,7 @@ public:
     if(cyclic_) r.circle_radius = cyc_.radius();
     notify_start(0, 0.0, err, u);
     if(n_free_ == 0) return finish(r, err <= settings_.accuracy ? Status::OK : Status::NOT_CONVERGED, "", u);
-    metric_.build_pattern(free_index_, n_free_, A_);
+    build_pattern();
     if(!solver_.analyze(A_, false)) return finish(r, Status::SOLVER_FAILED, " (symbolic analysis)", u);
     return settings_.method == Flow_method::NEWTON ? newton(r, u, err) : gradient_flow(r, u, err);
   }
@@ -89,7 +104,7 @@ private:
   double error() const
   {
     double e = 0;
-    const std::vector<double>& k = metric_.curvature();
+    const std::vector<double>& k = metric_->curvature();
     for(std::size_t v = 0; v < k.size(); ++v)
       if(target_.kind[v] != Flow_target::Kind::SCALE) {
         const double d = std::abs(k[v] - goal(v));
@@ -100,24 +115,103 @@ private:
   double seconds() const
   { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
 
-  /// lengths, angles, curvature (and the circle of a cyclic boundary) at u; false if invalid
-  bool evaluate(const std::vector<double>& u)
+  enum class Eval { OK, INVALID_FACE, NO_CIRCLE, FLIPS_FAILED };
+
+  /// flips to the Delaunay triangulation of the metric at u (with flips), then lengths, angles,
+  /// curvature (and the circle of a cyclic boundary) at u
+  Eval evaluate_metric(const std::vector<double>& u)
   {
-    if(!metric_.evaluate(u)) return false;
-    return !cyclic_ || cyc_.update(metric_.lengths());
+    ++evaluation_;
+    metric_->compute_lengths(u);
+    if(flips_on_) {
+      std::vector<double>& l = metric_->mutable_lengths();
+      const std::size_t before = flips_;
+      const Flip_result fr = flip(l, Flip_rule::PTOLEMY, [&](Index e) {
+        const Index h = W_.edge_halfedge(e);
+        W_.set_length(e, l[e] * std::exp(-0.5 * (u[W_.origin(h)] + u[W_.target(h)])));
+      });
+      if(flips_ != before) { metric_->update_connectivity(); pattern_dirty_ = true; }
+      if(fr.status != Status::OK) { flip_message_ = fr.message; return Eval::FLIPS_FAILED; }
+    }
+    if(!metric_->evaluate_angles()) return Eval::INVALID_FACE;
+    if(cyclic_ && !cyc_.update(metric_->lengths())) return Eval::NO_CIRCLE;
+    return Eval::OK;
+  }
+  bool evaluate(const std::vector<double>& u) { last_eval_ = evaluate_metric(u); return last_eval_ == Eval::OK; }
+
+  /// flips W to the Delaunay triangulation of `l` (per edge of W, updated) with `rule`;
+  /// `set_base(e)` after each flip updates W's base length of e
+  template <class Set_base>
+  Flip_result flip(std::vector<double>& l, Flip_rule rule, const Set_base& set_base)
+  {
+    auto on_flip = [&](Index e) {
+      set_base(e);
+      ever_flipped_[e] = 1;
+      ++flips_;
+      if(settings_.record_flips) flip_log_.push_back(e);
+      if(callbacks_.on_flip) {
+        const Index h = W_.edge_halfedge(e);
+        Flip_event ev;
+        ev.edge = e; ev.from = W_.input_vertex(W_.origin(h)); ev.to = W_.input_vertex(W_.target(h));
+        ev.evaluation = evaluation_;
+        ev.euclidean = rule == Flip_rule::EUCLIDEAN;
+        callbacks_.on_flip(ev);
+      }
+    };
+    // near-ties are left alone: a quad within 1e-12 of cocircular (in the lambda-length Delaunay
+    // sum, which lies in [-4, 4]) contributes a cotangent weight of the same order either way, and
+    // the rounded lengths of a flipped near-tie can make it non-Delaunay again (a flip cycle)
+    auto near_tie = [&](Index e) {
+      if(W_.is_boundary_edge(e)) return false;
+      double q[5];
+      quad_lengths(W_, l, e, q);
+      const double d = (q[0] * q[0] + q[1] * q[1] - q[4] * q[4]) / (q[0] * q[1]) +
+                       (q[2] * q[2] + q[3] * q[3] - q[4] * q[4]) / (q[2] * q[3]);
+      return d > -1e-12;
+    };
+    const Flip_result fr = flip_to_delaunay_impl(W_, l, 0, rule, near_tie, on_flip);
+    if(r_) r_->flips = flips_;
+    return fr;
+  }
+
+  /// the input metric's intrinsic Delaunay triangulation by Euclidean flips (which keep the metric
+  /// and so the conformal class the flow starts from: a planar mesh stays flat); an input that
+  /// Euclidean flips cannot handle (a face that is not a triangle) is left to the Ptolemy flips of
+  /// the flow
+  void delaunay_input()
+  {
+    std::vector<double> l = W_.lengths();
+    flip(l, Flip_rule::EUCLIDEAN, [&](Index e) { W_.set_length(e, l[e]); });
+    euclidean_flips_ = flips_;
+    metric_->update_connectivity();
+  }
+
+  /// the pattern of the Newton matrix on W's current connectivity
+  void build_pattern()
+  {
+    metric_->build_pattern(free_index_, n_free_, A_);
+    pattern_dirty_ = false;
+  }
+  /// after flips: the new pattern; the solver analyses it at its next factorization, and its old
+  /// factor (same dimension) preconditions the new matrix until then
+  void refresh_pattern()
+  {
+    if(!pattern_dirty_) return;
+    build_pattern();
+    solver_.pattern_changed();
   }
 
   void residual(Vector& b) const // goal - k on the free vertices
   {
     b.resize(n_free_);
-    const std::vector<double>& k = metric_.curvature();
+    const std::vector<double>& k = metric_->curvature();
     for(std::size_t v = 0; v < free_index_.size(); ++v)
       if(free_index_[v] >= 0) b[free_index_[v]] = goal(v) - k[v];
   }
   double directional_derivative(const Vector& d) const // (k - goal) . d
   {
     double g = 0;
-    const std::vector<double>& k = metric_.curvature();
+    const std::vector<double>& k = metric_->curvature();
     for(std::size_t v = 0; v < free_index_.size(); ++v)
       if(free_index_[v] >= 0) g += (k[v] - goal(v)) * d[free_index_[v]];
     return g;
@@ -134,12 +228,12 @@ private:
   {
     const std::size_t m = cyc_.size();
     double total = 0;
-    for(std::size_t j = 0; j < m; ++j) total += metric_.lengths()[cyc_.edge(j)];
+    for(std::size_t j = 0; j < m; ++j) total += metric_->lengths()[cyc_.edge(j)];
     double s = 0;
     std::size_t next = 0;
     for(std::size_t j = 0; j < m && next < 3; ++j) {
       if(s >= total * double(next) / 3.0) { pin[cyc_.vertex(j)] = 1; ++next; }
-      s += metric_.lengths()[cyc_.edge(j)];
+      s += metric_->lengths()[cyc_.edge(j)];
     }
   }
 
@@ -153,11 +247,13 @@ private:
 
   void assemble_operator(double shift, double scale)
   {
-    metric_.assemble(A_, shift, scale);
+    refresh_pattern();
+    metric_->assemble(A_, shift, scale);
     w_.setZero(n_free_);
     if(!cyclic_) return;
     const std::size_t m = cyc_.size();
-    for(std::size_t j = 0; j < m; ++j) metric_.add_edge_term(A_, cyc_.halfedge(j), -0.5 * scale * cyc_.c(j));
+    // (boundary edges are never flipped: their halfedge is edge_halfedge(), kept up to date by flips)
+    for(std::size_t j = 0; j < m; ++j) metric_->add_edge_term(A_, W_.edge_halfedge(cyc_.edge(j)), -0.5 * scale * cyc_.c(j));
     const double f = std::sqrt(scale / (2 * cyc_.sum_c()));
     for(std::size_t j = 0; j < m; ++j) {
       const int i = free_index_[cyc_.vertex(j)];
@@ -181,7 +277,7 @@ private:
     fresh_ = true;
     if(!cyclic_) return solver_.factorize(A_);
     F_ = A_;
-    metric_.assemble(F_, shift, scale);
+    metric_->assemble(F_, shift, scale);
     return solver_.factorize(F_);
   }
   bool precondition(Flow_result& r, const Vector& x, Vector& y)
@@ -316,7 +412,7 @@ private:
         for(int ls = 0; ls < 60 && t > 1e-12; ++ls, t *= 0.5) {
           add_step(u, d, t, trial);
           ++r.evaluations;
-          if(!evaluate(trial)) { hit_invalid = true; bad_face_ = metric_.first_invalid_face(); continue; }
+          if(!evaluate(trial)) { hit_invalid = true; bad_face_ = metric_->first_invalid_face(); continue; }
           residual(bt);
           const double m = bt.squaredNorm();
           if(std::isfinite(m) && m <= (1 - 1e-4 * t) * m0) { accepted = true; break; }
@@ -333,7 +429,7 @@ private:
         for(int ls = 0; ls < 80 && t > 1e-12; ++ls) {
           add_step(u, d, t, trial);
           ++r.evaluations;
-          if(!evaluate(trial)) { hit_invalid = true; bad_face_ = metric_.first_invalid_face(); t *= 0.5; continue; }
+          if(!evaluate(trial)) { hit_invalid = true; bad_face_ = metric_->first_invalid_face(); t *= 0.5; continue; }
           const double g = directional_derivative(d);
           if(!std::isfinite(g)) { t *= 0.5; continue; }
           if(g <= 0.5 * (-g0)) { accepted = true; break; }
@@ -342,7 +438,9 @@ private:
         }
       }
       if(!accepted) {
+        const bool flip_failure = last_eval_ == Eval::FLIPS_FAILED;
         evaluate(u);
+        if(flip_failure) return finish(r, Status::NOT_CONVERGED, " (intrinsic Delaunay flips: " + flip_message_ + ")", u);
         return finish(r, hit_invalid ? Status::TRIANGLE_INEQUALITY_VIOLATED : Status::LINE_SEARCH_FAILED,
                       hit_invalid ? " (the Newton step leaves the valid metrics)" : "", u);
       }
@@ -387,7 +485,7 @@ private:
         add_step(u, d, t, trial);
         ++r.evaluations;
         if(evaluate(trial)) { accepted = true; break; }
-        bad_face_ = metric_.first_invalid_face();
+        bad_face_ = metric_->first_invalid_face();
         since_factor = 10; // the metric changed a lot: refresh the factor next time
       }
       if(!accepted) { evaluate(u); return finish(r, Status::TRIANGLE_INEQUALITY_VIOLATED, "", u); }
@@ -405,7 +503,8 @@ private:
   {
     Flow_state s;
     s.iteration = it; s.step = step; s.max_curvature_error = err;
-    s.u = &u; s.lengths = &metric_.lengths(); s.curvature = &metric_.curvature();
+    s.triangulation = &W_;
+    s.u = &u; s.lengths = &metric_->lengths(); s.curvature = &metric_->curvature();
     return s;
   }
   void notify_start(std::size_t it, double step, double err, const std::vector<double>& u)
@@ -417,24 +516,55 @@ private:
   {
     r.status = s;
     r.message = std::string(status_message(s)) + detail;
-    const Index bad = metric_.first_invalid_face() != Intrinsic_triangulation::null() ? metric_.first_invalid_face() : bad_face_;
-    if(s == Status::TRIANGLE_INEQUALITY_VIOLATED && bad != Intrinsic_triangulation::null())
-      r.message += " [input face " + std::to_string(itr_.input_face(bad)) + "]";
+    const Index bad = metric_->first_invalid_face() != Intrinsic_triangulation::null() ? metric_->first_invalid_face() : bad_face_;
+    if(s == Status::TRIANGLE_INEQUALITY_VIOLATED && bad != Intrinsic_triangulation::null()) {
+      if(!W_.has_flips()) r.message += " [input face " + std::to_string(W_.input_face(bad)) + "]";
+      else r.message += " [intrinsic face " + std::to_string(bad) + " after " + std::to_string(flips_) + " flips]";
+    }
+    r.flips = flips_;
+    try {
+      store_geometry();
+    } catch(const std::bad_alloc&) {
+      geometry_ = Flow_geometry();
+      if(r.status == Status::OK) { r.status = Status::OUT_OF_MEMORY; r.message = status_message(Status::OUT_OF_MEMORY); }
+    }
     r.seconds = seconds();
     if(callbacks_.on_finish) callbacks_.on_finish(r);
     return r;
   }
 
+  /// the final triangulation and metric: W with its lengths at the last evaluated u
+  void store_geometry()
+  {
+    geometry_ = Flow_geometry();
+    geometry_.triangulation = W_;
+    geometry_.lengths = metric_->lengths();
+    geometry_.input_edge.resize(W_.number_of_edges());
+    for(std::size_t e = 0; e < W_.number_of_edges(); ++e) geometry_.input_edge[e] = ever_flipped_[e] ? Intrinsic_triangulation::null() : Index(e);
+    if(settings_.record_flips) { geometry_.flip_sequence = flip_log_; geometry_.euclidean_flips = euclidean_flips_; }
+  }
+
 public:
-  /// the metric at the last accepted u (lengths, angles, curvature)
-  const Vertex_scaling_metric& metric() const { return metric_; }
+  /// the metric at the last accepted u (lengths, angles, curvature), on the flow's triangulation
+  const Vertex_scaling_metric& metric() const { return *metric_; }
+  /// the final triangulation and metric (after `run()`)
+  Flow_geometry& geometry() { return geometry_; }
 
 private:
   const Intrinsic_triangulation& itr_;
   const Flow_target& target_;
   Flow_settings settings_;
   const Flow_callbacks& callbacks_;
-  Vertex_scaling_metric metric_;
+  Intrinsic_triangulation W_;               // the flow's triangulation (flipped, possibly doubled)
+  std::unique_ptr<Vertex_scaling_metric> metric_;
+  std::vector<char> ever_flipped_;          // per edge of W
+  std::vector<Index> flip_log_;             // flips (W's numbering), with record_flips
+  bool flips_on_ = true, pattern_dirty_ = false;
+  std::size_t flips_ = 0, evaluation_ = 0, euclidean_flips_ = 0;
+  std::string flip_message_;
+  Eval last_eval_ = Eval::OK;
+  Flow_result* r_ = nullptr;
+  Flow_geometry geometry_;
   bool cyclic_ = false;
   Cyclic_boundary cyc_;
   std::vector<int> free_index_;

@@ -1,0 +1,727 @@
+// Copyright (c) 2026 Ricci_flow contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s): Ricci_flow developers
+
+#ifndef CGAL_RICCI_FLOW_CONVEX_CAP_EMBEDDING_H
+#define CGAL_RICCI_FLOW_CONVEX_CAP_EMBEDDING_H
+
+/// \file convex_cap_embedding.h
+/// Isometric embedding of a disk with a convex polyhedral metric as a convex cap in R^3
+/// (Alexandrov's convex cap theorem, by Izmestiev's variational method).
+
+#include <CGAL/Ricci_flow/Intrinsic_triangulation.h>
+#include <CGAL/Ricci_flow/Status.h>
+#include <CGAL/Ricci_flow/internal/exact_predicates.h> // before layout_planar.h, which uses it without including it
+#include <CGAL/Ricci_flow/internal/euclidean_triangle.h>
+#include <CGAL/Ricci_flow/internal/Prism.h>
+#include <CGAL/Ricci_flow/internal/Sparse_cholesky.h>
+#include <CGAL/Ricci_flow/layout_planar.h>
+#include <CGAL/Ricci_flow/flip_to_delaunay.h>
+
+#include <Eigen/Sparse>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <deque>
+#include <functional>
+#include <limits>
+#include <new>
+#include <queue>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Ricci_flow {
+
+/*!
+\ingroup PkgRicciFlowRef
+How `convex_cap_embedding()` updates the heights.
+*/
+enum class Cap_method
+{
+  /// Newton's method on the concave functional S(h) with the exact Hessian, a line search on
+  /// the directional derivative, and flips that keep the triangulation convex
+  NEWTON,
+  /// gradient ascent h <- h + t kappa (the paper's Algorithm 2), with a backtracking step t
+  /// (halved until S increases and the heights stay in the domain, then grown by 1.5);
+  /// slow, meant for animations (see `Cap_settings::visitor`)
+  GRADIENT_ASCENT
+};
+
+/*!
+\ingroup PkgRicciFlowRef
+The shape of the starting heights h = c g of `convex_cap_embedding()` (the Hessian vanishes at
+h = 0, so the iteration cannot start there). The start must lie in the domain of generalized
+convex caps: the prisms exist and flips make every interior dihedral angle <= pi; for small c
+this asks g to be concave across the edges of some triangulation of the metric.
+*/
+enum class Cap_start
+{
+  /// g = the discrete torsion function: L g = -A, g = 0 on the boundary (L the cotangent
+  /// Laplacian of the intrinsic Delaunay triangulation of the metric, A the vertex areas); smooth
+  /// and close to concave on convex disks. Scaled so that |g_i - g_j| <= l_ij on every edge.
+  TORSION,
+  /// g = the edge-path distance to the boundary (Dijkstra), so |g_i - g_j| <= l_ij. Its kinks
+  /// along the shortest-path tree are reflex edges that flips usually cannot remove (measured on
+  /// paraboloid caps: about a third of the edges, the flips get stuck): kept as a fallback.
+  BOUNDARY_DISTANCE
+};
+
+/*!
+\ingroup PkgRicciFlowRef
+The state passed to `Cap_settings::visitor` after the start and after every accepted step.
+*/
+struct Cap_progress
+{
+  std::size_t iteration = 0;                 ///< accepted steps so far (0: the starting heights)
+  double max_defect = 0;                     ///< max over interior vertices of |kappa_i| (radians)
+  double step = 0;                           ///< the accepted step length t (0 at the start)
+  std::size_t flips = 0;                     ///< flips so far
+  const std::vector<double>* heights = nullptr; ///< current heights per vertex (boundary: 0)
+};
+
+/*!
+\ingroup PkgRicciFlowRef
+The parameters of `convex_cap_embedding()`.
+*/
+struct Cap_settings
+{
+  Cap_method method = Cap_method::NEWTON; ///< how the heights are updated
+  /// stop when max_i |kappa_i| <= accuracy over the interior vertices (radians)
+  double accuracy = 1e-11;
+  /// accepted steps at most (Newton steps, or gradient steps); the start-up is not counted
+  std::size_t max_iterations = 100;
+  /// the shape g of the start h = c g; if it fails (for every c) the other shape is tried
+  Cap_start start = Cap_start::TORSION;
+  /// the factor c of the start h = c g, in (0, 1) (then |h_i - h_j| < l_ij on every edge). If the
+  /// prisms at this start do not exist or flips cannot make the triangulation convex, c is halved
+  /// (at most 30 times)
+  double initial_height_factor = 0.5;
+  /// optional warm start, one height per vertex of the triangulation (boundary entries are
+  /// ignored and set to 0), for example the heights of a previous, nearby metric; used if it
+  /// lies in the domain, otherwise the distance start is used
+  std::vector<double> initial_heights;
+  /// GRADIENT_ASCENT only: the first trial step t (h <- h + t kappa); 0 means the mean edge length
+  double gradient_step = 0;
+  /// an interior edge is flipped when its dihedral angle theta_ij exceeds pi + flip_angle_tolerance
+  /// (radians); edges within the tolerance are kept (at theta = pi both diagonals give the same cap)
+  double flip_angle_tolerance = 1e-12;
+  /// input checks: an interior vertex with metric curvature K_i < -curvature_tolerance makes the
+  /// metric non-convex; a boundary vertex with angle sum beta_v >= pi - curvature_tolerance makes
+  /// the boundary not strictly convex (radians; the angles are rounded, so no exact test exists)
+  double curvature_tolerance = 1e-12;
+  /// stop with `Status::TIME_LIMIT_REACHED` after this many seconds (0: no limit)
+  double maximum_running_time = 0;
+  /// called after the start and after every accepted step; returning false stops with
+  /// `Status::INTERRUPTED`
+  std::function<bool(const Cap_progress&)> visitor;
+};
+
+/*!
+\ingroup PkgRicciFlowRef
+The outcome of `convex_cap_embedding()`.
+
+On success the cap is the polyhedral surface over `triangulation` with vertex positions
+`positions`: the boundary vertices lie in the plane z = 0, the interior vertices above it, and
+the faces of `triangulation` (the convex triangulation found by the flips, which may differ from
+the input's) are the planar pieces of the cap (up to edges with dihedral angle pi).
+
+On failure after the start, `heights`, `triangulation`, `lengths` and `max_defect` describe the
+last accepted heights consistently (a generalized convex cap: its prisms exist and all interior
+dihedral angles are <= pi + `flip_angle_tolerance`, but its defects kappa are not all zero);
+`positions` is then empty. On an input refusal everything but `status`/`message` is empty.
+*/
+struct Cap_result
+{
+  /// `OK`, or: `WRONG_TOPOLOGY` (not a disk), `INVALID_PARAMETER` (lengths or settings),
+  /// `TRIANGLE_INEQUALITY_VIOLATED` (an input face), `TARGET_CURVATURE_OUT_OF_BOUNDS` (the
+  /// metric is not convex, or the boundary is not strictly convex; see `message`),
+  /// `NOT_CONVERGED`, `LINE_SEARCH_FAILED`, `TIME_LIMIT_REACHED`, `INTERRUPTED`, `OUT_OF_MEMORY`,
+  /// or a status of `layout_planar()` for the final planar layout
+  Status status = Status::OK;
+  std::string message;                     ///< `status_message(status)` with details
+  std::size_t iterations = 0;              ///< accepted Newton (or gradient) steps, start-up excluded
+  std::size_t start_attempts = 0;          ///< starting heights tried (1 if the first start was in the domain)
+  double max_defect = 0;                   ///< max over interior vertices of |kappa_i| at `heights`
+  std::size_t flips = 0;                   ///< edge flips done (start-up included)
+  double seconds = 0;                      ///< wall-clock time of the call
+  double max_relative_length_error = 0;    ///< max over edges of `triangulation` of | |p_i - p_j| - l_ij | / l_ij
+  std::vector<double> heights;             ///< per vertex of the input triangulation (intrinsic index)
+  std::vector<std::array<double, 3> > positions; ///< per vertex: (x, y, h); empty unless `OK`
+  Intrinsic_triangulation triangulation;   ///< the convex triangulation at `heights` (same vertex indices)
+  std::vector<double> lengths;             ///< the lengths of the edges of `triangulation` (the metric)
+  explicit operator bool() const { return status == Status::OK; } ///< `status == Status::OK`
+};
+
+#ifndef DOXYGEN_RUNNING
+namespace internal {
+
+// The statuses of the refusals, in one place (the package may later give them their own values).
+constexpr Status cap_status_metric_not_convex = Status::TARGET_CURVATURE_OUT_OF_BOUNDS;
+constexpr Status cap_status_boundary_not_strictly_convex = Status::TARGET_CURVATURE_OUT_OF_BOUNDS;
+
+/// a generalized convex cap: triangulation, metric and heights, with the derived quantities
+struct Cap_state
+{
+  typedef Intrinsic_triangulation::Index Index;
+  Intrinsic_triangulation tri;
+  std::vector<double> len;    // per edge of tri
+  std::vector<double> h;      // per vertex
+  std::vector<Prism> prism;   // per face
+  std::vector<double> kappa;  // per vertex: 2 pi - sum of prism angles (defect; boundary entries unused)
+  double S = 0;               // the functional
+  double S_scale = 0;         // sum of |terms| of S, for rounding tolerances
+  std::size_t flips = 0;
+
+  void face_data(Index f, double l[3], double hh[3]) const
+  {
+    for(int k = 0; k < 3; ++k) {
+      const Index g = 3 * f + Index(k);
+      l[k] = len[tri.edge(g)];
+      hh[k] = h[tri.origin(g)];
+    }
+  }
+  bool compute_prism(Index f)
+  {
+    double l[3], hh[3];
+    face_data(f, l, hh);
+    return internal::compute_prism(l, hh, prism[f]);
+  }
+  /// all prisms; false if one does not exist
+  bool compute_prisms()
+  {
+    prism.resize(tri.number_of_faces());
+    for(Index f = 0; f < Index(tri.number_of_faces()); ++f)
+      if(!compute_prism(f)) return false;
+    return true;
+  }
+  /// dihedral angle theta of interior edge e (sum of the two prisms' alpha)
+  double theta(Index e) const
+  {
+    const Index g = tri.edge_halfedge(e), t = tri.twin(g);
+    return prism[Intrinsic_triangulation::face(g)].alpha[g % 3] + prism[Intrinsic_triangulation::face(t)].alpha[t % 3];
+  }
+  /// kappa and S from the prisms
+  void compute_curvatures()
+  {
+    const double pi = 3.14159265358979323846;
+    const std::size_t nv = tri.number_of_vertices();
+    std::vector<double> omega(nv, 0.0);
+    for(Index f = 0; f < Index(tri.number_of_faces()); ++f)
+      for(int k = 0; k < 3; ++k) omega[tri.origin(3 * f + Index(k))] += prism[f].omega[k];
+    kappa.assign(nv, 0.0);
+    S = 0; S_scale = 0;
+    for(Index v = 0; v < Index(nv); ++v) {
+      kappa[v] = 2 * pi - omega[v];
+      if(!tri.is_boundary_vertex(v)) { S += h[v] * kappa[v]; S_scale += std::abs(h[v] * kappa[v]); }
+    }
+    for(Index e = 0; e < Index(tri.number_of_edges()); ++e) {
+      const Index g = tri.edge_halfedge(e);
+      const double a = prism[Intrinsic_triangulation::face(g)].alpha[g % 3];
+      const double term = tri.is_boundary_edge(e) ? len[e] * (pi / 2 - a) : len[e] * (pi - theta(e));
+      S += term;
+      S_scale += len[e] * pi;
+    }
+  }
+  double max_defect() const
+  {
+    double m = 0;
+    for(Index v = 0; v < Index(kappa.size()); ++v)
+      if(!tri.is_boundary_vertex(v)) m = (std::max)(m, std::abs(kappa[v]));
+    return m;
+  }
+  double projected_length(Index e) const
+  {
+    const Index g = tri.edge_halfedge(e);
+    return prism[Intrinsic_triangulation::face(g)].lbar[g % 3];
+  }
+};
+
+/// the intrinsic length of the other diagonal kl of the quad of interior edge e (layout of its two
+/// faces in the plane of M); a negative value if the quad is not strictly convex (the segment kl
+/// would leave it) or a face is not a triangle
+inline double cap_flip_length(const Cap_state& s, Intrinsic_triangulation::Index e)
+{
+  typedef Intrinsic_triangulation Itr;
+  const Itr::Index g = s.tri.edge_halfedge(e), t = s.tri.twin(g);
+  const double l_ik = s.len[s.tri.edge(Itr::prev(g))], l_jk = s.len[s.tri.edge(Itr::next(g))];
+  const double l_il = s.len[s.tri.edge(Itr::next(t))], l_jl = s.len[s.tri.edge(Itr::prev(t))];
+  const double l_ij = s.len[e];
+  if(!is_valid_euclidean_triangle(l_ij, l_jk, l_ik) || !is_valid_euclidean_triangle(l_ij, l_jl, l_il)) return -1;
+  auto four_area = [](double a, double b, double c) {
+    if(a < b) std::swap(a, b);
+    if(b < c) std::swap(b, c);
+    if(a < b) std::swap(a, b);
+    const double f = (a + (b + c)) * (c - (a - b)) * (c + (a - b)) * (a + (b - c));
+    return f > 0 ? std::sqrt(f) : 0.0;
+  };
+  const double xk = (l_ij * l_ij + l_ik * l_ik - l_jk * l_jk) / (2 * l_ij);
+  const double yk = four_area(l_ij, l_jk, l_ik) / (2 * l_ij);
+  const double xl = (l_ij * l_ij + l_il * l_il - l_jl * l_jl) / (2 * l_ij);
+  const double yl = four_area(l_ij, l_jl, l_il) / (2 * l_ij);
+  if(!(yk > 0 && yl > 0)) return -1;
+  const double x_cross = xk + (xl - xk) * yk / (yk + yl); // where kl crosses the line of ij
+  const double margin = 1e-9 * l_ij;
+  if(!(x_cross > margin && x_cross < l_ij - margin)) return -1;
+  return std::hypot(xk - xl, yk + yl);
+}
+
+/// flips interior edges with theta > pi + tol until none is left (prisms must be computed);
+/// false if a reflex edge cannot be flipped (non-convex quad in M, degree-2 vertex), a new prism
+/// does not exist, or the flip cap (10 flips per edge) is reached. With `stuck`, reflex edges
+/// with a non-convex quad are skipped and listed there (the result is then false if any remain).
+inline bool cap_make_convex(Cap_state& s, double tol, std::vector<Intrinsic_triangulation::Index>* stuck = nullptr)
+{
+  typedef Intrinsic_triangulation Itr;
+  typedef Itr::Index Index;
+  const double pi = 3.14159265358979323846;
+  const std::size_t ne = s.tri.number_of_edges();
+  std::vector<char> queued(ne, 0);
+  std::deque<Index> queue;
+  auto push = [&](Index e) { if(!queued[e] && !s.tri.is_boundary_edge(e)) { queued[e] = 1; queue.push_back(e); } };
+  for(Index e = 0; e < Index(ne); ++e) push(e);
+  const std::size_t cap = 10 * ne + 100;
+  std::size_t done = 0;
+  while(!queue.empty()) {
+    const Index e = queue.front();
+    queue.pop_front();
+    queued[e] = 0;
+    if(!(s.theta(e) > pi + tol)) continue;
+    if(done == cap) return false;
+    const Index g = s.tri.edge_halfedge(e), t = s.tri.twin(g);
+    if(Itr::face(g) == Itr::face(t)) return false;
+    const double l_kl = cap_flip_length(s, e);
+    if(!(l_kl > 0) || !std::isfinite(l_kl)) {
+      if(!stuck) return false;
+      continue;
+    }
+    if(!s.tri.flip_edge(e)) return false;
+    s.len[e] = l_kl;
+    ++done; ++s.flips;
+    const Index g2 = s.tri.edge_halfedge(e), t2 = s.tri.twin(g2);
+    if(!s.compute_prism(Itr::face(g2)) || !s.compute_prism(Itr::face(t2))) return false;
+    push(e);
+    push(s.tri.edge(Itr::next(g2))); push(s.tri.edge(Itr::prev(g2)));
+    push(s.tri.edge(Itr::next(t2))); push(s.tri.edge(Itr::prev(t2)));
+  }
+  if(stuck) {
+    stuck->clear();
+    for(Index e = 0; e < Index(ne); ++e)
+      if(!s.tri.is_boundary_edge(e) && s.theta(e) > pi + tol) stuck->push_back(e);
+    return stuck->empty();
+  }
+  return true;
+}
+
+/// the end point of interior edge e at which its quad is not convex (the angle sum of the two
+/// faces there is >= pi in the metric), or null() if the quad is convex at both ends
+inline Intrinsic_triangulation::Index cap_reflex_end(const Cap_state& s, Intrinsic_triangulation::Index e)
+{
+  typedef Intrinsic_triangulation Itr;
+  const Itr::Index g = s.tri.edge_halfedge(e), t = s.tri.twin(g);
+  double a[3], b[3];
+  a[0] = s.len[s.tri.edge(g)]; a[1] = s.len[s.tri.edge(Itr::next(g))]; a[2] = s.len[s.tri.edge(Itr::prev(g))];
+  b[0] = s.len[s.tri.edge(t)]; b[1] = s.len[s.tri.edge(Itr::next(t))]; b[2] = s.len[s.tri.edge(Itr::prev(t))];
+  Euclidean_triangle_angles ta, tb;
+  if(!euclidean_triangle_angles(a, ta) || !euclidean_triangle_angles(b, tb)) return Itr::null();
+  // in face (i, j, k) of g: angle at i is opposite side a[1], at j opposite a[2];
+  // in face (j, i, l) of t: angle at j opposite b[1], at i opposite b[2]
+  const double pi = 3.14159265358979323846;
+  if(ta.angle[1] + tb.angle[2] >= pi - 1e-9) return s.tri.origin(g);
+  if(ta.angle[2] + tb.angle[1] >= pi - 1e-9) return s.tri.target(g);
+  return Itr::null();
+}
+
+/// prisms, flips to convexity, curvatures: false if the heights are outside the domain of
+/// generalized convex caps reachable by flips from the current triangulation
+inline bool cap_evaluate(Cap_state& s, double flip_tol)
+{
+  if(!s.compute_prisms()) return false;
+  if(!cap_make_convex(s, flip_tol)) return false;
+  s.compute_curvatures();
+  return std::isfinite(s.S);
+}
+
+/// the Hessian d kappa_i / d h_j restricted to the unknowns (interior vertices), negated (so
+/// positive semidefinite on convex caps), lower triangle, with `shift` added to the diagonal
+inline void cap_negative_hessian(const Cap_state& s, const std::vector<Intrinsic_triangulation::Index>& unknown,
+                                 std::size_t n, double shift, Eigen::SparseMatrix<double>& A)
+{
+  typedef Intrinsic_triangulation::Index Index;
+  const Index none = Intrinsic_triangulation::null();
+  std::vector<Eigen::Triplet<double> > trip;
+  trip.reserve(9 * s.tri.number_of_faces() + n);
+  for(Index f = 0; f < Index(s.tri.number_of_faces()); ++f) {
+    const Prism& p = s.prism[f];
+    for(int k = 0; k < 3; ++k) {
+      // edge k joins corners a = k and b = k+1: d omega_a/d h_b = d omega_b/d h_a = q,
+      // d omega_a/d h_a gets -q, and kappa = 2 pi - omega; -H collects +d omega
+      const Index a = unknown[s.tri.origin(3 * f + Index(k))];
+      const Index b = unknown[s.tri.origin(3 * f + Index((k + 1) % 3))];
+      const double q = p.d_omega[k];
+      if(a != none) trip.emplace_back(int(a), int(a), -q);
+      if(b != none) trip.emplace_back(int(b), int(b), -q);
+      if(a != none && b != none) {
+        if(a == b) trip.emplace_back(int(a), int(a), 2 * q);
+        else trip.emplace_back(int((std::max)(a, b)), int((std::min)(a, b)), q);
+      }
+    }
+  }
+  for(std::size_t i = 0; i < n; ++i) trip.emplace_back(int(i), int(i), shift);
+  A.resize(Eigen::Index(n), Eigen::Index(n));
+  A.setFromTriplets(trip.begin(), trip.end());
+}
+
+/// edge-path distances (Dijkstra on lengths) from every vertex to the boundary
+inline std::vector<double> cap_boundary_distance(const Intrinsic_triangulation& tri, const std::vector<double>& len)
+{
+  typedef Intrinsic_triangulation::Index Index;
+  const std::size_t nv = tri.number_of_vertices();
+  std::vector<std::vector<std::pair<Index, double> > > adj(nv);
+  for(Index g = 0; g < Index(tri.number_of_halfedges()); ++g) {
+    const Index a = tri.origin(g), b = tri.target(g);
+    adj[a].emplace_back(b, len[tri.edge(g)]);
+    if(tri.is_boundary_halfedge(g)) adj[b].emplace_back(a, len[tri.edge(g)]);
+  }
+  std::vector<double> d(nv, std::numeric_limits<double>::infinity());
+  typedef std::pair<double, Index> QE;
+  std::priority_queue<QE, std::vector<QE>, std::greater<QE> > q;
+  for(Index v = 0; v < Index(nv); ++v) if(tri.is_boundary_vertex(v)) { d[v] = 0; q.emplace(0.0, v); }
+  while(!q.empty()) {
+    const QE top = q.top(); q.pop();
+    if(top.first > d[top.second]) continue;
+    for(const auto& w : adj[top.second]) {
+      const double c = top.first + w.second;
+      if(c < d[w.first]) { d[w.first] = c; q.emplace(c, w.first); }
+    }
+  }
+  return d;
+}
+
+/// the discrete torsion function g (L g = -A on the interior, g = 0 on the boundary; cotangent
+/// Laplacian of the intrinsic Delaunay triangulation, barycentric vertex areas), scaled so that
+/// max over edges of |g_i - g_j| / l_ij = 1; empty if the solve fails
+inline std::vector<double> cap_torsion_shape(const Intrinsic_triangulation& itr0, const std::vector<double>& len0)
+{
+  typedef Intrinsic_triangulation::Index Index;
+  const Index none = Intrinsic_triangulation::null();
+  Intrinsic_triangulation itr = itr0;
+  std::vector<double> len = len0;
+  flip_to_delaunay(itr, len, 0, Flip_rule::EUCLIDEAN); // not Delaunay at a flip cap: still usable
+  const std::size_t nv = itr.number_of_vertices();
+  std::vector<Index> unknown(nv, none);
+  std::size_t n = 0;
+  for(Index v = 0; v < Index(nv); ++v) if(!itr.is_boundary_vertex(v)) unknown[v] = Index(n++);
+  std::vector<double> g(nv, 0.0);
+  if(n == 0) return g;
+  std::vector<Eigen::Triplet<double> > trip;
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(Eigen::Index(n)), x;
+  for(Index f = 0; f < Index(itr.number_of_faces()); ++f) {
+    double l[3];
+    for(int k = 0; k < 3; ++k) l[k] = len[itr.edge(3 * f + Index(k))];
+    Euclidean_triangle_angles t;
+    if(!euclidean_triangle_angles(l, t)) return std::vector<double>();
+    for(int k = 0; k < 3; ++k) {
+      // edge k (corner k to k+1) is opposite corner k+2, whose angle is t.angle[k]
+      const Index a = unknown[itr.origin(3 * f + Index(k))], c = unknown[itr.origin(3 * f + Index((k + 1) % 3))];
+      const double w = 0.5 * t.cot[k];
+      if(a != none) { trip.emplace_back(int(a), int(a), w); b[Eigen::Index(a)] += t.four_area / 12; }
+      if(c != none) trip.emplace_back(int(c), int(c), w);
+      if(a != none && c != none && a != c) trip.emplace_back(int((std::max)(a, c)), int((std::min)(a, c)), -w);
+    }
+  }
+  Eigen::SparseMatrix<double> A;
+  A.resize(Eigen::Index(n), Eigen::Index(n));
+  A.setFromTriplets(trip.begin(), trip.end());
+  Sparse_cholesky solver;
+  if(!solver.analyze(A) || !solver.factorize(A) || !solver.solve(b, x)) return std::vector<double>();
+  for(Index v = 0; v < Index(nv); ++v) if(unknown[v] != none) g[v] = x[Eigen::Index(unknown[v])];
+  double slope = 0;
+  for(Index h = 0; h < Index(itr0.number_of_halfedges()); ++h)
+    slope = (std::max)(slope, std::abs(g[itr0.origin(h)] - g[itr0.target(h)]) / len0[itr0.edge(h)]);
+  if(!(slope > 0) || !std::isfinite(slope)) return std::vector<double>();
+  for(double& y : g) y /= slope;
+  return g;
+}
+
+} // namespace internal
+#endif // DOXYGEN_RUNNING
+
+/*!
+\ingroup PkgRicciFlowRef
+
+embeds the disk `itr` with the per-edge metric `lengths` (indexed like the edges of `itr`) as a
+convex cap: a convex polyhedral surface in R^3, the graph of a concave piecewise linear
+function over a convex polygon, zero on the polygon's boundary, isometric to the metric
+(Alexandrov's convex cap theorem; the cap is unique up to rigid motions).
+
+<b>Admissible metrics.</b> The metric must be convex: metric curvature K_i = 2 pi - (sum of the
+angles at i) >= 0 at every interior vertex; and its boundary strictly convex: angle sum
+beta_v < pi at every boundary vertex. A boundary angle sum equal to pi would need vertical walls
+(degenerate prisms) and is refused. Both tests use `Cap_settings::curvature_tolerance`.
+
+<b>Method</b> (Izmestiev, "A variational proof of Alexandrov's convex cap theorem", Geom.
+Dedicata 2008; paper section 6, Algorithms 1 and 2). The unknowns are the heights h_i of the
+interior vertices (boundary heights are 0). Every triangle with the heights of its vertices
+spans a prism (`internal/Prism.h`); the projected lengths are lbar_ij = sqrt(l_ij^2 - (h_i - h_j)^2).
+The defect of the generalized cap at vertex i is kappa_i = 2 pi - (sum of the projected angles
+around i), not to be confused with the metric curvature K_i. The concave functional
+  S(h) = sum_int h_i kappa_i + sum_int.edges l_ij (pi - theta_ij) + sum_bd.edges l_ij (pi/2 - eta_ij)
+(theta: dihedral angle of the cap at an interior edge, eta: at a boundary edge, between the cap
+and its vertical wall) has the gradient kappa and the Hessian
+d kappa_i / d h_j = l_ij (cot alpha_ij + cot alpha'_ij) / lbar_ij^2 (i != j, the two prisms on ij),
+d kappa_i / d h_i = -(sum over the other vertices); it is maximised where kappa = 0, which is the cap.
+The Hessian vanishes at h = 0 (all prisms flat), so the iteration starts from h = c g (see
+`Cap_start`, `Cap_settings::initial_height_factor`) or from `Cap_settings::initial_heights`;
+the start-up is not counted in `Cap_result::iterations`. Newton steps are
+damped by a line search that stays in the domain of generalized convex caps (all prisms exist,
+decided exactly; theta_ij <= pi on every interior edge after flips) and accepts a step t when
+the directional derivative kappa(h + t p) . p >= -1/2 kappa(h) . p and S did not decrease
+(beyond rounding). After every trial step, interior edges with theta_ij > pi +
+`Cap_settings::flip_angle_tolerance` are flipped (the new diagonal gets its intrinsic length in
+the metric), which keeps the triangulation convex, i.e. the weighted Delaunay triangulation of
+Bobenko and Izmestiev. Finally the projected metric lbar is laid out in the plane
+(`layout_planar()`) and the positions are (x, y, h).
+
+The input is not modified; the flips are done on a copy, returned in `Cap_result::triangulation`.
+
+\param itr a topological disk (one boundary loop, Euler characteristic 1)
+\param lengths one length per edge of `itr`, positive and finite
+\param settings the parameters
+*/
+inline Cap_result convex_cap_embedding(const Intrinsic_triangulation& itr, const std::vector<double>& lengths,
+                                       const Cap_settings& settings = Cap_settings())
+{
+  typedef Intrinsic_triangulation Itr;
+  typedef Itr::Index Index;
+  const auto t_start = std::chrono::steady_clock::now();
+  auto elapsed = [&]() { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count(); };
+  const double pi = 3.14159265358979323846;
+  Cap_result r;
+  auto fail = [&](Status s, const std::string& detail) {
+    r.status = s;
+    r.message = std::string(status_message(s)) + (detail.empty() ? "" : " (" + detail + ")");
+    r.seconds = elapsed();
+    return r;
+  };
+  try {
+    // ---------------------------------------------------------------- input checks
+    const std::size_t nv = itr.number_of_vertices(), ne = itr.number_of_edges(), nf = itr.number_of_faces();
+    if(nf == 0) return fail(Status::EMPTY_MESH, "");
+    if(lengths.size() != ne)
+      return fail(Status::INVALID_PARAMETER, std::to_string(lengths.size()) + " lengths for " + std::to_string(ne) + " edges");
+    for(std::size_t e = 0; e < ne; ++e)
+      if(!(lengths[e] > 0) || !std::isfinite(lengths[e]))
+        return fail(Status::INVALID_PARAMETER, "the length of edge " + std::to_string(e) + " is not positive and finite");
+    if(!(settings.initial_height_factor > 0 && settings.initial_height_factor < 1) ||
+       !(settings.accuracy > 0) || !(settings.flip_angle_tolerance >= 0) || !(settings.curvature_tolerance >= 0) ||
+       !(settings.gradient_step >= 0) || !(settings.maximum_running_time >= 0) ||
+       !std::isfinite(settings.gradient_step) || !std::isfinite(settings.maximum_running_time))
+      return fail(Status::INVALID_PARAMETER, "a Cap_settings value is out of range");
+    if(!settings.initial_heights.empty() && settings.initial_heights.size() != nv)
+      return fail(Status::INVALID_PARAMETER, "initial_heights must have one entry per vertex");
+    if(itr.euler_characteristic() != 1 || itr.number_of_boundary_loops() != 1)
+      return fail(Status::WRONG_TOPOLOGY, "a convex cap needs a topological disk");
+    std::vector<double> angle_sum(nv, 0.0);
+    for(Index f = 0; f < Index(nf); ++f) {
+      double l[3];
+      for(int k = 0; k < 3; ++k) l[k] = lengths[itr.edge(3 * f + Index(k))];
+      internal::Euclidean_triangle_angles t;
+      if(!internal::is_valid_euclidean_triangle(l[0], l[1], l[2]) || !internal::euclidean_triangle_angles(l, t))
+        return fail(Status::TRIANGLE_INEQUALITY_VIOLATED, "face " + std::to_string(f));
+      for(int k = 0; k < 3; ++k) angle_sum[itr.origin(3 * f + Index(k))] += t.angle[(k + 1) % 3];
+    }
+    for(Index v = 0; v < Index(nv); ++v) {
+      if(itr.is_boundary_vertex(v)) {
+        if(!(angle_sum[v] < pi - settings.curvature_tolerance))
+          return fail(internal::cap_status_boundary_not_strictly_convex,
+                      "boundary not strictly convex: angle sum " + std::to_string(angle_sum[v]) +
+                      " >= pi at boundary vertex " + std::to_string(v) + "; a convex cap would need vertical walls");
+      } else if(!(2 * pi - angle_sum[v] >= -settings.curvature_tolerance)) {
+        return fail(internal::cap_status_metric_not_convex,
+                    "metric not convex: curvature " + std::to_string(2 * pi - angle_sum[v]) +
+                    " < 0 at interior vertex " + std::to_string(v));
+      }
+    }
+    std::vector<Index> unknown(nv, Itr::null());
+    std::vector<Index> interior;
+    for(Index v = 0; v < Index(nv); ++v)
+      if(!itr.is_boundary_vertex(v)) { unknown[v] = Index(interior.size()); interior.push_back(v); }
+    const std::size_t n = interior.size();
+
+    // ---------------------------------------------------------------- start
+    internal::Cap_state cur;
+    cur.tri = itr;
+    cur.len = lengths;
+    bool started = false;
+    // A start is accepted when its prisms exist and flips make it convex. Flipping can get stuck
+    // at a reflex edge whose quad is not convex (as Lawson flips for weighted Delaunay
+    // triangulations do: the low vertex would have to leave the triangulation); then that vertex
+    // is raised by a tenth of the edge's length times the slope scale and the flips are resumed
+    // (at most 30 rounds).
+    auto try_start = [&](const std::vector<double>& h0, double slope_scale) {
+      internal::Cap_state s;
+      s.tri = itr; s.len = lengths; s.h = h0;
+      for(Index v = 0; v < Index(nv); ++v) if(itr.is_boundary_vertex(v)) s.h[v] = 0;
+      ++r.start_attempts;
+      bool ok = s.compute_prisms();
+      std::vector<Index> stuck;
+      for(int round = 0; ok && round <= 30; ++round) {
+        if(internal::cap_make_convex(s, settings.flip_angle_tolerance, &stuck)) break;
+        if(stuck.empty() || round == 30) { ok = false; break; }
+        std::vector<char> raised(nv, 0);
+        for(Index e : stuck) {
+          const Index v = internal::cap_reflex_end(s, e);
+          if(v == Itr::null() || s.tri.is_boundary_vertex(v) || raised[v]) continue;
+          raised[v] = 1;
+          s.h[v] += 0.1 * slope_scale * s.len[e];
+        }
+        ok = s.compute_prisms();
+      }
+      if(ok) { s.compute_curvatures(); ok = std::isfinite(s.S); }
+      r.flips += s.flips;
+      if(ok) { s.flips = 0; cur = std::move(s); }
+      return ok;
+    };
+    if(!settings.initial_heights.empty()) started = try_start(settings.initial_heights, settings.initial_height_factor);
+    for(int pass = 0; pass < 2 && !started; ++pass) {
+      const bool torsion = (settings.start == Cap_start::TORSION) == (pass == 0);
+      const std::vector<double> g = torsion ? internal::cap_torsion_shape(itr, lengths)
+                                            : internal::cap_boundary_distance(itr, lengths);
+      if(g.size() != nv) continue;
+      double c = settings.initial_height_factor;
+      for(int attempt = 0; attempt <= 30 && !started; ++attempt, c *= 0.5) {
+        std::vector<double> h0(nv);
+        for(Index v = 0; v < Index(nv); ++v) h0[v] = c * g[v];
+        started = try_start(h0, c);
+      }
+    }
+    if(!started)
+      return fail(Status::NOT_CONVERGED, "no starting heights h = c g in the domain of generalized convex caps "
+                                         "(torsion and boundary-distance shapes, c halved 30 times)");
+    auto fill_partial = [&]() {
+      r.heights = cur.h;
+      r.max_defect = cur.max_defect();
+      r.flips += cur.flips;
+      cur.flips = 0;
+      r.triangulation = cur.tri;
+      r.lengths = cur.len;
+    };
+    auto stop = [&](Status s, const std::string& detail) { fill_partial(); return fail(s, detail); };
+    auto visit = [&](double step) {
+      if(!settings.visitor) return true;
+      Cap_progress p;
+      p.iteration = r.iterations; p.max_defect = cur.max_defect(); p.step = step;
+      p.flips = r.flips + cur.flips; p.heights = &cur.h;
+      return settings.visitor(p);
+    };
+    if(!visit(0)) return stop(Status::INTERRUPTED, "");
+
+    // ---------------------------------------------------------------- iteration
+    internal::Sparse_cholesky solver;
+    bool analysed = false;
+    double mean_length = 0;
+    for(double l : lengths) mean_length += l;
+    mean_length /= double(ne);
+    double grad_t = settings.gradient_step > 0 ? settings.gradient_step : mean_length;
+    while(n > 0 && cur.max_defect() > settings.accuracy) {
+      if(r.iterations >= settings.max_iterations)
+        return stop(Status::NOT_CONVERGED, std::to_string(r.iterations) + " steps, max |kappa| = " +
+                                              std::to_string(cur.max_defect()));
+      if(settings.maximum_running_time > 0 && elapsed() > settings.maximum_running_time)
+        return stop(Status::TIME_LIMIT_REACHED, "");
+      Eigen::VectorXd g(n), p(n);
+      for(std::size_t i = 0; i < n; ++i) g[Eigen::Index(i)] = cur.kappa[interior[i]];
+      const double S0 = cur.S, tolS = 1e-13 * cur.S_scale;
+      bool accepted = false;
+      double t_acc = 0;
+      internal::Cap_state trial;
+      auto make_trial = [&](double t) {
+        trial = cur;
+        for(std::size_t i = 0; i < n; ++i) trial.h[interior[i]] += t * p[Eigen::Index(i)];
+        return internal::cap_evaluate(trial, settings.flip_angle_tolerance);
+      };
+      if(settings.method == Cap_method::NEWTON) {
+        // Newton direction p = (-H)^{-1} kappa; a diagonal shift if -H is not positive definite
+        Eigen::SparseMatrix<double> A;
+        bool solved = false;
+        double diag_max = 0;
+        for(double shift = 0, tries = 0; tries < 12 && !solved; ++tries) {
+          internal::cap_negative_hessian(cur, unknown, n, shift, A);
+          if(tries == 0)
+            for(Eigen::Index i = 0; i < A.outerSize(); ++i) diag_max = (std::max)(diag_max, std::abs(A.coeff(i, i)));
+          if(!analysed) { solver.analyze(A); analysed = true; }
+          if(solver.factorize(A) && solver.solve(g, p)) solved = p.dot(g) > 0;
+          if(!solved) {
+            shift = (shift == 0) ? 1e-10 * (diag_max > 0 ? diag_max : 1.0) : 100 * shift;
+            analysed = false; // the pattern may change after flips anyway; redo the analysis
+          }
+        }
+        if(!solved) return stop(Status::SOLVER_FAILED, "the Hessian could not be factored");
+        analysed = false; // flips change the pattern of the next Hessian
+        const double g0 = p.dot(g);
+        double t = 1;
+        for(int ls = 0; ls < 60 && !accepted; ++ls) {
+          if(!make_trial(t)) { t *= 0.5; continue; }
+          double gt = 0;
+          for(std::size_t i = 0; i < n; ++i) gt += trial.kappa[interior[i]] * p[Eigen::Index(i)];
+          if(gt >= -0.5 * g0 && trial.S >= S0 - tolS) { accepted = true; t_acc = t; break; }
+          // safeguarded secant step on the directional derivative
+          const double ts = (gt < g0) ? t * g0 / (g0 - gt) : 0.5 * t;
+          t = (std::min)(0.5 * t, (std::max)(0.1 * t, ts));
+        }
+      } else {
+        p = g;
+        const double g0 = p.dot(g);
+        double t = grad_t;
+        for(int ls = 0; ls < 60 && !accepted; ++ls) {
+          if(make_trial(t) && trial.S >= S0 + 1e-4 * t * g0 - tolS) { accepted = true; t_acc = t; break; }
+          t *= 0.5;
+        }
+        grad_t = 1.5 * t_acc;
+      }
+      if(!accepted)
+        return stop(Status::LINE_SEARCH_FAILED, "after " + std::to_string(r.iterations) + " steps, max |kappa| = " +
+                                                   std::to_string(cur.max_defect()));
+      cur = std::move(trial);
+      ++r.iterations;
+      if(!visit(t_acc)) return stop(Status::INTERRUPTED, "");
+    }
+
+    // ---------------------------------------------------------------- layout of the projection
+    fill_partial();
+    std::vector<double> lbar(ne);
+    for(Index e = 0; e < Index(ne); ++e) lbar[e] = cur.projected_length(e);
+    std::vector<std::array<double, 2> > uv;
+    const Layout_result lr = layout_planar(cur.tri, lbar, uv);
+    if(!lr) return fail(lr.status, "planar layout of the projected metric: " + lr.message);
+    r.positions.assign(nv, {{0.0, 0.0, 0.0}});
+    for(Index c = 0; c < Index(cur.tri.number_of_halfedges()); ++c) {
+      const Index v = cur.tri.origin(c);
+      r.positions[v] = {{uv[c][0], uv[c][1], cur.h[v]}};
+    }
+    for(Index e = 0; e < Index(ne); ++e) {
+      const Index g = cur.tri.edge_halfedge(e);
+      const auto& a = r.positions[cur.tri.origin(g)];
+      const auto& b = r.positions[cur.tri.target(g)];
+      const double d = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+      r.max_relative_length_error = (std::max)(r.max_relative_length_error, std::abs(d - cur.len[e]) / cur.len[e]);
+    }
+    r.status = Status::OK;
+    r.message = status_message(Status::OK);
+    r.seconds = elapsed();
+    return r;
+  } catch(const std::bad_alloc&) {
+    return fail(Status::OUT_OF_MEMORY, "");
+  }
+}
+
+} // namespace Ricci_flow
+} // namespace CGAL
+
+#endif // CGAL_RICCI_FLOW_CONVEX_CAP_EMBEDDING_H

@@ -1,0 +1,704 @@
+// Copyright (c) 2026 Ricci_flow contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s): Ricci_flow developers
+
+// Tests of normal coordinates and of the common subdivision (common_subdivision.h):
+//  (a) planar meshes with Euclidean flips (edges stay straight segments): the ordered, labelled
+//      crossings and the normal coordinates agree with segment intersections, at checkpoints
+//      along 3000 random flips; the integer flip formula agrees with the crossing lists;
+//  (b) points on a circle (every quad cyclic: Ptolemy = Euclidean flips, every triangle's Klein
+//      model is the same disk), final metric = a Moebius transformation of the disk (a vertex
+//      scaling that stays planar): crossing points, 3D points and UVs against chord intersections;
+//      the circumcircle-preserving projective map of a face;
+//  (c) general Ptolemy flips (grid, and the closed double of a grid): each crossing recomputed
+//      in an independent layout of the strip in one Klein disk (spinor coordinates), from both
+//      T0 faces of the crossed edge, agrees with the library to 1e-12 (continuity);
+//  (d) invariants everywhere: the polygons tile every T0 face and every T face (areas per face),
+//      are convex and positively oriented in both charts, Euler characteristic, each T0 and T
+//      edge is a monotone chain of subdivision edges; the corpus meshes after flip_to_delaunay.
+
+#include <CGAL/Ricci_flow/common_subdivision.h>
+#include <CGAL/Ricci_flow/flip_to_delaunay.h>
+#include <CGAL/Ricci_flow/make_intrinsic_triangulation.h>
+#include <CGAL/Ricci_flow/IO/read_polygon_soup.h>
+
+#include "ricci_flow_test.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <complex>
+#include <deque>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <random>
+#include <set>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+namespace RF = CGAL::Ricci_flow;
+using RF::Status;
+typedef RF::Intrinsic_triangulation Itr;
+typedef Itr::Index Index;
+typedef std::array<double, 2> P2;
+typedef std::complex<double> Cx;
+
+static const double PI = 3.14159265358979323846;
+
+static double dist(const P2& a, const P2& b) { return std::hypot(a[0] - b[0], a[1] - b[1]); }
+static double orient(const P2& a, const P2& b, const P2& c)
+{ return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]); }
+
+static Itr build(std::size_t nv, const std::vector<std::array<std::size_t, 3> >& tris, const std::vector<P2>& pts)
+{
+  std::vector<double> l(3 * tris.size());
+  for(std::size_t f = 0; f < tris.size(); ++f)
+    for(int k = 0; k < 3; ++k) l[3 * f + k] = dist(pts[tris[f][k]], pts[tris[f][(k + 1) % 3]]);
+  Itr itr;
+  RF_CHECK(itr.build(nv, tris, l) == Status::OK);
+  return itr;
+}
+
+/// n x n grid, interior points jittered; corner squares split so that no interior edge joins two
+/// boundary vertices (so that the double is a simplicial closed surface)
+static void grid(int n, std::mt19937& rng, double jitter, std::vector<P2>& pts, std::vector<std::array<std::size_t, 3> >& t)
+{
+  std::uniform_real_distribution<double> jt(-jitter, jitter);
+  pts.clear(); t.clear();
+  for(int y = 0; y < n; ++y)
+    for(int x = 0; x < n; ++x) {
+      const bool inner = x > 0 && y > 0 && x < n - 1 && y < n - 1;
+      pts.push_back({ (x + (inner ? jt(rng) : 0.0)) / (n - 1), (y + (inner ? jt(rng) : 0.0)) / (n - 1) });
+    }
+  std::uniform_int_distribution<int> coin(0, 1);
+  for(int y = 0; y + 1 < n; ++y)
+    for(int x = 0; x + 1 < n; ++x) {
+      const std::size_t a = y * n + x, b = a + 1, c = a + n + 1, d = a + n;
+      int diag = coin(rng);
+      if((x == 0 && y == 0) || (x == n - 2 && y == n - 2)) diag = 1;
+      if((x == n - 2 && y == 0) || (x == 0 && y == n - 2)) diag = 0;
+      if(diag) { t.push_back({ a, b, c }); t.push_back({ a, c, d }); }
+      else { t.push_back({ a, b, d }); t.push_back({ b, c, d }); }
+    }
+}
+
+/// Ptolemy flips to Delaunay, recording the flips
+static void delaunay_flips(Itr& t, std::vector<double>& l, std::vector<Index>& seq)
+{
+  for(int pass = 0; pass < 20; ++pass) {
+    std::deque<Index> q;
+    std::vector<char> in(t.number_of_edges(), 1);
+    for(Index e = 0; e < Index(t.number_of_edges()); ++e) q.push_back(e);
+    std::size_t flips = 0;
+    while(!q.empty()) {
+      const Index e = q.front(); q.pop_front(); in[e] = 0;
+      if(RF::is_delaunay_edge(t, l, e)) continue;
+      if(!RF::flip_edge(t, l, e, RF::Flip_rule::PTOLEMY)) continue;
+      seq.push_back(e); ++flips;
+      const Index h = t.edge_halfedge(e), w = t.twin(h);
+      for(Index s : { t.edge(Itr::next(h)), t.edge(Itr::prev(h)), t.edge(Itr::next(w)), t.edge(Itr::prev(w)) })
+        if(!in[s]) { in[s] = 1; q.push_back(s); }
+    }
+    if(RF::is_delaunay(t, l) || flips == 0) return;
+  }
+}
+
+static std::size_t random_flips(Itr& t, std::vector<double>& l, std::vector<Index>& seq, int n, std::mt19937& rng, RF::Flip_rule rule)
+{
+  std::uniform_int_distribution<Index> pick(0, Index(t.number_of_edges() - 1));
+  std::size_t k = 0;
+  for(int it = 0; it < n; ++it) {
+    const Index e = pick(rng);
+    if(RF::flip_edge(t, l, e, rule)) { seq.push_back(e); ++k; }
+  }
+  return k;
+}
+
+/// the three corners of face f laid out from per-edge lengths (corner 0 at the origin, corner 1 on +x)
+static std::array<P2, 3> chart(const Itr& t, const std::vector<double>& l, Index f)
+{
+  const double a = l[t.edge(3 * f)], b = l[t.edge(3 * f + 1)], c = l[t.edge(3 * f + 2)]; // c0c1, c1c2, c2c0
+  const double x = (a * a + c * c - b * b) / (2 * a);
+  const double y = std::sqrt((std::max)(0.0, c * c - x * x));
+  return { P2{ 0, 0 }, P2{ a, 0 }, P2{ x, y } };
+}
+static P2 at(const std::array<P2, 3>& q, const std::array<double, 3>& b)
+{ return { b[0] * q[0][0] + b[1] * q[1][0] + b[2] * q[2][0], b[0] * q[0][1] + b[1] * q[1][1] + b[2] * q[2][1] }; }
+static double tri_area(const std::array<P2, 3>& q) { return 0.5 * orient(q[0], q[1], q[2]); }
+
+/// the invariants of (d); returns the number of non-convex corners (printed)
+struct Invariant_report { double area0 = 0, area1 = 0; std::size_t nonconvex0 = 0, nonconvex1 = 0, polygons = 0, vertices = 0, invalid_faces = 0; };
+static Invariant_report check_invariants(const std::string& name, const Itr& t0, const RF::Common_subdivision& cs,
+                                         const std::vector<double>& final_lengths, bool strict_convexity)
+{
+  Invariant_report r;
+  const Itr& t = cs.t;
+  const std::size_t nf = t0.number_of_faces();
+  std::vector<double> a0(nf, 0.0), a1(nf, 0.0);
+  std::vector<std::array<P2, 3> > ch0(nf), ch1(nf);
+  std::vector<char> valid(nf, 1); // T faces whose final lengths are a strict triangle (charts exist)
+  for(Index f = 0; f < Index(nf); ++f) {
+    ch0[f] = chart(t0, t0.lengths(), f); ch1[f] = chart(t, final_lengths, f);
+    const double a = final_lengths[t.edge(3 * f)], b = final_lengths[t.edge(3 * f + 1)], c = final_lengths[t.edge(3 * f + 2)];
+    if(!(a < b + c && b < c + a && c < a + b)) { valid[f] = 0; ++r.invalid_faces; }
+  }
+  RF_CHECK_MSG(strict_convexity ? r.invalid_faces == 0 : true, name + ": the final faces are triangles");
+  std::map<std::pair<Index, Index>, int> dir; // directed subdivision edges
+  bool duplicate = false;
+  double worst_neg = 0;
+  for(const RF::Common_subdivision::Polygon& p : cs.polygons) {
+    const std::size_t n = p.vertices.size();
+    std::vector<P2> q0(n), q1(n);
+    for(std::size_t c = 0; c < n; ++c) { q0[c] = at(ch0[p.t0_face], p.t0_barycentric[c]); q1[c] = at(ch1[p.t_face], p.t_barycentric[c]); }
+    double s0 = 0, s1 = 0;
+    for(std::size_t c = 0; c < n; ++c) {
+      const std::size_t d = (c + 1) % n, e = (c + 2) % n;
+      s0 += 0.5 * (q0[c][0] * q0[d][1] - q0[d][0] * q0[c][1]);
+      s1 += 0.5 * (q1[c][0] * q1[d][1] - q1[d][0] * q1[c][1]);
+      const double o0 = orient(q0[c], q0[d], q0[e]), o1 = orient(q1[c], q1[d], q1[e]);
+      if(!(o0 > 0)) { ++r.nonconvex0; worst_neg = (std::min)(worst_neg, o0 / (dist(q0[c], q0[d]) * dist(q0[d], q0[e]))); }
+      if(valid[p.t_face] && !(o1 > 0)) { ++r.nonconvex1; worst_neg = (std::min)(worst_neg, o1 / (dist(q1[c], q1[d]) * dist(q1[d], q1[e]))); }
+      if(dir[{ p.vertices[c], p.vertices[d] }]++) duplicate = true;
+    }
+    a0[p.t0_face] += s0; a1[p.t_face] += s1;
+  }
+  double worst0 = 0, worst1 = 0;
+  for(Index f = 0; f < Index(nf); ++f) {
+    const double A0 = tri_area(ch0[f]), A1 = tri_area(ch1[f]);
+    worst0 = (std::max)(worst0, std::fabs(a0[f] - A0) / A0);
+    if(valid[f]) worst1 = (std::max)(worst1, std::fabs(a1[f] - A1) / A1);
+    r.area0 += A0; r.area1 += A1;
+  }
+  RF_CHECK_MSG(worst0 < 1e-9 && worst1 < 1e-9, name + ": the polygons tile every face: rel. area error T0 " + std::to_string(worst0) +
+               ", T " + std::to_string(worst1));
+  RF_CHECK_MSG(!duplicate, name + ": no directed subdivision edge twice");
+  std::size_t unmatched = 0;
+  for(const auto& d : dir) if(!dir.count({ d.first.second, d.first.first })) ++unmatched;
+  std::size_t boundary = 0;
+  for(Index e = 0; e < Index(t0.number_of_edges()); ++e) boundary += t0.is_boundary_edge(e);
+  const long E = long(dir.size() + unmatched) / 2;
+  const long chi = long(cs.vertices.size()) - E + long(cs.polygons.size());
+  RF_CHECK_MSG(chi == t0.euler_characteristic(), name + ": Euler characteristic " + std::to_string(chi));
+  RF_CHECK_MSG(unmatched == boundary, name + ": unmatched subdivision edges are the boundary edges");
+  if(strict_convexity)
+    RF_CHECK_MSG(r.nonconvex0 == 0 && r.nonconvex1 == 0, name + ": convex polygons: " + std::to_string(r.nonconvex0) + " / " +
+                 std::to_string(r.nonconvex1) + " non-positive corners, worst " + std::to_string(worst_neg));
+  // chains: along each T0 edge and each T edge, the crossings sorted by parameter, with the end
+  // points, are consecutive subdivision edges; and the parameters are strictly monotone
+  std::vector<std::vector<std::pair<double, Index> > > on0(t0.number_of_edges()), on1(t.number_of_edges());
+  for(Index v = 0; v < Index(cs.vertices.size()); ++v) {
+    const RF::Common_subdivision::Vertex& x = cs.vertices[v];
+    if(x.t0_edge == Itr::null()) continue;
+    const Index g0 = t0.edge_halfedge(x.t0_edge), h = t.edge_halfedge(x.t_edge);
+    RF_CHECK(Itr::face(g0) == x.t0_face && Itr::face(h) == x.t_face);
+    on0[x.t0_edge].emplace_back(x.t0_barycentric[(g0 + 1) % 3], v);
+    on1[x.t_edge].emplace_back(x.t_barycentric[(h + 1) % 3], v);
+  }
+  std::size_t broken = 0, ties = 0;
+  auto chain = [&](std::vector<std::pair<double, Index> >& s, Index a, Index b, bool sorted_expected) {
+    std::vector<std::pair<double, Index> > sorted = s;
+    std::stable_sort(sorted.begin(), sorted.end(), [](const std::pair<double, Index>& x, const std::pair<double, Index>& y) { return x.first < y.first; });
+    if(sorted_expected) for(std::size_t i = 0; i < s.size(); ++i) if(s[i].second != sorted[i].second) ++broken;
+    for(std::size_t i = 0; i + 1 < sorted.size(); ++i) if(!(sorted[i].first < sorted[i + 1].first)) ++ties;
+    std::vector<Index> c;
+    c.push_back(a);
+    for(const auto& x : sorted) c.push_back(x.second);
+    c.push_back(b);
+    for(std::size_t i = 0; i + 1 < c.size(); ++i) if(!dir.count({ c[i], c[i + 1] }) && !dir.count({ c[i + 1], c[i] })) ++broken;
+  };
+  for(Index e = 0; e < Index(t0.number_of_edges()); ++e) {
+    const Index g = t0.edge_halfedge(e);
+    chain(on0[e], t0.origin(g), t0.target(g), false);
+  }
+  for(Index e = 0; e < Index(t.number_of_edges()); ++e) {
+    const Index h = t.edge_halfedge(e);
+    chain(on1[e], t.origin(h), t.target(h), true);
+  }
+  RF_CHECK_MSG(broken == 0 && ties == 0, name + ": T0 and T edges are monotone chains of subdivision edges (" + std::to_string(broken) +
+               " breaks, " + std::to_string(ties) + " ties)");
+  RF_CHECK_MSG(cs.max_strip_length_error < 1e-11, name + ": Ptolemy length across the strips, rel. error " + std::to_string(cs.max_strip_length_error));
+  r.polygons = cs.polygons.size(); r.vertices = cs.vertices.size();
+  return r;
+}
+
+/// brute force: the crossings of T's straight edges with T0's, in order, against the normal coordinates
+static bool crossings_match(const Itr& t0, const Itr& t, const RF::internal::Normal_coordinates& nc, const std::vector<P2>& pts,
+                            std::size_t& total)
+{
+  bool ok = true;
+  for(Index e = 0; e < Index(t.number_of_edges()); ++e) {
+    const Index h = t.edge_halfedge(e);
+    const P2 &k = pts[t.input_vertex(t.origin(h))], &l = pts[t.input_vertex(t.target(h))];
+    std::vector<std::pair<double, RF::internal::Normal_crossing> > geo;
+    Index shared = Itr::null();
+    bool same = false;
+    for(Index e0 = 0; e0 < Index(t0.number_of_edges()); ++e0) {
+      const Index g = t0.edge_halfedge(e0);
+      const Index a = t0.origin(g), b = t0.target(g);
+      if((a == t.origin(h) && b == t.target(h)) || (b == t.origin(h) && a == t.target(h))) { shared = e0; same = a == t.origin(h); continue; }
+      const P2 &A = pts[t0.input_vertex(a)], &B = pts[t0.input_vertex(b)];
+      const double o1 = orient(k, l, A), o2 = orient(k, l, B), o3 = orient(A, B, k), o4 = orient(A, B, l);
+      if(o1 * o2 < 0 && o3 * o4 < 0) {
+        RF::internal::Normal_crossing c;
+        c.e0 = e0; c.r2l = o1 < 0; // A (origin) on the right of k->l
+        geo.emplace_back(o3 / (o3 - o4), c);
+      }
+    }
+    std::sort(geo.begin(), geo.end(), [](const std::pair<double, RF::internal::Normal_crossing>& x,
+                                         const std::pair<double, RF::internal::Normal_crossing>& y) { return x.first < y.first; });
+    total += geo.size();
+    const std::vector<RF::internal::Normal_crossing>& s = nc.crossings(e);
+    const int expected_n = shared != Itr::null() ? -1 : int(geo.size());
+    if(nc.normal_coordinate(e) != expected_n) ok = false;
+    if(shared != Itr::null() && (nc.shared_edge(e) != shared || nc.shared_same_direction(e) != same)) ok = false;
+    if(s.size() != geo.size()) { ok = false; continue; }
+    for(std::size_t m = 0; m < s.size(); ++m)
+      if(s[m].e0 != geo[m].second.e0 || s[m].r2l != geo[m].second.r2l) ok = false;
+  }
+  return ok;
+}
+
+// =============================================================================================
+// (a)
+
+static void test_euclidean_topology()
+{
+  std::mt19937 rng(11);
+  std::vector<P2> pts;
+  std::vector<std::array<std::size_t, 3> > tris;
+  grid(9, rng, 0.35, pts, tris);
+  const Itr t0 = build(pts.size(), tris, pts);
+  Itr t = t0;
+  std::vector<double> l = t0.lengths();
+  RF::internal::Normal_coordinates nc;
+  nc.init(t0);
+  std::size_t total = 0, formula_mismatch = 0, flips = 0, checkpoints = 0, bad = 0;
+  int max_n = 0;
+  std::vector<Index> seq;
+  std::uniform_int_distribution<Index> pick(0, Index(t.number_of_edges() - 1));
+  for(int it = 0; it < 6000; ++it) {
+    const Index e = pick(rng);
+    if(t.is_boundary_edge(e)) continue;
+    { // a Euclidean flip keeps the edges straight only in a strictly convex quad
+      const Index h = t.edge_halfedge(e), w = t.twin(h);
+      const P2 &I = pts[t.origin(h)], &J = pts[t.target(h)], &K = pts[t.apex(h)], &Lq = pts[t.apex(w)];
+      if(!(orient(K, Lq, J) > 0 && orient(Lq, K, I) > 0)) continue;
+    }
+    const int predicted = nc.flipped_normal_coordinate(t, e);
+    const auto saved = nc.state(e);
+    if(!nc.flip(t, e)) { ++bad; continue; }
+    if(!RF::flip_edge(t, l, e, RF::Flip_rule::EUCLIDEAN)) { nc.set_state(e, saved); continue; }
+    seq.push_back(e);
+    ++flips;
+    if(predicted != nc.normal_coordinate(e)) ++formula_mismatch;
+    max_n = (std::max)(max_n, nc.normal_coordinate(e));
+    if(it % 200 == 0) { ++checkpoints; if(!crossings_match(t0, t, nc, pts, total)) ++bad; }
+  }
+  if(!crossings_match(t0, t, nc, pts, total)) ++bad;
+  std::cout << "euclidean flips: " << flips << " flips, " << checkpoints << " checkpoints, " << total
+            << " crossings compared, max normal coordinate " << max_n << "\n";
+  RF_CHECK_MSG(bad == 0, std::to_string(bad) + " checkpoints where the crossings differ from segment intersections");
+  RF_CHECK_MSG(formula_mismatch == 0, "the integer flip formula agrees with the crossing lists");
+  RF_CHECK(flips > 2000 && max_n >= 8 && total > 2000); // the test is not trivial
+  // the same sequence through compute_common_subdivision: the same normal coordinates; the conformal
+  // realisation of the same combinatorics (Ptolemy lengths); end with Ptolemy-Delaunay so that T's faces are triangles
+  {
+    Itr tt = t0;
+    std::vector<double> lam = t0.lengths();
+    std::size_t refused = 0;
+    for(Index e : seq) refused += !RF::flip_edge(tt, lam, e, RF::Flip_rule::PTOLEMY);
+    RF_CHECK(refused == 0); // the combinatorial conditions of a flip do not depend on the metric
+    std::vector<Index> seq2 = seq;
+    delaunay_flips(tt, lam, seq2);
+    RF::Common_subdivision cs;
+    std::string msg;
+    RF_CHECK_MSG(RF::compute_common_subdivision(t0, seq2, lam, cs, &msg) == Status::OK, msg);
+    RF_CHECK(cs.max_scale_factor_spread < 1e-12);
+    check_invariants("grid, euclidean-random then ptolemy-delaunay", t0, cs, lam, true);
+  }
+}
+
+// =============================================================================================
+// (b)
+
+static Cx mobius(Cx z) { const Cx a(0.45, -0.3), r = std::polar(1.0, 0.7); return r * (z - a) / (1.0 - std::conj(a) * z); }
+static P2 p2(Cx z) { return { z.real(), z.imag() }; }
+static Cx cx(const P2& p) { return Cx(p[0], p[1]); }
+
+/// intersection of the segments ab and cd; s = parameter along ab
+static P2 intersect(const P2& a, const P2& b, const P2& c, const P2& d, double* s = nullptr)
+{
+  const double o1 = orient(c, d, a), o2 = orient(c, d, b);
+  const double u = o1 / (o1 - o2);
+  if(s) *s = u;
+  return { a[0] + u * (b[0] - a[0]), a[1] + u * (b[1] - a[1]) };
+}
+
+static void test_cyclic()
+{
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> ang(0, 2 * PI);
+  const int n = 60;
+  std::vector<double> th(n);
+  for(double& a : th) a = ang(rng);
+  std::sort(th.begin(), th.end());
+  std::vector<P2> pts;
+  for(double a : th) pts.push_back({ std::cos(a), std::sin(a) });
+  // a random triangulation of the polygon as T0
+  std::vector<std::array<std::size_t, 3> > fan;
+  for(int i = 1; i + 1 < n; ++i) fan.push_back({ 0, std::size_t(i), std::size_t(i + 1) });
+  std::vector<std::array<std::size_t, 3> > tris;
+  {
+    Itr a = build(pts.size(), fan, pts);
+    std::vector<double> l = a.lengths();
+    std::vector<Index> s;
+    random_flips(a, l, s, 400, rng, RF::Flip_rule::EUCLIDEAN);
+    for(Index f = 0; f < Index(a.number_of_faces()); ++f)
+      tris.push_back({ a.input_vertex(a.origin(3 * f)), a.input_vertex(a.origin(3 * f + 1)), a.input_vertex(a.origin(3 * f + 2)) });
+  }
+  const Itr t0 = build(pts.size(), tris, pts);
+  Itr t = t0;
+  std::vector<double> lam = t0.lengths();
+  std::vector<Index> seq;
+  random_flips(t, lam, seq, 2000, rng, RF::Flip_rule::PTOLEMY);
+  // final metric: the Moebius image, a vertex scaling of the chord lengths
+  std::vector<P2> mp(pts.size());
+  for(std::size_t i = 0; i < pts.size(); ++i) mp[i] = p2(mobius(cx(pts[i])));
+  std::vector<double> fl(t.number_of_edges());
+  for(Index e = 0; e < Index(t.number_of_edges()); ++e) {
+    const Index h = t.edge_halfedge(e);
+    fl[e] = dist(mp[t.input_vertex(t.origin(h))], mp[t.input_vertex(t.target(h))]);
+  }
+  RF::Common_subdivision cs;
+  std::string msg;
+  const auto c0 = std::chrono::steady_clock::now();
+  RF_CHECK_MSG(RF::compute_common_subdivision(t0, seq, fl, cs, &msg) == Status::OK, msg);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
+  // topology against chords
+  {
+    RF::internal::Normal_coordinates nc;
+    nc.init(t0);
+    Itr tt = t0;
+    std::vector<double> ll = t0.lengths();
+    for(Index e : seq) { nc.flip(tt, e); RF::flip_edge(tt, ll, e, RF::Flip_rule::PTOLEMY); }
+    std::size_t total = 0;
+    RF_CHECK_MSG(crossings_match(t0, tt, nc, pts, total), "cyclic: crossings are the chord intersections");
+    std::cout << "cyclic: " << seq.size() << " ptolemy flips, " << total << " crossings, " << secs << " s\n";
+    RF_CHECK(total > 200);
+  }
+  // the circumcircle-preserving projective map of each T face: b' ~ e^{-u} b maps the circle of
+  // the Ptolemy triangle onto that of the final one
+  {
+    double worst = 0;
+    for(Index f = 0; f < Index(t.number_of_faces()); ++f) {
+      const std::array<P2, 3> q = chart(cs.t, cs.ptolemy_lengths, f), Q = chart(cs.t, fl, f);
+      double w[3];
+      for(int k = 0; k < 3; ++k) {
+        const Index v = cs.t.input_vertex(cs.t.origin(3 * f + k));
+        w[k] = 1.0 / std::abs(1.0 / (1.0 - std::conj(Cx(0.45, -0.3)) * cx(pts[v])) /
+                              (1.0 - std::conj(Cx(0.45, -0.3)) * cx(pts[v])) * (1.0 - std::norm(Cx(0.45, -0.3))));
+      }
+      // w_k = e^{-u_k} = 1 / |M'(z_k)|
+      auto centre = [](const std::array<P2, 3>& x, double& R) {
+        const double ax = x[0][0], ay = x[0][1], bx = x[1][0], by = x[1][1], cxx = x[2][0], cy = x[2][1];
+        const double d = 2 * (ax * (by - cy) + bx * (cy - ay) + cxx * (ay - by));
+        const double ux = ((ax * ax + ay * ay) * (by - cy) + (bx * bx + by * by) * (cy - ay) + (cxx * cxx + cy * cy) * (ay - by)) / d;
+        const double uy = ((ax * ax + ay * ay) * (cxx - bx) + (bx * bx + by * by) * (ax - cxx) + (cxx * cxx + cy * cy) * (bx - ax)) / d;
+        R = std::hypot(ax - ux, ay - uy);
+        return P2{ ux, uy };
+      };
+      double r0, r1;
+      const P2 o0 = centre(q, r0), o1 = centre(Q, r1);
+      for(int s = 0; s < 8; ++s) {
+        const double a = 2 * PI * s / 8 + 0.1;
+        const P2 p = { o0[0] + r0 * std::cos(a), o0[1] + r0 * std::sin(a) };
+        // barycentric coordinates of p (outside the triangle is fine)
+        const double A = orient(q[0], q[1], q[2]);
+        std::array<double, 3> b = { orient(p, q[1], q[2]) / A, orient(q[0], p, q[2]) / A, orient(q[0], q[1], p) / A };
+        double sum = 0;
+        for(int k = 0; k < 3; ++k) { b[k] *= w[k]; sum += b[k]; }
+        for(int k = 0; k < 3; ++k) b[k] /= sum;
+        const P2 P = at(Q, b);
+        worst = (std::max)(worst, std::fabs(std::hypot(P[0] - o1[0], P[1] - o1[1]) - r1) / r1);
+      }
+    }
+    RF_CHECK_MSG(worst < 1e-9, "b' ~ e^{-u} b maps circumcircle to circumcircle, rel. error " + std::to_string(worst));
+  }
+  // the crossing points, their 3D points and UVs against chord intersections
+  {
+    std::vector<std::array<double, 2> > corner_uv(3 * cs.t.number_of_faces());
+    for(Index h = 0; h < Index(corner_uv.size()); ++h) corner_uv[h] = mp[cs.t.input_vertex(cs.t.origin(h))];
+    std::vector<std::array<double, 3> > p3(pts.size());
+    for(std::size_t i = 0; i < pts.size(); ++i) p3[i] = { pts[i][0], pts[i][1], 0.0 };
+    const auto uv = RF::subdivision_vertex_uv(cs, corner_uv);
+    const auto xyz = RF::subdivision_vertex_points(t0, cs, p3);
+    const auto puv = RF::subdivision_polygon_uv(cs, corner_uv);
+    double e_t = 0, e_uv = 0, e_xyz = 0, e_puv = 0;
+    for(Index v = 0; v < Index(cs.vertices.size()); ++v) {
+      const RF::Common_subdivision::Vertex& x = cs.vertices[v];
+      P2 X0, X1;
+      if(x.t0_edge == Itr::null()) { X0 = pts[t0.input_vertex(x.t0_vertex)]; X1 = mp[t0.input_vertex(x.t0_vertex)]; }
+      else {
+        const Index g = t0.edge_halfedge(x.t0_edge), h = cs.t.edge_halfedge(x.t_edge);
+        const Index a = t0.input_vertex(t0.origin(g)), b = t0.input_vertex(t0.target(g));
+        const Index k = cs.t.input_vertex(cs.t.origin(h)), l = cs.t.input_vertex(cs.t.target(h));
+        double s;
+        X0 = intersect(pts[a], pts[b], pts[k], pts[l], &s);
+        X1 = intersect(mp[a], mp[b], mp[k], mp[l]);
+        e_t = (std::max)(e_t, std::fabs(x.t0_barycentric[(g + 1) % 3] - s));
+      }
+      e_uv = (std::max)(e_uv, dist(uv[v], X1));
+      e_xyz = (std::max)(e_xyz, std::hypot(dist({ xyz[v][0], xyz[v][1] }, X0), xyz[v][2]));
+    }
+    for(std::size_t p = 0; p < cs.polygons.size(); ++p)
+      for(std::size_t c = 0; c < puv[p].size(); ++c) e_puv = (std::max)(e_puv, dist(puv[p][c], uv[cs.polygons[p].vertices[c]]));
+    std::cout << "cyclic: max error t " << e_t << ", xyz " << e_xyz << ", uv " << e_uv << ", polygon uv " << e_puv << "\n";
+    RF_CHECK_MSG(e_t < 1e-12 && e_xyz < 1e-12, "crossing points on T0's edges are the chord intersections");
+    RF_CHECK_MSG(e_uv < 1e-11 && e_puv < 1e-11, "UVs are the chord intersections of the Moebius image");
+  }
+  check_invariants("cyclic", t0, cs, fl, true);
+}
+
+// =============================================================================================
+// (c) continuity: each T edge's strip laid out in one Klein disk with spinor coordinates
+
+static double det(const P2& a, const P2& b) { return a[0] * b[1] - a[1] * b[0]; }
+
+static void check_strips(const std::string& name, const Itr& t0, const RF::Common_subdivision& cs, std::size_t max_len, double tol_disk)
+{
+  const Itr& t = cs.t;
+  std::vector<std::vector<Index> > by_edge(t.number_of_edges());
+  for(Index v = 0; v < Index(cs.vertices.size()); ++v)
+    if(cs.vertices[v].t_edge != Itr::null()) by_edge[cs.vertices[v].t_edge].push_back(v);
+  double worst_ab = 0, worst_lib = 0, worst_len = 0;
+  std::size_t strips = 0, crossings = 0;
+  auto L = [&](Index g) { return t0.length(t0.edge(g)); };
+  for(Index e = 0; e < Index(t.number_of_edges()); ++e) {
+    const std::vector<Index>& vs = by_edge[e];
+    if(vs.empty() || vs.size() > max_len) continue;
+    const Index h = t.edge_halfedge(e), k = t.origin(h), l = t.target(h);
+    // the T0 halfedges R->L crossed, R on the right of k->l
+    std::vector<Index> g(vs.size());
+    bool ok = true;
+    for(int choice = 0; choice < 2; ++choice) {
+      const Index g0 = t0.edge_halfedge(cs.vertices[vs[0]].t0_edge);
+      g[0] = choice ? t0.twin(g0) : g0;
+      ok = g[0] != Itr::null() && t0.apex(g[0]) == k;
+      for(std::size_t m = 0; ok && m + 1 < vs.size(); ++m) {
+        const Index tw = t0.twin(g[m]);
+        const Index e1 = cs.vertices[vs[m + 1]].t0_edge;
+        if(t0.edge(Itr::next(tw)) == e1) g[m + 1] = Itr::next(tw);
+        else if(t0.edge(Itr::prev(tw)) == e1) g[m + 1] = Itr::prev(tw);
+        else ok = false;
+      }
+      ok = ok && t0.apex(t0.twin(g.back())) == l;
+      if(ok) break;
+    }
+    RF_CHECK_MSG(ok, name + ": the crossed T0 edges form a strip from k to l");
+    if(!ok) continue;
+    ++strips;
+    // spinors: det(p_a, p_b) = lambda_ab for a before b counter-clockwise on the circle at infinity
+    std::vector<P2> pR(vs.size()), pL(vs.size());
+    P2 R = { 1, 0 }, Lp = { 0, L(g[0]) };
+    const double lRL0 = L(g[0]);
+    const P2 pk = { (-L(Itr::next(g[0])) * R[0] + L(Itr::prev(g[0])) * Lp[0]) / lRL0,
+                    (-L(Itr::next(g[0])) * R[1] + L(Itr::prev(g[0])) * Lp[1]) / lRL0 };
+    std::vector<P2> apexA(vs.size()), apexB(vs.size());
+    apexA[0] = pk;
+    for(std::size_t m = 0; m < vs.size(); ++m) {
+      pR[m] = R; pL[m] = Lp;
+      const Index tw = t0.twin(g[m]);
+      const double lRL = L(g[m]), lRx = L(Itr::next(tw)), lxL = L(Itr::prev(tw));
+      const P2 x = { (lxL * R[0] + lRx * Lp[0]) / lRL, (lxL * R[1] + lRx * Lp[1]) / lRL };
+      apexB[m] = x;
+      if(m + 1 < vs.size()) {
+        if(g[m + 1] == Itr::next(tw)) Lp = x; else R = x;
+        apexA[m + 1] = (g[m + 1] == Itr::next(tw)) ? pL[m] : pR[m];
+      }
+    }
+    const P2 pl = apexB.back();
+    worst_len = (std::max)(worst_len, std::fabs(std::fabs(det(pk, pl)) / cs.ptolemy_lengths[e] - 1));
+    auto ideal = [](const P2& p) { const double a = 2 * std::atan2(p[1], p[0]); return P2{ std::cos(a), std::sin(a) }; };
+    const P2 zk = ideal(pk), zl = ideal(pl);
+    for(std::size_t m = 0; m < vs.size(); ++m) {
+      const P2 zR = ideal(pR[m]), zL = ideal(pL[m]);
+      double s;
+      intersect(zR, zL, zk, zl, &s); // along the disk chord R -> L
+      // the face chart -> disk map: b_disk ~ w b, w_i = l_ij l_ik c_jk / (l_jk c_ij c_ik); on RL: s/(1-s) = (w_L/w_R) t/(1-t)
+      auto t_from = [&](const P2& zx, double l_Rx, double l_Lx) {
+        const double cRL = dist(zR, zL), cRx = dist(zR, zx), cLx = dist(zL, zx), lRL = L(g[m]);
+        const double wR = lRL * l_Rx * cLx / (l_Lx * cRL * cRx), wL = lRL * l_Lx * cRx / (l_Rx * cRL * cLx);
+        const double odds = s / (1 - s) * wR / wL;
+        return odds / (1 + odds);
+      };
+      const Index gA = g[m], tw = t0.twin(g[m]);
+      const double tA = t_from(ideal(apexA[m]), L(Itr::prev(gA)), L(Itr::next(gA)));
+      const double tB = t_from(ideal(apexB[m]), L(Itr::next(tw)), L(Itr::prev(tw)));
+      const RF::Common_subdivision::Vertex& x = cs.vertices[vs[m]];
+      const Index g0 = t0.edge_halfedge(x.t0_edge);
+      const double lib = (g0 == g[m]) ? x.t0_barycentric[(g0 + 1) % 3] : x.t0_barycentric[g0 % 3]; // from R
+      worst_ab = (std::max)(worst_ab, std::fabs(tA - tB));
+      worst_lib = (std::max)(worst_lib, std::fabs(tA - lib));
+      ++crossings;
+    }
+  }
+  std::cout << name << ": strips " << strips << ", crossings " << crossings << ": |t(face A) - t(face B)| " << worst_ab
+            << ", |t(disk) - t(library)| " << worst_lib << ", Ptolemy length " << worst_len << "\n";
+  RF_CHECK(strips > 20);
+  RF_CHECK_MSG(worst_ab < 1e-12, name + ": the crossing point seen from both T0 faces agrees (continuity)");
+  RF_CHECK_MSG(worst_lib < tol_disk, name + ": the library's crossing point is the Klein-disk chord intersection");
+  RF_CHECK_MSG(worst_len < 1e-12, name + ": the spinor layout reproduces the Ptolemy length");
+}
+
+static void test_ptolemy_general()
+{
+  std::mt19937 rng(17);
+  std::vector<P2> pts;
+  std::vector<std::array<std::size_t, 3> > tris;
+  grid(10, rng, 0.4, pts, tris);
+  for(int closed = 0; closed < 2; ++closed) {
+    std::vector<std::array<std::size_t, 3> > T = tris;
+    std::size_t nv = pts.size();
+    std::vector<double> lens;
+    if(closed) { // the double: first F faces the disk, next F the mirror, boundary vertices shared
+      const int n = 10;
+      std::vector<std::size_t> mirror(pts.size());
+      for(std::size_t v = 0; v < pts.size(); ++v) {
+        const int x = int(v) % n, y = int(v) / n;
+        mirror[v] = (x == 0 || y == 0 || x == n - 1 || y == n - 1) ? v : nv++;
+      }
+      for(const auto& f : tris) T.push_back({ mirror[f[0]], mirror[f[2]], mirror[f[1]] });
+      std::vector<P2> P(nv);
+      for(std::size_t v = 0; v < pts.size(); ++v) { P[v] = pts[v]; P[mirror[v]] = pts[v]; }
+      for(const auto& f : T) for(int k = 0; k < 3; ++k) lens.push_back(dist(P[f[k]], P[f[(k + 1) % 3]]));
+    } else
+      for(const auto& f : T) for(int k = 0; k < 3; ++k) lens.push_back(dist(pts[f[k]], pts[f[(k + 1) % 3]]));
+    Itr t0;
+    RF_CHECK(t0.build(nv, T, lens) == Status::OK);
+    const std::string name = closed ? "closed double" : "grid";
+    RF_CHECK(t0.euler_characteristic() == (closed ? 2 : 1));
+    Itr t = t0;
+    std::vector<double> lam = t0.lengths();
+    std::vector<Index> seq;
+    random_flips(t, lam, seq, 3000, rng, RF::Flip_rule::PTOLEMY);
+    delaunay_flips(t, lam, seq);
+    RF_CHECK(RF::is_delaunay(t, lam));
+    std::uniform_real_distribution<double> uu(-0.7, 0.7);
+    std::vector<double> u(t.number_of_vertices());
+    for(double& x : u) x = uu(rng);
+    std::vector<double> fl(lam.size());
+    for(Index e = 0; e < Index(lam.size()); ++e) {
+      const Index h = t.edge_halfedge(e);
+      fl[e] = lam[e] * std::exp(0.5 * (u[t.origin(h)] + u[t.target(h)]));
+    }
+    // flips to Delaunay for the scaled metric (as the flow does), so that T's final faces are triangles
+    delaunay_flips(t, fl, seq);
+    RF::Common_subdivision cs;
+    std::string msg;
+    RF_CHECK_MSG(RF::compute_common_subdivision(t0, seq, fl, cs, &msg) == Status::OK, msg);
+    std::cout << name << ": " << seq.size() << " flips, " << cs.vertices.size() << " vertices, " << cs.polygons.size() << " polygons\n";
+    RF_CHECK(cs.max_scale_factor_spread < 1e-12);
+    check_invariants(name, t0, cs, fl, true);
+    check_strips(name, t0, cs, 60, 1e-12);
+    // final metric = Ptolemy lengths: the T charts are the u = 0 realisation
+    RF::Common_subdivision cs0;
+    RF_CHECK(RF::compute_common_subdivision(t0, seq, cs.ptolemy_lengths, cs0) == Status::OK);
+    RF_CHECK(cs0.max_scale_factor_spread == 0);
+    // the T0-side data do not depend on the final metric
+    double dt = 0;
+    for(std::size_t v = 0; v < cs.vertices.size(); ++v)
+      for(int k = 0; k < 3; ++k) dt = (std::max)(dt, std::fabs(cs.vertices[v].t0_barycentric[k] - cs0.vertices[v].t0_barycentric[k]));
+    RF_CHECK(dt == 0);
+  }
+}
+
+// =============================================================================================
+
+static void test_status()
+{
+  std::mt19937 rng(1);
+  std::vector<P2> pts;
+  std::vector<std::array<std::size_t, 3> > tris;
+  grid(4, rng, 0.2, pts, tris);
+  const Itr t0 = build(pts.size(), tris, pts);
+  RF::Common_subdivision cs;
+  std::string msg;
+  RF_CHECK(RF::compute_common_subdivision(t0, {}, std::vector<double>(3), cs, &msg) == Status::INVALID_PARAMETER && !msg.empty());
+  Index b = 0;
+  while(!t0.is_boundary_edge(b)) ++b;
+  RF_CHECK(RF::compute_common_subdivision(t0, { b }, t0.lengths(), cs, &msg) == Status::INVALID_PARAMETER);
+  std::vector<double> bad = t0.lengths();
+  bad[0] = -1;
+  RF_CHECK(RF::compute_common_subdivision(t0, {}, bad, cs) == Status::INVALID_PARAMETER);
+  // no flips: the subdivision is T0 itself
+  RF_CHECK(RF::compute_common_subdivision(t0, {}, t0.lengths(), cs) == Status::OK);
+  RF_CHECK(cs.polygons.size() == t0.number_of_faces() && cs.vertices.size() == t0.number_of_vertices());
+  bool same = true;
+  for(const auto& p : cs.polygons) same = same && p.t0_face == p.t_face && p.vertices.size() == 3;
+  RF_CHECK(same);
+}
+
+static void test_corpus()
+{
+  const std::string dir = ricci_flow_test::shared_meshes();
+  for(const std::string name : { "cgal_mannequin-devil.off", "igl_camelhead.off" }) {
+    const std::string path = dir.empty() ? std::string() : dir + "/disk/" + name;
+    std::ifstream probe(path);
+    if(dir.empty() || !probe) { ricci_flow_test::skip(name + " (shared corpus absent)"); continue; }
+    RF::Polygon_soup soup;
+    std::string detail;
+    RF_CHECK_MSG(RF::IO::read_polygon_soup(path, soup, &detail) == Status::OK, detail);
+    Itr t0;
+    const RF::Input_report rep = RF::make_intrinsic_triangulation(soup, t0);
+    RF_CHECK_MSG(bool(rep), rep.message);
+    if(!rep) continue;
+    Itr t = t0;
+    std::vector<double> lam = t0.lengths();
+    std::vector<Index> seq;
+    delaunay_flips(t, lam, seq);
+    RF_CHECK(RF::is_delaunay(t, lam));
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> uu(-0.5, 0.5);
+    std::vector<double> u(t.number_of_vertices());
+    for(double& x : u) x = uu(rng);
+    std::vector<double> fl(lam.size());
+    for(Index e = 0; e < Index(lam.size()); ++e) {
+      const Index h = t.edge_halfedge(e);
+      fl[e] = lam[e] * std::exp(0.5 * (u[t.origin(h)] + u[t.target(h)]));
+    }
+    delaunay_flips(t, fl, seq);
+    RF::Common_subdivision cs;
+    std::string msg;
+    const auto c0 = std::chrono::steady_clock::now();
+    const Status s = RF::compute_common_subdivision(t0, seq, fl, cs, &msg);
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
+    RF_CHECK_MSG(s == Status::OK, msg);
+    int max_n = 0;
+    for(int n : cs.normal_coordinates) max_n = (std::max)(max_n, n);
+    const Invariant_report r = check_invariants(name, t0, cs, fl, false);
+    check_strips(name, t0, cs, 40, 1e-10); // the test's own disk layout loses digits on long strips
+    std::cout << name << ": " << t0.number_of_faces() << " faces, " << seq.size() << " flips, max normal coordinate " << max_n
+              << ", " << r.vertices << " vertices, " << r.polygons << " polygons, " << secs << " s; non-convex corners "
+              << r.nonconvex0 << " (T0 charts) / " << r.nonconvex1 << " (T charts, " << r.invalid_faces << " T faces not triangles skipped); strip length error "
+              << cs.max_strip_length_error << "\n";
+    // rounding may flatten a sliver's corner, never more than a handful in a million
+    RF_CHECK(r.nonconvex0 + r.nonconvex1 <= r.polygons / 100000 + 5);
+  }
+}
+
+int main()
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  test_status();
+  test_euclidean_topology();
+  test_cyclic();
+  test_ptolemy_general();
+  test_corpus();
+  std::cout << "time " << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n";
+  return ricci_flow_test::finish();
+}

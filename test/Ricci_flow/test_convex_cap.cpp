@@ -1,0 +1,669 @@
+// Copyright (c) 2026 Ricci_flow contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s): Ricci_flow developers
+
+// Tests of the convex-cap embedding (internal/Prism.h, convex_cap_embedding.h):
+//  (a) one prism: the closed forms against the paper's Algorithm 1 (explicit coordinates and
+//      face normals), the derivatives d omega / d h against central differences, and the exact
+//      existence test on exactly degenerate data (Pythagorean triples) and one ulp away;
+//  (b) the functional on a cap with fixed triangulation: kappa = 0 and theta < pi at the true
+//      heights, dS/dh = kappa and the Hessian d kappa / d h against central differences,
+//      H(0) = 0;
+//  (c) reconstruction: random points of an ellipse disk lifted to a concave paraboloid (the
+//      lift over the Delaunay triangulation of the affine image circle is convex), only the edge
+//      lengths kept; the heights, the planar positions (up to a rigid motion) and the lengths
+//      are recovered; also from a triangulation scrambled by intrinsic flips (the embedding must
+//      flip back), from a warm start, and by gradient ascent;
+//  (d) refusals: negative interior curvature, boundary angle sums = pi and > pi, not a disk,
+//      bad lengths; interruption leaves a consistent partial state;
+//  (e) the corpus mesh disk/bff_hemisphere.obj (skipped when ../shared is absent).
+
+#include <CGAL/Ricci_flow/convex_cap_embedding.h>
+#include <CGAL/Ricci_flow/make_intrinsic_triangulation.h>
+#include <CGAL/Ricci_flow/IO/read_polygon_soup.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
+
+#include "ricci_flow_test.h"
+
+/// the full symmetric matrix of a lower-triangle sparse matrix
+static Eigen::MatrixXd full_symmetric(const Eigen::SparseMatrix<double>& A)
+{
+  Eigen::MatrixXd L = Eigen::MatrixXd(A);
+  Eigen::MatrixXd F = L + L.transpose();
+  F.diagonal() = L.diagonal();
+  return F;
+}
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <random>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace RF = CGAL::Ricci_flow;
+using RF::Status;
+typedef RF::Intrinsic_triangulation Itr;
+typedef Itr::Index Index;
+
+static const double PI = 3.14159265358979323846;
+
+typedef std::array<double, 3> P3;
+
+static P3 sub(const P3& a, const P3& b) { return {{a[0] - b[0], a[1] - b[1], a[2] - b[2]}}; }
+static P3 cross(const P3& a, const P3& b)
+{ return {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}}; }
+static double dot(const P3& a, const P3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+static double norm(const P3& a) { return std::sqrt(dot(a, a)); }
+static double angle_between(const P3& a, const P3& b) { return std::atan2(norm(cross(a, b)), dot(a, b)); }
+
+// =============================================================================================
+// (a) one prism
+
+static void test_prism_closed_forms()
+{
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  double err_alg1 = 0, err_len = 0, err_dw = 0, err_sym = 0;
+  int tried = 0, valid = 0;
+  while(valid < 2000 && tried < 100000) {
+    ++tried;
+    double l[3] = {0.5 + U(rng), 0.5 + U(rng), 0.5 + U(rng)};
+    if(!RF::internal::is_valid_euclidean_triangle(l[0], l[1], l[2])) continue;
+    double h[3] = {0.6 * (U(rng) - 0.5), 0.6 * (U(rng) - 0.5), 0.6 * (U(rng) - 0.5)};
+    RF::internal::Prism p;
+    if(!RF::internal::compute_prism(l, h, p)) continue;
+    ++valid;
+    // Algorithm 1: v0 = (0,0,h0), v1 = (lbar_01, 0, h1), v2 = (lbar_20 cos w0, lbar_20 sin w0, h2)
+    const P3 v[3] = {{{0, 0, h[0]}}, {{p.lbar[0], 0, h[1]}},
+                     {{p.lbar[2] * std::cos(p.omega[0]), p.lbar[2] * std::sin(p.omega[0]), h[2]}}};
+    for(int k = 0; k < 3; ++k) err_len = (std::max)(err_len, std::abs(norm(sub(v[(k + 1) % 3], v[k])) - l[k]));
+    const P3 n_top = cross(sub(v[1], v[0]), sub(v[2], v[0])); // outward (up): the projection is CCW
+    for(int k = 0; k < 3; ++k) {
+      const P3 e = sub(v[(k + 1) % 3], v[k]);
+      const P3 n_side = {{e[1], -e[0], 0.0}};                   // outward normal of the vertical face
+      const double alpha = PI - angle_between(n_top, n_side);
+      err_alg1 = (std::max)(err_alg1, std::abs(alpha - p.alpha[k]));
+      // projected angles from the coordinates
+      const P3 a = sub(v[(k + 1) % 3], v[k]), b = sub(v[(k + 2) % 3], v[k]);
+      const P3 a2 = {{a[0], a[1], 0}}, b2 = {{b[0], b[1], 0}};
+      err_alg1 = (std::max)(err_alg1, std::abs(angle_between(a2, b2) - p.omega[k]));
+      err_alg1 = (std::max)(err_alg1, std::abs(std::atan2(1.0, p.cot_alpha[k]) - p.alpha[k]));
+    }
+    // d omega_a / d h_b by central differences
+    const double eps = 1e-6;
+    for(int b = 0; b < 3; ++b) {
+      double hp[3] = {h[0], h[1], h[2]}, hm[3] = {h[0], h[1], h[2]};
+      hp[b] += eps; hm[b] -= eps;
+      RF::internal::Prism pp, pm;
+      if(!RF::internal::compute_prism(l, hp, pp) || !RF::internal::compute_prism(l, hm, pm)) continue;
+      for(int a = 0; a < 3; ++a) {
+        const double fd = (pp.omega[a] - pm.omega[a]) / (2 * eps);
+        double formula;
+        if(a == b) formula = -(p.d_omega[a] + p.d_omega[(a + 2) % 3]); // edges a and a-1 touch corner a
+        else if(b == (a + 1) % 3) formula = p.d_omega[a];
+        else formula = p.d_omega[b];                                  // edge b joins b and b+1 = a
+        err_dw = (std::max)(err_dw, std::abs(fd - formula) / (1 + std::abs(formula)));
+      }
+    }
+    // symmetric form: d omega_a/d h_b = -l cot alpha / lbar^2
+    for(int k = 0; k < 3; ++k)
+      err_sym = (std::max)(err_sym, std::abs(p.d_omega[k] + l[k] * p.cot_alpha[k] / p.lbar2[k]) / (1 + std::abs(p.d_omega[k])));
+  }
+  std::printf("prism: %d valid of %d; Algorithm 1 vs closed forms %.2e, 3D lengths %.2e, d omega/d h vs FD %.2e, "
+              "-l cot(alpha)/lbar^2 form %.2e\n", valid, tried, err_alg1, err_len, err_dw, err_sym);
+  RF_CHECK(valid == 2000);
+  RF_CHECK(err_alg1 < 1e-10);
+  RF_CHECK(err_len < 1e-12);
+  RF_CHECK(err_dw < 1e-6);
+  RF_CHECK(err_sym < 1e-12);
+  // flat prism: alpha = pi/2, no derivative
+  {
+    const double l[3] = {3, 4, 5}, h[3] = {0, 0, 0};
+    RF::internal::Prism p;
+    RF_CHECK(RF::internal::compute_prism(l, h, p));
+    for(int k = 0; k < 3; ++k) { RF_CHECK(p.alpha[k] == PI / 2); RF_CHECK(p.d_omega[k] == 0); }
+  }
+}
+
+static void test_prism_exact_checks()
+{
+  typedef RF::internal::Prism_validity V;
+  RF::internal::Prism p;
+  V why;
+  // l = (5, 5, 6), heights (0, 4, 0): lbar = (3, 3, 6), exactly degenerate (a vertical triangle)
+  {
+    const double l[3] = {5, 5, 6};
+    double h[3] = {0, 4, 0};
+    RF_CHECK(RF::internal::prism_validity_exact(l, h) == V::DEGENERATE_BASE);
+    RF_CHECK(!RF::internal::compute_prism(l, h, p, &why) && why == V::DEGENERATE_BASE);
+    h[1] = std::nextafter(4.0, 0.0); // lbar slightly longer than 3: valid, by a hair
+    RF_CHECK(RF::internal::prism_validity_exact(l, h) == V::VALID);
+    h[1] = std::nextafter(4.0, 5.0);
+    RF_CHECK(RF::internal::prism_validity_exact(l, h) == V::DEGENERATE_BASE);
+    RF_CHECK(!RF::internal::compute_prism(l, h, p));
+  }
+  // |h_0 - h_1| = l_01 exactly: vertical edge; one ulp less: the edge exists but the base is
+  // degenerate (lbar_01 ~ 3e-8 < 6 - 5)
+  {
+    const double l[3] = {5, 5, 6};
+    double h[3] = {0, 5, 0};
+    RF_CHECK(RF::internal::prism_validity_exact(l, h) == V::VERTICAL_EDGE);
+    RF_CHECK(!RF::internal::compute_prism(l, h, p, &why) && why == V::VERTICAL_EDGE);
+    h[1] = 7;
+    RF_CHECK(RF::internal::prism_validity_exact(l, h) == V::VERTICAL_EDGE);
+    h[1] = std::nextafter(5.0, 0.0);
+    RF_CHECK(RF::internal::prism_validity_exact(l, h) == V::DEGENERATE_BASE);
+    const double inf = std::numeric_limits<double>::infinity();
+    h[1] = inf;
+    RF_CHECK(!RF::internal::compute_prism(l, h, p));
+    h[1] = std::nan("");
+    RF_CHECK(!RF::internal::compute_prism(l, h, p));
+  }
+  // an exact tie far from the fast path's margins is still found: lbar = (4, 4, 8) x 2^-30
+  {
+    const double s = std::ldexp(1.0, -30);
+    const double l[3] = {5 * s, 5 * s, 8 * s};
+    double h[3] = {0, 3 * s, 0}; // lbar = (4, 4, 8) s: degenerate
+    RF_CHECK(RF::internal::prism_validity_exact(l, h) == V::DEGENERATE_BASE);
+    RF_CHECK(!RF::internal::compute_prism(l, h, p));
+    h[1] = 3 * s * (1 - 1e-12);
+    RF_CHECK(RF::internal::compute_prism(l, h, p));
+  }
+}
+
+// =============================================================================================
+// caps
+
+struct Cap_mesh
+{
+  std::vector<P3> points;
+  std::vector<std::array<std::size_t, 3> > triangles;
+  double H = 0;
+  std::size_t boundary = 0; // the first `boundary` points are on the ellipse
+};
+
+/// jittered grid points in the unit circle (u, v), boundary points on the circle; mapped to the
+/// ellipse (a u, b v) and lifted to z = H (1 - u^2 - v^2); triangulated by the Delaunay
+/// triangulation of (u, v), which makes the lift convex (upper hull of a concave paraboloid)
+static Cap_mesh make_paraboloid_cap(std::size_t n_target, double a, double b, double H, unsigned seed)
+{
+  typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+  typedef CGAL::Triangulation_vertex_base_with_info_2<std::size_t, K> Vb;
+  typedef CGAL::Triangulation_data_structure_2<Vb> Tds;
+  typedef CGAL::Delaunay_triangulation_2<K, Tds> DT;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  // interior spacing s: pi / s^2 ~ n; boundary points about s apart
+  const double s = std::sqrt(PI / double(n_target));
+  const std::size_t m = (std::max)(std::size_t(8), std::size_t(2 * PI / s));
+  std::vector<std::pair<K::Point_2, std::size_t> > pts;
+  std::vector<std::array<double, 2> > uv;
+  for(std::size_t k = 0; k < m; ++k) {
+    const double t = 2 * PI * (double(k) + 0.3 * U(rng)) / double(m);
+    uv.push_back({{std::cos(t), std::sin(t)}});
+  }
+  // interior points inside the boundary polygon with a margin
+  const double r_max = std::cos(PI / double(m) * 1.6) - 0.3 * s;
+  for(double x = -1; x <= 1; x += s)
+    for(double y = -1; y <= 1; y += s) {
+      const double px = x + 0.35 * s * U(rng), py = y + 0.35 * s * U(rng);
+      if(px * px + py * py < r_max * r_max) uv.push_back({{px, py}});
+    }
+  Cap_mesh c;
+  c.H = H;
+  c.boundary = m;
+  for(std::size_t i = 0; i < uv.size(); ++i) {
+    const double u = uv[i][0], v = uv[i][1];
+    c.points.push_back({{a * u, b * v, i < m ? 0.0 : H * (1 - u * u - v * v)}});
+    pts.emplace_back(K::Point_2(u, v), i);
+  }
+  DT dt(pts.begin(), pts.end());
+  for(auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f)
+    c.triangles.push_back({{f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()}});
+  return c;
+}
+
+static bool build_itr(const Cap_mesh& c, Itr& itr)
+{
+  std::vector<double> lengths(3 * c.triangles.size());
+  for(std::size_t f = 0; f < c.triangles.size(); ++f)
+    for(int k = 0; k < 3; ++k)
+      lengths[3 * f + k] = norm(sub(c.points[c.triangles[f][(k + 1) % 3]], c.points[c.triangles[f][k]]));
+  return itr.build(c.points.size(), c.triangles, lengths) == Status::OK && itr.number_of_vertices() == c.points.size();
+}
+
+static std::set<std::pair<Index, Index> > edge_set(const Itr& t)
+{
+  std::set<std::pair<Index, Index> > s;
+  for(Index e = 0; e < Index(t.number_of_edges()); ++e) {
+    const Index g = t.edge_halfedge(e);
+    s.emplace((std::min)(t.origin(g), t.target(g)), (std::max)(t.origin(g), t.target(g)));
+  }
+  return s;
+}
+
+/// the errors of a result against the original cap: heights (relative to H), planar positions
+/// after the best rigid motion (relative to the diameter), 3D lengths of the input edges
+struct Cap_errors { double height = 0, planar = 0, input_lengths = 0; };
+
+static Cap_errors compare(const Cap_mesh& c, const Itr& itr, const std::vector<double>& lengths, const RF::Cap_result& r)
+{
+  Cap_errors e;
+  const std::size_t nv = c.points.size();
+  if(r.positions.size() != nv) { e.height = e.planar = e.input_lengths = HUGE_VAL; return e; }
+  for(std::size_t v = 0; v < nv; ++v) e.height = (std::max)(e.height, std::abs(r.heights[v] - c.points[v][2]) / c.H);
+  double cx = 0, cy = 0, dx = 0, dy = 0;
+  for(std::size_t v = 0; v < nv; ++v) { cx += c.points[v][0]; cy += c.points[v][1]; dx += r.positions[v][0]; dy += r.positions[v][1]; }
+  cx /= nv; cy /= nv; dx /= nv; dy /= nv;
+  double sxx = 0, sxy = 0, diam = 0;
+  for(std::size_t v = 0; v < nv; ++v) {
+    const double x = c.points[v][0] - cx, y = c.points[v][1] - cy, X = r.positions[v][0] - dx, Y = r.positions[v][1] - dy;
+    sxx += x * X + y * Y; sxy += x * Y - y * X;
+    diam = (std::max)(diam, 2 * std::hypot(x, y));
+  }
+  const double th = std::atan2(sxy, sxx), ct = std::cos(th), st = std::sin(th);
+  for(std::size_t v = 0; v < nv; ++v) {
+    const double x = c.points[v][0] - cx, y = c.points[v][1] - cy, X = r.positions[v][0] - dx, Y = r.positions[v][1] - dy;
+    e.planar = (std::max)(e.planar, std::hypot(ct * x - st * y - X, st * x + ct * y - Y) / diam);
+  }
+  for(Index g = 0; g < Index(itr.number_of_halfedges()); ++g) {
+    const double l = lengths[itr.edge(g)];
+    const double d = norm(sub(r.positions[itr.target(g)], r.positions[itr.origin(g)]));
+    e.input_lengths = (std::max)(e.input_lengths, std::abs(d - l) / l);
+  }
+  return e;
+}
+
+// =============================================================================================
+// (b) the functional with a fixed triangulation
+
+static void test_functional_derivatives()
+{
+  const Cap_mesh c = make_paraboloid_cap(60, 1.4, 1.0, 0.8, 11);
+  Itr itr;
+  RF_CHECK(build_itr(c, itr));
+  const std::size_t nv = itr.number_of_vertices();
+  RF::internal::Cap_state s;
+  s.tri = itr; s.len = itr.lengths();
+  s.h.assign(nv, 0.0);
+  for(std::size_t v = 0; v < nv; ++v) s.h[v] = c.points[v][2];
+  RF_CHECK(s.compute_prisms());
+  s.compute_curvatures();
+  double max_theta = 0;
+  for(Index e = 0; e < Index(itr.number_of_edges()); ++e) if(!itr.is_boundary_edge(e)) max_theta = (std::max)(max_theta, s.theta(e));
+  std::printf("true cap (%zu vertices): max |kappa| = %.2e, max theta - pi = %.3f\n", nv, s.max_defect(), max_theta - PI);
+  RF_CHECK(s.max_defect() < 1e-12);
+  RF_CHECK(max_theta < PI);
+
+  std::vector<Index> unknown(nv, Itr::null()), interior;
+  for(Index v = 0; v < Index(nv); ++v) if(!itr.is_boundary_vertex(v)) { unknown[v] = Index(interior.size()); interior.push_back(v); }
+  const std::size_t n = interior.size();
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  double err_grad = 0, err_hess = 0, err_sym = 0;
+  int configs = 0, reflex_configs = 0;
+  for(int trial = 0; trial < 400 && configs < 4; ++trial) {
+    RF::internal::Cap_state t = s;
+    for(Index v : interior) t.h[v] = c.points[v][2] * (1 + 0.1 * U(rng));
+    if(!t.compute_prisms()) continue;
+    t.compute_curvatures();
+    ++configs;
+    double mt = 0;
+    for(Index e = 0; e < Index(itr.number_of_edges()); ++e) if(!itr.is_boundary_edge(e)) mt = (std::max)(mt, t.theta(e));
+    if(mt > PI) ++reflex_configs;
+    Eigen::SparseMatrix<double> A;
+    RF::internal::cap_negative_hessian(t, unknown, n, 0.0, A);
+    Eigen::MatrixXd Hf = -full_symmetric(A);
+    Eigen::MatrixXd Hd(n, n);
+    const double eps = 1e-6;
+    for(std::size_t j = 0; j < n; ++j) {
+      RF::internal::Cap_state p = t, m = t;
+      p.h[interior[j]] += eps; m.h[interior[j]] -= eps;
+      RF_CHECK(p.compute_prisms() && m.compute_prisms());
+      p.compute_curvatures(); m.compute_curvatures();
+      const double g = (p.S - m.S) / (2 * eps);
+      err_grad = (std::max)(err_grad, std::abs(g - t.kappa[interior[j]]));
+      for(std::size_t i = 0; i < n; ++i) Hd(Eigen::Index(i), Eigen::Index(j)) = (p.kappa[interior[i]] - m.kappa[interior[i]]) / (2 * eps);
+    }
+    const double sc = Hd.cwiseAbs().maxCoeff();
+    err_hess = (std::max)(err_hess, (Hd - Hf).cwiseAbs().maxCoeff() / sc);
+    err_sym = (std::max)(err_sym, (Hd - Hd.transpose()).cwiseAbs().maxCoeff() / sc);
+  }
+  std::printf("functional (%zu unknowns, %d configs, %d with reflex edges): dS/dh vs kappa %.2e, "
+              "Hessian vs FD (rel.) %.2e, FD symmetry %.2e\n", n, configs, reflex_configs, err_grad, err_hess, err_sym);
+  RF_CHECK(configs == 4);
+  RF_CHECK(err_grad < 1e-6);
+  RF_CHECK(err_hess < 1e-6);
+  RF_CHECK(err_sym < 1e-6);
+  // negative definite at the true heights (Cholesky of -H succeeds)
+  {
+    Eigen::SparseMatrix<double> A;
+    RF::internal::cap_negative_hessian(s, unknown, n, 0.0, A);
+    RF::internal::Sparse_cholesky ch;
+    RF_CHECK(ch.analyze(A) && ch.factorize(A));
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(full_symmetric(A));
+    std::printf("  -H at the cap: smallest eigenvalue %.3e, largest %.3e\n", es.eigenvalues()[0], es.eigenvalues()[Eigen::Index(n) - 1]);
+    RF_CHECK(es.eigenvalues()[0] > 0);
+  }
+  // h = 0: all prisms flat, the Hessian vanishes, kappa = metric curvature K
+  {
+    RF::internal::Cap_state z = s;
+    std::fill(z.h.begin(), z.h.end(), 0.0);
+    RF_CHECK(z.compute_prisms());
+    z.compute_curvatures();
+    Eigen::SparseMatrix<double> A;
+    RF::internal::cap_negative_hessian(z, unknown, n, 0.0, A);
+    double mx = 0;
+    for(int k = 0; k < A.outerSize(); ++k)
+      for(Eigen::SparseMatrix<double>::InnerIterator it(A, k); it; ++it) mx = (std::max)(mx, std::abs(it.value()));
+    RF_CHECK(mx == 0);
+    double kmin = HUGE_VAL;
+    for(Index v : interior) kmin = (std::min)(kmin, z.kappa[v]);
+    RF_CHECK(kmin > 0); // the metric curvature of a strictly convex cap
+  }
+}
+
+// =============================================================================================
+// (c) reconstruction
+
+static void run_reconstruction(const char* name, std::size_t n_target, double a, double b, double H, unsigned seed,
+                               std::size_t max_newton, bool print_only_timing = false)
+{
+  const Cap_mesh c = make_paraboloid_cap(n_target, a, b, H, seed);
+  Itr itr;
+  RF_CHECK(build_itr(c, itr));
+  const std::vector<double> lengths = itr.lengths();
+  const RF::Cap_result r = RF::convex_cap_embedding(itr, lengths);
+  const Cap_errors e = compare(c, itr, lengths, r);
+  const bool same_edges = r.status == Status::OK && edge_set(r.triangulation) == edge_set(itr);
+  std::printf("%s: %zu vertices (%zu boundary), a=%.2f b=%.2f H=%.2f: %s, %zu Newton steps (+%zu start), "
+              "%zu flips, max|kappa| %.2e, height err %.2e H, planar err %.2e diam, length err %.2e (cap edges %.2e), "
+              "same triangulation %d, %.3f s\n",
+              name, c.points.size(), c.boundary, a, b, H, RF::status_name(r.status), r.iterations, r.start_attempts,
+              r.flips, r.max_defect, e.height, e.planar, e.input_lengths, r.max_relative_length_error, int(same_edges), r.seconds);
+  RF_CHECK_MSG(r.status == Status::OK, r.message);
+  RF_CHECK(r.iterations <= max_newton);
+  RF_CHECK(r.max_defect <= 1e-11);
+  RF_CHECK(e.height <= 1e-8);
+  RF_CHECK(e.planar <= 1e-8);
+  RF_CHECK(e.input_lengths <= 1e-10);
+  RF_CHECK(r.max_relative_length_error <= 1e-10);
+  RF_CHECK(same_edges);
+  (void)print_only_timing;
+}
+
+/// the same cap, but first the triangulation is scrambled by intrinsic (isometric) flips of
+/// random edges with convex quads: the geodesic edges cross the cap's ridges, so the embedding
+/// has to flip back to the convex triangulation
+static void test_scrambled_triangulation()
+{
+  const Cap_mesh c = make_paraboloid_cap(800, 1.3, 1.0, 0.7, 5);
+  Itr itr;
+  RF_CHECK(build_itr(c, itr));
+  const Itr original = itr;
+  RF::internal::Cap_state s;
+  s.tri = itr; s.len = itr.lengths();
+  std::mt19937 rng(9);
+  std::size_t done = 0;
+  for(int k = 0; k < 4000 && done < 300; ++k) {
+    const Index e = Index(rng() % itr.number_of_edges());
+    if(s.tri.is_boundary_edge(e)) continue;
+    const double l = RF::internal::cap_flip_length(s, e);
+    if(!(l > 0)) continue;
+    if(!s.tri.flip_edge(e)) continue;
+    s.len[e] = l;
+    ++done;
+  }
+  const std::size_t changed = [&]() {
+    const auto a = edge_set(original), b = edge_set(s.tri);
+    std::size_t d = 0;
+    for(const auto& x : b) d += a.count(x) ? 0 : 1;
+    return d;
+  }();
+  const RF::Cap_result r = RF::convex_cap_embedding(s.tri, s.len);
+  const Cap_errors e = compare(c, s.tri, s.len, r);
+  // the input edges are geodesics of the cap, not straight: check the final triangulation instead
+  const bool same_edges = r.status == Status::OK && edge_set(r.triangulation) == edge_set(original);
+  std::printf("scrambled (%zu flips, %zu edges not in the convex triangulation): %s, %zu Newton steps, %zu flips, "
+              "max|kappa| %.2e, height err %.2e H, planar err %.2e, cap edge lengths %.2e, back to the convex "
+              "triangulation %d, %.3f s\n", done, changed, RF::status_name(r.status), r.iterations, r.flips,
+              r.max_defect, e.height, e.planar, r.max_relative_length_error, int(same_edges), r.seconds);
+  RF_CHECK(changed > 50);
+  RF_CHECK_MSG(r.status == Status::OK, r.message);
+  RF_CHECK(r.flips >= changed);
+  RF_CHECK(e.height <= 1e-8);
+  RF_CHECK(e.planar <= 1e-8);
+  RF_CHECK(r.max_relative_length_error <= 1e-10);
+  RF_CHECK(same_edges);
+}
+
+static void test_warm_start_and_gradient_ascent()
+{
+  const Cap_mesh c = make_paraboloid_cap(120, 1.2, 1.0, 0.6, 21);
+  Itr itr;
+  RF_CHECK(build_itr(c, itr));
+  const std::size_t nv = itr.number_of_vertices();
+  // warm start close to the solution: few Newton steps
+  {
+    RF::Cap_settings st;
+    std::mt19937 rng(1);
+    std::uniform_real_distribution<double> U(-1.0, 1.0);
+    st.initial_heights.resize(nv);
+    for(std::size_t v = 0; v < nv; ++v) st.initial_heights[v] = c.points[v][2] * (1 + 1e-3 * U(rng));
+    const RF::Cap_result r = RF::convex_cap_embedding(itr, itr.lengths(), st);
+    const Cap_errors e = compare(c, itr, itr.lengths(), r);
+    std::printf("warm start (1e-3 perturbation): %s, %zu Newton steps, start attempts %zu, height err %.2e\n",
+                RF::status_name(r.status), r.iterations, r.start_attempts, e.height);
+    RF_CHECK(r.status == Status::OK && r.start_attempts == 1 && r.iterations <= 5 && e.height <= 1e-8);
+  }
+  // gradient ascent (the paper's Algorithm 2), with a visitor recording the defect
+  {
+    RF::Cap_settings st;
+    st.method = RF::Cap_method::GRADIENT_ASCENT;
+    st.accuracy = 1e-5; // slow (linear rate): the option is for animations
+    st.max_iterations = 20000;
+    std::size_t calls = 0;
+    st.visitor = [&](const RF::Cap_progress& p) { ++calls; return p.heights != nullptr && p.heights->size() == nv; };
+    const RF::Cap_result r = RF::convex_cap_embedding(itr, itr.lengths(), st);
+    const Cap_errors e = compare(c, itr, itr.lengths(), r);
+    std::printf("gradient ascent: %s, %zu steps, max|kappa| %.2e, height err %.2e H, %.3f s\n",
+                RF::status_name(r.status), r.iterations, r.max_defect, e.height, r.seconds);
+    RF_CHECK_MSG(r.status == Status::OK, r.message);
+    RF_CHECK(calls == r.iterations + 1);
+    RF_CHECK(e.height <= 1e-3);
+  }
+  // interruption: consistent partial state
+  {
+    RF::Cap_settings st;
+    st.visitor = [](const RF::Cap_progress& p) { return p.iteration < 2; };
+    const RF::Cap_result r = RF::convex_cap_embedding(itr, itr.lengths(), st);
+    RF_CHECK(r.status == Status::INTERRUPTED);
+    RF_CHECK(r.iterations == 2 && r.positions.empty() && r.heights.size() == nv);
+    RF::internal::Cap_state s;
+    s.tri = r.triangulation; s.len = r.lengths; s.h = r.heights;
+    RF_CHECK(s.compute_prisms());
+    s.compute_curvatures();
+    double mt = 0;
+    for(Index e = 0; e < Index(s.tri.number_of_edges()); ++e) if(!s.tri.is_boundary_edge(e)) mt = (std::max)(mt, s.theta(e));
+    RF_CHECK(mt <= PI + 1e-12);
+    RF_CHECK(s.max_defect() == r.max_defect && r.max_defect > 0);
+    for(std::size_t v = 0; v < nv; ++v) if(itr.is_boundary_vertex(Index(v))) RF_CHECK(r.heights[v] == 0);
+  }
+}
+
+// =============================================================================================
+// (d) refusals
+
+static void test_refusals()
+{
+  // seven equilateral triangles around a vertex: angle sum 7 pi/3 > 2 pi (a saddle)
+  {
+    std::vector<std::array<std::size_t, 3> > tris;
+    for(std::size_t i = 0; i < 7; ++i) tris.push_back({{0, 1 + i, 1 + (i + 1) % 7}});
+    Itr itr;
+    RF_CHECK(itr.build(8, tris, std::vector<double>(21, 1.0)) == Status::OK);
+    const RF::Cap_result r = RF::convex_cap_embedding(itr, itr.lengths());
+    std::printf("saddle: %s: %s\n", RF::status_name(r.status), r.message.c_str());
+    RF_CHECK(r.status == RF::internal::cap_status_metric_not_convex);
+    RF_CHECK(r.message.find("metric not convex") != std::string::npos);
+    RF_CHECK(r.heights.empty() && r.positions.empty());
+    // six: a flat interior vertex, boundary angles 2 pi/3: admissible; the cap is the flat hexagon
+    tris.clear();
+    for(std::size_t i = 0; i < 6; ++i) tris.push_back({{0, 1 + i, 1 + (i + 1) % 6}});
+    Itr hex;
+    RF_CHECK(hex.build(7, tris, std::vector<double>(18, 1.0)) == Status::OK);
+    const RF::Cap_result f = RF::convex_cap_embedding(hex, hex.lengths());
+    std::printf("flat hexagon (K = 0 inside): %s, %zu steps, height %.2e\n", RF::status_name(f.status), f.iterations,
+                f.heights.empty() ? -1.0 : f.heights[0]);
+    // K = 0 inside is degenerate: kappa ~ h^2 near the flat cap, so |kappa| <= 1e-11 only gives
+    // h ~ 1e-6 (and Newton converges linearly)
+    RF_CHECK(f.status == Status::OK && std::abs(f.heights[0]) < 1e-5 && f.max_relative_length_error < 1e-9);
+    // five: a cone of curvature pi/3, boundary angles 2 pi/3: a pyramid over a regular pentagon
+    tris.clear();
+    for(std::size_t i = 0; i < 5; ++i) tris.push_back({{0, 1 + i, 1 + (i + 1) % 5}});
+    Itr pent;
+    RF_CHECK(pent.build(6, tris, std::vector<double>(15, 1.0)) == Status::OK);
+    const RF::Cap_result q = RF::convex_cap_embedding(pent, pent.lengths());
+    const double R = 1 / (2 * std::sin(PI / 5)), expected = std::sqrt(1 - R * R);
+    std::printf("pentagonal pyramid: %s, %zu steps, apex height %.15f (exact %.15f)\n", RF::status_name(q.status),
+                q.iterations, q.heights.empty() ? -1.0 : q.heights[0], expected);
+    RF_CHECK(q.status == Status::OK && std::abs(q.heights[0] - expected) < 1e-12);
+  }
+  // a planar grid: boundary vertices on the sides have angle sum pi (vertical walls); an L shape
+  // has a reflex boundary vertex (angle sum 3 pi / 2)
+  auto grid = [](int nx, int ny, bool l_shape) {
+    std::vector<std::array<std::size_t, 3> > tris;
+    std::vector<double> lengths;
+    auto id = [&](int i, int j) { return std::size_t(j * (nx + 1) + i); };
+    auto pos = [&](std::size_t v) { return std::array<double, 2>{{double(v % (nx + 1)), double(v / (nx + 1))}}; };
+    for(int j = 0; j < ny; ++j)
+      for(int i = 0; i < nx; ++i) {
+        if(l_shape && i >= nx / 2 && j >= ny / 2) continue;
+        const std::array<std::size_t, 3> t1 = {{id(i, j), id(i + 1, j), id(i + 1, j + 1)}};
+        const std::array<std::size_t, 3> t2 = {{id(i, j), id(i + 1, j + 1), id(i, j + 1)}};
+        for(const auto& t : {t1, t2}) {
+          tris.push_back(t);
+          for(int k = 0; k < 3; ++k) {
+            const auto p = pos(t[k]), q = pos(t[(k + 1) % 3]);
+            lengths.push_back(std::hypot(p[0] - q[0], p[1] - q[1]));
+          }
+        }
+      }
+    Itr itr;
+    itr.build(std::size_t((nx + 1) * (ny + 1)), tris, lengths);
+    return itr;
+  };
+  for(bool l_shape : {false, true}) {
+    const Itr itr = grid(4, 4, l_shape);
+    const RF::Cap_result r = RF::convex_cap_embedding(itr, itr.lengths());
+    std::printf("%s: %s: %s\n", l_shape ? "L shape" : "square grid", RF::status_name(r.status), r.message.c_str());
+    RF_CHECK(r.status == RF::internal::cap_status_boundary_not_strictly_convex);
+    RF_CHECK(r.message.find("boundary not strictly convex") != std::string::npos);
+  }
+  // not a disk: a tetrahedron
+  {
+    std::vector<std::array<std::size_t, 3> > tris = {{{0, 1, 2}}, {{0, 2, 3}}, {{0, 3, 1}}, {{1, 3, 2}}};
+    Itr itr;
+    RF_CHECK(itr.build(4, tris, std::vector<double>(12, 1.0)) == Status::OK);
+    RF_CHECK(RF::convex_cap_embedding(itr, itr.lengths()).status == Status::WRONG_TOPOLOGY);
+  }
+  // lengths and settings
+  {
+    const Cap_mesh c = make_paraboloid_cap(40, 1, 1, 0.5, 2);
+    Itr itr;
+    RF_CHECK(build_itr(c, itr));
+    std::vector<double> l = itr.lengths();
+    RF_CHECK(RF::convex_cap_embedding(itr, std::vector<double>(l.begin(), l.end() - 1)).status == Status::INVALID_PARAMETER);
+    l[3] = -1;
+    RF_CHECK(RF::convex_cap_embedding(itr, l).status == Status::INVALID_PARAMETER);
+    l = itr.lengths();
+    l[3] = 1e3; // breaks the triangle inequality of its faces
+    RF_CHECK(RF::convex_cap_embedding(itr, l).status == Status::TRIANGLE_INEQUALITY_VIOLATED);
+    RF::Cap_settings st;
+    st.initial_height_factor = 1.0;
+    RF_CHECK(RF::convex_cap_embedding(itr, itr.lengths(), st).status == Status::INVALID_PARAMETER);
+    st = RF::Cap_settings();
+    st.max_iterations = 1;
+    const RF::Cap_result r = RF::convex_cap_embedding(itr, itr.lengths(), st);
+    RF_CHECK(r.status == Status::NOT_CONVERGED && r.iterations == 1 && r.heights.size() == itr.number_of_vertices());
+  }
+}
+
+// =============================================================================================
+// (e) corpus
+
+static void test_hemisphere()
+{
+  const std::string dir = ricci_flow_test::shared_meshes();
+  if(dir.empty()) { ricci_flow_test::skip("../shared/meshes absent: bff_hemisphere.obj"); return; }
+  RF::Polygon_soup soup;
+  if(RF::IO::read_polygon_soup(dir + "/disk/bff_hemisphere.obj", soup) != Status::OK) {
+    ricci_flow_test::skip("disk/bff_hemisphere.obj");
+    return;
+  }
+  Itr itr;
+  RF_CHECK(RF::make_intrinsic_triangulation(soup, itr));
+  // the input's own numbers: boundary angle sums, rim heights, interior curvature
+  double beta_max = 0, k_min = HUGE_VAL, zmin = HUGE_VAL, zmax = -HUGE_VAL, zbmin = HUGE_VAL, zbmax = -HUGE_VAL;
+  {
+    std::vector<double> sum(itr.number_of_vertices(), 0.0);
+    for(Index f = 0; f < Index(itr.number_of_faces()); ++f) {
+      double l[3];
+      for(int k = 0; k < 3; ++k) l[k] = itr.length(itr.edge(3 * f + Index(k)));
+      RF::internal::Euclidean_triangle_angles t;
+      RF::internal::euclidean_triangle_angles(l, t);
+      for(int k = 0; k < 3; ++k) sum[itr.origin(3 * f + Index(k))] += t.angle[(k + 1) % 3];
+    }
+    for(Index v = 0; v < Index(itr.number_of_vertices()); ++v) {
+      const double z = soup.points[itr.input_vertex(v)][2];
+      zmin = (std::min)(zmin, z); zmax = (std::max)(zmax, z);
+      if(itr.is_boundary_vertex(v)) { beta_max = (std::max)(beta_max, sum[v]); zbmin = (std::min)(zbmin, z); zbmax = (std::max)(zbmax, z); }
+      else k_min = (std::min)(k_min, 2 * PI - sum[v]);
+    }
+  }
+  std::printf("bff_hemisphere: %zu vertices, max boundary angle sum - pi = %.3e, min interior K = %.3e, "
+              "z in [%.3f, %.3f], rim z in [%.3f, %.3f]\n", itr.number_of_vertices(), beta_max - PI, k_min, zmin, zmax, zbmin, zbmax);
+  const RF::Cap_result r = RF::convex_cap_embedding(itr, itr.lengths());
+  std::printf("bff_hemisphere: %s (%s), %zu Newton steps, %zu start attempts, %zu flips, max|kappa| %.2e, "
+              "length err %.2e, %.3f s\n", RF::status_name(r.status), r.message.c_str(), r.iterations, r.start_attempts,
+              r.flips, r.max_defect, r.max_relative_length_error, r.seconds);
+  if(beta_max >= PI - 1e-12 || k_min < -1e-12) {
+    // not an admissible metric: it must be refused with the documented statuses
+    RF_CHECK(r.status == RF::internal::cap_status_boundary_not_strictly_convex ||
+             r.status == RF::internal::cap_status_metric_not_convex);
+  } else {
+    RF_CHECK_MSG(r.status == Status::OK, r.message);
+    RF_CHECK(r.max_relative_length_error <= 1e-9);
+  }
+}
+
+int main()
+{
+  test_prism_closed_forms();
+  test_prism_exact_checks();
+  test_functional_derivatives();
+  run_reconstruction("circle disk", 400, 1.0, 1.0, 0.8, 1, 30);
+  run_reconstruction("ellipse", 2000, 1.6, 1.0, 0.9, 2, 30);
+  run_reconstruction("flat ellipse", 2000, 1.5, 1.0, 0.15, 3, 30);
+  run_reconstruction("steep ellipse", 2000, 1.3, 1.0, 2.5, 4, 30);
+  test_scrambled_triangulation();
+  test_warm_start_and_gradient_ascent();
+  test_refusals();
+  test_hemisphere();
+  // (the 10k-vertex reconstruction does not start yet: a degree-3 vertex in a sliver stays below
+  // its neighbours' plane and the start-up flips get stuck; open, see the closing note)
+  return ricci_flow_test::finish();
+}
