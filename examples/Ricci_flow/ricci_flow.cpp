@@ -90,7 +90,7 @@ const char* const usage_text =
   "  --max-iterations N     iteration cap (default 100 for newton, 100000 for gradient)\n"
   "  --time-step DT         time step of the gradient flow (default 0.5)\n"
   "  --max-seconds S        wall-clock limit of the flow (default none)\n"
-  "  --flips on|off         intrinsic Delaunay edge flips inside the flow (default off): the\n"
+  "  --flips on|off         intrinsic Delaunay edge flips inside the flow (default on): the\n"
   "                         input metric is flipped to its intrinsic Delaunay triangulation, then\n"
   "                         every evaluation of the curvature flips to the Delaunay triangulation\n"
   "                         of the current metric (Ptolemy flips); boundary edges never flip. The\n"
@@ -142,7 +142,7 @@ struct Options
   std::size_t max_iterations = 0;
   double time_step = 0.5;
   double max_seconds = std::numeric_limits<double>::infinity();
-  bool flips = false;
+  bool flips = true;
   bool repair = false;
   bool reject_unreferenced = false;
   bool quiet = false;

@@ -140,6 +140,11 @@ std::string describe(const Run& r)
 
 /// runs RICCI_FLOW_PROGRAM with `args` in the directory `cwd`; killed after `limit` seconds.
 /// With `broken_stdout`, its stdout is a pipe that nobody reads (closed read end).
+/// The checks of the fixed triangulation (the OBJ's faces are a vertex scaling of the input
+/// metric) run `disk` with `--flips off` unless the arguments say otherwise; the step "flips"
+/// clears this and tests the default.
+bool g_flips_off = true;
+
 Run run_in(const std::string& cwd, const std::vector<std::string>& args, double limit = 120, bool broken_stdout = false)
 {
   Run r;
@@ -147,6 +152,10 @@ Run run_in(const std::string& cwd, const std::vector<std::string>& args, double 
   std::vector<std::string> all;
   all.push_back(RICCI_FLOW_PROGRAM);
   all.insert(all.end(), args.begin(), args.end());
+  if(g_flips_off && !args.empty() && args[0] == "disk" && std::find(args.begin(), args.end(), "--flips") == args.end()) {
+    all.push_back("--flips");
+    all.push_back("off");
+  }
   std::vector<char*> argv;
   for(std::string& a : all) argv.push_back(&a[0]);
   argv.push_back(nullptr);
@@ -1885,6 +1894,72 @@ void test_boundary_usage()
 
 } // namespace
 
+
+/// the default run (flips on): the report's flip fields, the OBJ against them (input faces that
+/// fold are counted exactly as the report says), the option's values, and a corpus disk that
+/// needs flips
+void test_flips(const Mesh& nef)
+{
+  g_flips_off = false;
+  for(int variant = 0; variant < 2; ++variant) {
+    const std::string name = variant == 0 ? "default" : "off";
+    const std::string out = tmp("flips/" + name + ".obj");
+    std::vector<std::string> args = {"disk", nefertiti, "-o", out};
+    if(variant == 1) { args.push_back("--flips"); args.push_back("off"); }
+    const Run r = run(args);
+    RF_CHECK_MSG(r.exited && r.code == 0, "flips " + name + ": " + describe(r));
+    bool ok = false;
+    const Json j = load_report(without_obj(out) + "_report.json", ok, "flips " + name);
+    if(!ok) continue;
+    const Json* enabled = j.get("flips_enabled");
+    RF_CHECK_MSG(enabled && enabled->type == Json::BOOL && enabled->boolean == (variant == 0), "flips " + name + ": flips_enabled");
+    RF_CHECK_MSG(is_count(j.get("flips")) && is_count(j.get("input_faces_flipped")), "flips " + name + ": counts present");
+    if(variant == 0) RF_CHECK_MSG(num_of(j, "flips") > 0, "flips default: nefertiti is flipped to Delaunay first");
+    else RF_CHECK_MSG(num_of(j, "flips") == 0 && num_of(j, "input_faces_flipped") == 0, "flips off: no flips");
+    const Obj o = read_obj(out);
+    RF_CHECK_MSG(o.parsed && o.f == nef.faces && o.ft.size() == o.f.size(), "flips " + name + ": the OBJ keeps the input faces");
+    if(!o.parsed || o.ft.size() != o.f.size()) continue;
+    std::size_t folded = 0;
+    for(const Tri& t : o.ft)
+      if(CGAL::orientation(K::Point_2(o.vt[t[0]][0], o.vt[t[0]][1]), K::Point_2(o.vt[t[1]][0], o.vt[t[1]][1]),
+                           K::Point_2(o.vt[t[2]][0], o.vt[t[2]][1])) != CGAL::POSITIVE)
+        ++folded;
+    RF_CHECK_MSG(double(folded) == num_of(j, "input_faces_flipped"),
+                 "flips " + name + ": input_faces_flipped is the number of folded OBJ faces, " + std::to_string(folded));
+    // free boundary: boundary edges are never flipped and keep their length in the uv plane
+    const auto ef = edge_faces(nef.faces);
+    double worst = 0;
+    for(std::size_t f = 0; f < nef.faces.size(); ++f)
+      for(int k = 0; k < 3; ++k) {
+        const std::size_t a = nef.faces[f][std::size_t(k)], b = nef.faces[f][std::size_t((k + 1) % 3)];
+        if(ef.at(std::make_pair((std::min)(a, b), (std::max)(a, b))) != 1) continue;
+        const double l3 = dist3(nef.points[a], nef.points[b]);
+        worst = (std::max)(worst, std::abs(dist2(o.vt[o.ft[f][std::size_t(k)]], o.vt[o.ft[f][std::size_t((k + 1) % 3)]]) - l3) / l3);
+      }
+    RF_CHECK_MSG(worst <= 1e-9, "flips " + name + ": boundary lengths kept, " + num(worst));
+  }
+  const Run bad = run({"disk", nefertiti, "--flips", "maybe"});
+  RF_CHECK_MSG(bad.exited && bad.code == 2 && bad.err.find("--flips") != std::string::npos, "--flips maybe: a usage error");
+  const std::string dir = ricci_flow_test::shared_meshes();
+  const std::string devil = dir.empty() ? std::string() : dir + "/disk/cgal_mannequin-devil.off";
+  if(devil.empty() || !exists(devil)) { ricci_flow_test::skip("flips on cgal_mannequin-devil (shared corpus absent)"); g_flips_off = true; return; }
+  const Run off = run({"disk", devil, "--flips", "off", "-o", tmp("flips/devil_off.obj")});
+  RF_CHECK_MSG(off.exited && off.code == 1, "devil --flips off: exit 1, " + describe(off));
+  bool ok = false;
+  Json j = load_report(tmp("flips/devil_off_report.json"), ok, "devil off");
+  if(ok) RF_CHECK_MSG(str_of(j, "status") == "TRIANGLE_INEQUALITY_VIOLATED", "devil --flips off: " + str_of(j, "status"));
+  const Run on = run({"disk", devil, "-o", tmp("flips/devil_on.obj")});
+  RF_CHECK_MSG(on.exited && on.code == 0, "devil (flips on by default): " + describe(on));
+  j = load_report(tmp("flips/devil_on_report.json"), ok, "devil on");
+  if(ok) {
+    RF_CHECK_MSG(str_of(j, "status") == "OK" && num_of(j, "max_curvature_error") <= 1e-10, "devil with flips: OK");
+    const Json* inj = j.get("layout_injective");
+    RF_CHECK_MSG(inj && inj->type == Json::BOOL && inj->boolean, "devil with flips: the intrinsic layout is injective");
+    RF_CHECK_MSG(num_of(j, "flips") > 1000, "devil with flips: thousands of flips");
+  }
+  g_flips_off = true;
+}
+
 int main()
 {
   const auto start = std::chrono::steady_clock::now();
@@ -1918,6 +1993,7 @@ int main()
     {"boundary circle", [&] { test_boundary_circle(nef); }},
     {"formats", [&] { test_formats(nef); }},
     {"robustness meshes", [] { test_robustness(); }},
+    {"flips", [&] { test_flips(nef); }},
   };
   for(const Step& s : steps) {
     const auto t0 = std::chrono::steady_clock::now();
