@@ -270,11 +270,13 @@ struct Map_run
   double seconds = 0;
 };
 
-static Map_run run_map(const Itr& itr, const RF::Flow_target& target)
+static Map_run run_map(const Itr& itr, const RF::Flow_target& target, bool flips = false)
 {
   Map_run m;
   const auto t0 = std::chrono::steady_clock::now();
-  m.p = RF::ricci_flow_parameterization(itr, target);
+  RF::Flow_settings settings;
+  settings.flips = flips;
+  m.p = RF::ricci_flow_parameterization(itr, target, settings);
   m.seconds = seconds_since(t0);
   if(m.p.corner_uv.size() == itr.number_of_halfedges() && m.p.layout.per_vertex) {
     m.uv.assign(itr.number_of_vertices(), Cx(std::numeric_limits<double>::quiet_NaN(), 0));
@@ -498,6 +500,74 @@ static void test_exactness()
     const double cre = max_cross_ratio_error(e.uv, wi, 0.2, 11);
     std::printf("  equal spacing 2 pi/m: max cross-ratio rel error %s (fails the oracle)\n", sci(cre).c_str());
     RF_CHECK_MSG(cre > 1e-2, "equal spacing fails the cross-ratio test by O(1): " + sci(cre));
+  }
+}
+
+
+/// the exactness oracle with needles: vertices of a few rings of the planar disk moved to within
+/// 1e-5 of a neighbour, Delaunay triangulated again, then the same automorphism and lift: the
+/// fixed triangulation breaks down on the way, the flow with flips reaches the exact map
+static void test_exactness_with_needles()
+{
+  std::printf("1b. exactness with needles\n");
+  Planar_disk d = make_irregular_disk(0.08, 7);
+  // neighbours from the triangles
+  std::vector<std::vector<std::size_t> > nb(d.z.size());
+  for(const auto& t : d.tris) for(int k = 0; k < 3; ++k) nb[t[std::size_t(k)]].push_back(t[std::size_t((k + 1) % 3)]);
+  std::size_t moved = 0;
+  double closest = 1e300;
+  for(std::size_t v = 0; v < d.z.size(); ++v) {
+    const double r = std::abs(d.z[v]);
+    const bool ring = (r > 0.25 && r < 0.33) || (r > 0.55 && r < 0.62) || (r > 0.8 && r < 0.86);
+    if(!ring || nb[v].empty()) continue;
+    const Cx old = d.z[v];
+    const Cx target = d.z[nb[v][0]];
+    if(std::abs(target) >= 1 - 1e-9) continue; // not onto the boundary
+    d.z[v] = target + 1e-5 * (old - target) / std::abs(old - target);
+    if(non_positive_triangles(d.z, d.tris) != 0) { d.z[v] = old; continue; }
+    ++moved;
+    closest = (std::min)(closest, std::abs(d.z[v] - target));
+  }
+  // the Delaunay triangulation of the moved points: needles and slivers where vertices nearly
+  // coincide (the oracle needs a triangulation that is Delaunay for the planar points: the
+  // discrete conformal class of vertex scaling with flips is that of the Delaunay triangulation)
+  d.tris = delaunay(d.z);
+  double aspect = 0; // longest over shortest edge
+  for(const auto& t : d.tris) {
+    double lo = 1e300, hi = 0;
+    for(int k = 0; k < 3; ++k) {
+      const double l = std::abs(d.z[t[std::size_t(k)]] - d.z[t[std::size_t((k + 1) % 3)]]);
+      lo = (std::min)(lo, l); hi = (std::max)(hi, l);
+    }
+    aspect = (std::max)(aspect, hi / lo);
+  }
+  std::printf("  %zu vertices moved to within %.1e of a neighbour; needles of edge ratio up to %.0f\n", moved, closest, aspect);
+  RF_CHECK_MSG(aspect > 1e3, "needles: triangles with edge ratio above 1000");
+  RF_CHECK_MSG(moved >= 20, "needles: enough vertices moved, " + std::to_string(moved));
+  std::vector<Cx> w(d.z.size());
+  for(std::size_t i = 0; i < w.size(); ++i) w[i] = automorphism(d.z[i], Cx(0.6, 0));
+  RF_CHECK_MSG(non_positive_triangles(w, d.tris) == 0, "needles: the moved planar mesh is a valid flat disk");
+  const Itr itr = soup_to_itr(cap_soup(w, d.tris, 0.8));
+  RF_CHECK_MSG(itr.number_of_faces() == d.tris.size(), "needles: the cap passes the input checks");
+  if(itr.number_of_faces() != d.tris.size()) return;
+  const Index center = default_center(itr), anchor = default_anchor(itr);
+  const std::vector<Cx> wi = by_intrinsic(itr, w);
+  for(int flips = 0; flips < 2; ++flips) {
+    const Map_run m = run_map(itr, RF::make_riemann_map_target(itr), flips == 1);
+    const std::string tag = flips ? "needles, flips on" : "needles";
+    if(m.uv.size() != itr.number_of_vertices()) {
+      std::printf("  %s: %s\n", tag.c_str(), m.p.message.c_str());
+      RF_CHECK_MSG(flips == 0 && m.p.status == Status::TRIANGLE_INEQUALITY_VIOLATED, tag + ": " + m.p.message);
+      continue;
+    }
+    const double cr = max_cross_ratio_error(m.uv, wi, 0.2, 11);
+    const double pos = max_distance(m.uv, normalised(wi, center, anchor));
+    std::printf("  %s: %zu iterations, %zu flips, error %s; max cross-ratio rel error %s, max |uv - automorphism(w)| %s\n",
+                tag.c_str(), m.p.flow.iterations, m.p.flow.flips, sci(m.p.flow.max_curvature_error).c_str(), sci(cr).c_str(),
+                sci(pos).c_str());
+    RF_CHECK_MSG(cr <= 1e-8, tag + ": cross-ratios equal the planar ones to " + sci(cr));
+    RF_CHECK_MSG(pos <= 1e-8, tag + ": the layout is the normalising automorphism, to " + sci(pos));
+    RF_CHECK_MSG(m.p.flow.max_curvature_error <= 1e-10 && m.p.layout.injective, tag + ": converged, injective");
   }
 }
 
@@ -816,6 +886,7 @@ int main()
     std::printf("  (%s: %.2f s)\n", name, seconds_since(t));
   };
   section("exactness", test_exactness);
+  section("exactness with needles", test_exactness_with_needles);
   section("identity", test_identity);
   section("convergence", test_convergence);
   section("mesh level", test_mesh_level);
