@@ -5,7 +5,8 @@ set(RICCI_FLOW_EXAMPLES
   flatten_with_external_point_map
   flatten_with_cones
   record_gradient_flow
-  riemann_map)
+  riemann_map
+  convex_cap)
 foreach(ex ${RICCI_FLOW_EXAMPLES})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${ex}.cpp)
     add_executable(${ex} ${ex}.cpp)

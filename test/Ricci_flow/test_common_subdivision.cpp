@@ -17,11 +17,18 @@
 //  (d) invariants everywhere: the polygons tile every T0 face and every T face (areas per face),
 //      are convex and positively oriented in both charts, Euler characteristic, each T0 and T
 //      edge is a monotone chain of subdivision edges; the corpus meshes after flip_to_delaunay.
+//  (e) a Euclidean prefix (T0 -> T0' by Euclidean flips, then Ptolemy flips): points on a circle
+//      (every vertex's UV against the Moebius image of two chords through it); a planar mesh
+//      flipped to Delaunay with the Moebius image of T0' as final metric (chords of circumcircles);
+//      general Ptolemy flips after the prefix (invariants, the projective maps of the pieces
+//      against the Ptolemy part's crossings); a corpus disk with a real flow (flips recorded).
 
 #include <CGAL/Ricci_flow/common_subdivision.h>
 #include <CGAL/Ricci_flow/flip_to_delaunay.h>
 #include <CGAL/Ricci_flow/make_intrinsic_triangulation.h>
 #include <CGAL/Ricci_flow/IO/read_polygon_soup.h>
+#include <CGAL/Ricci_flow/compute_ricci_flow.h>
+#include <CGAL/Ricci_flow/layout_planar.h>
 
 #include "ricci_flow_test.h"
 
@@ -134,7 +141,7 @@ static double tri_area(const std::array<P2, 3>& q) { return 0.5 * orient(q[0], q
 /// the invariants of (d); returns the number of non-convex corners (printed)
 struct Invariant_report { double area0 = 0, area1 = 0; std::size_t nonconvex0 = 0, nonconvex1 = 0, polygons = 0, vertices = 0, invalid_faces = 0; };
 static Invariant_report check_invariants(const std::string& name, const Itr& t0, const RF::Common_subdivision& cs,
-                                         const std::vector<double>& final_lengths, bool strict_convexity)
+                                         const std::vector<double>& final_lengths, bool strict_convexity, bool t_order_by_index = true)
 {
   Invariant_report r;
   const Itr& t = cs.t;
@@ -193,11 +200,17 @@ static Invariant_report check_invariants(const std::string& name, const Itr& t0,
   std::vector<std::vector<std::pair<double, Index> > > on0(t0.number_of_edges()), on1(t.number_of_edges());
   for(Index v = 0; v < Index(cs.vertices.size()); ++v) {
     const RF::Common_subdivision::Vertex& x = cs.vertices[v];
-    if(x.t0_edge == Itr::null()) continue;
-    const Index g0 = t0.edge_halfedge(x.t0_edge), h = t.edge_halfedge(x.t_edge);
-    RF_CHECK(Itr::face(g0) == x.t0_face && Itr::face(h) == x.t_face);
-    on0[x.t0_edge].emplace_back(x.t0_barycentric[(g0 + 1) % 3], v);
-    on1[x.t_edge].emplace_back(x.t_barycentric[(h + 1) % 3], v);
+    // (with a Euclidean prefix, crossings with T0' edges lie on one of the two edges only)
+    if(x.t0_edge != Itr::null()) {
+      const Index g0 = t0.edge_halfedge(x.t0_edge);
+      RF_CHECK(Itr::face(g0) == x.t0_face);
+      on0[x.t0_edge].emplace_back(x.t0_barycentric[(g0 + 1) % 3], v);
+    }
+    if(x.t_edge != Itr::null()) {
+      const Index h = t.edge_halfedge(x.t_edge);
+      RF_CHECK(Itr::face(h) == x.t_face);
+      on1[x.t_edge].emplace_back(x.t_barycentric[(h + 1) % 3], v);
+    }
   }
   std::size_t broken = 0, ties = 0;
   auto chain = [&](std::vector<std::pair<double, Index> >& s, Index a, Index b, bool sorted_expected) {
@@ -217,7 +230,7 @@ static Invariant_report check_invariants(const std::string& name, const Itr& t0,
   }
   for(Index e = 0; e < Index(t.number_of_edges()); ++e) {
     const Index h = t.edge_halfedge(e);
-    chain(on1[e], t.origin(h), t.target(h), true);
+    chain(on1[e], t.origin(h), t.target(h), t_order_by_index);
   }
   RF_CHECK_MSG(broken == 0 && ties == 0, name + ": T0 and T edges are monotone chains of subdivision edges (" + std::to_string(broken) +
                " breaks, " + std::to_string(ties) + " ties)");
@@ -691,6 +704,383 @@ static void test_corpus()
   }
 }
 
+
+// =============================================================================================
+// (e) Euclidean prefix
+
+/// Delaunay flips with `rule`, recording them
+static void delaunay_flips_rule(Itr& t, std::vector<double>& l, std::vector<Index>& seq, RF::Flip_rule rule)
+{
+  for(int pass = 0; pass < 20; ++pass) {
+    std::size_t flips = 0;
+    for(Index e = 0; e < Index(t.number_of_edges()); ++e) {
+      if(RF::is_delaunay_edge(t, l, e)) continue;
+      if(RF::flip_edge(t, l, e, rule)) { seq.push_back(e); ++flips; }
+    }
+    if(RF::is_delaunay(t, l) || flips == 0) return;
+  }
+}
+
+/// the second point of a line through x with direction d on the circle (centre o, radius r), both ways
+static void line_circle(const P2& x, const P2& d, const P2& o, double r, P2& p, P2& q)
+{
+  const double dx = x[0] - o[0], dy = x[1] - o[1], a = d[0] * d[0] + d[1] * d[1], b = dx * d[0] + dy * d[1], c = dx * dx + dy * dy - r * r;
+  const double disc = std::sqrt((std::max)(0.0, b * b - a * c));
+  const double s1 = (-b - disc) / a, s2 = (-b + disc) / a;
+  p = { x[0] + s1 * d[0], x[1] + s1 * d[1] };
+  q = { x[0] + s2 * d[0], x[1] + s2 * d[1] };
+}
+static P2 circumcentre(const P2& a, const P2& b, const P2& c, double& R)
+{
+  const double d = 2 * (a[0] * (b[1] - c[1]) + b[0] * (c[1] - a[1]) + c[0] * (a[1] - b[1]));
+  const double na = a[0] * a[0] + a[1] * a[1], nb = b[0] * b[0] + b[1] * b[1], nc = c[0] * c[0] + c[1] * c[1];
+  const P2 o = { (na * (b[1] - c[1]) + nb * (c[1] - a[1]) + nc * (a[1] - b[1])) / d, (na * (c[0] - b[0]) + nb * (a[0] - c[0]) + nc * (b[0] - a[0])) / d };
+  R = dist(o, a);
+  return o;
+}
+static P2 line_intersection(const P2& a, const P2& b, const P2& c, const P2& d)
+{
+  const double o1 = orient(c, d, a), o2 = orient(c, d, b), u = o1 / (o1 - o2);
+  return { a[0] + u * (b[0] - a[0]), a[1] + u * (b[1] - a[1]) };
+}
+
+/// the library's UVs (corner_uv = Moebius images of T's corners) and 3D points of the vertices
+static void uv_and_points(const Itr& t0, const RF::Common_subdivision& cs, const std::vector<P2>& pts, Cx (*mob)(Cx),
+                          std::vector<std::array<double, 2> >& uv, std::vector<std::array<double, 3> >& xyz,
+                          std::vector<std::vector<std::array<double, 2> > >& puv)
+{
+  std::vector<std::array<double, 2> > corner_uv(3 * cs.t.number_of_faces());
+  for(Index h = 0; h < Index(corner_uv.size()); ++h) corner_uv[h] = p2(mob(cx(pts[cs.t.input_vertex(cs.t.origin(h))])));
+  std::vector<std::array<double, 3> > p3(pts.size());
+  for(std::size_t i = 0; i < pts.size(); ++i) p3[i] = { pts[i][0], pts[i][1], 0.0 };
+  uv = RF::subdivision_vertex_uv(cs, corner_uv);
+  xyz = RF::subdivision_vertex_points(t0, cs, p3);
+  puv = RF::subdivision_polygon_uv(cs, corner_uv);
+}
+
+static std::size_t count_kinds(const RF::Common_subdivision& cs, std::size_t kinds[4])
+{
+  for(int k = 0; k < 4; ++k) kinds[k] = 0;
+  for(const auto& x : cs.vertices) {
+    if(x.t0_vertex != Itr::null()) ++kinds[0];
+    else if(x.t0_edge != Itr::null() && x.t_edge != Itr::null()) ++kinds[1];
+    else if(x.t0_edge != Itr::null()) ++kinds[2];
+    else ++kinds[3];
+  }
+  return cs.vertices.size();
+}
+
+static void test_prefix_cyclic()
+{
+  // points on the unit circle: Euclidean = Ptolemy flips and one Klein disk for every face, so the
+  // map T0 -> T is the hyperbolic isometry of the disk whose boundary map is the Moebius
+  // transformation: a vertex on two chords (T0 edge, T or T0' edge) maps to the intersection of
+  // the image chords
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> ang(0, 2 * PI);
+  const int n = 50;
+  std::vector<double> th(n);
+  for(double& a : th) a = ang(rng);
+  std::sort(th.begin(), th.end());
+  std::vector<P2> pts;
+  for(double a : th) pts.push_back({ std::cos(a), std::sin(a) });
+  std::vector<std::array<std::size_t, 3> > fan;
+  for(int i = 1; i + 1 < n; ++i) fan.push_back({ 0, std::size_t(i), std::size_t(i + 1) });
+  const Itr t0 = build(pts.size(), fan, pts);
+  Itr t = t0;
+  std::vector<double> lam = t0.lengths();
+  std::vector<Index> seq;
+  random_flips(t, lam, seq, 600, rng, RF::Flip_rule::EUCLIDEAN);
+  const std::size_t prefix = seq.size();
+  // Ptolemy flips that do not make an edge of T0 again: on a circle it would be the same chord as
+  // the T0 edge (a degenerate overlay, T0 and T sharing an edge that T0' does not have)
+  {
+    std::set<std::pair<Index, Index> > e0;
+    for(Index e = 0; e < Index(t0.number_of_edges()); ++e) {
+      const Index h = t0.edge_halfedge(e);
+      e0.insert(std::minmax(t0.origin(h), t0.target(h)));
+    }
+    std::uniform_int_distribution<Index> pick(0, Index(t.number_of_edges() - 1));
+    for(int it = 0; it < 600; ++it) {
+      const Index e = pick(rng);
+      if(t.is_boundary_edge(e)) continue;
+      const Index h = t.edge_halfedge(e);
+      if(e0.count(std::minmax(t.apex(h), t.apex(t.twin(h))))) continue;
+      if(RF::flip_edge(t, lam, e, RF::Flip_rule::PTOLEMY)) seq.push_back(e);
+    }
+  }
+  std::vector<double> fl(t.number_of_edges());
+  std::vector<P2> mp(pts.size());
+  for(std::size_t i = 0; i < pts.size(); ++i) mp[i] = p2(mobius(cx(pts[i])));
+  for(Index e = 0; e < Index(t.number_of_edges()); ++e) {
+    const Index h = t.edge_halfedge(e);
+    fl[e] = dist(mp[t.input_vertex(t.origin(h))], mp[t.input_vertex(t.target(h))]);
+  }
+  RF::Common_subdivision cs;
+  std::string msg;
+  RF_CHECK_MSG(RF::compute_common_subdivision(t0, seq, fl, cs, &msg, prefix) == Status::OK, msg);
+  std::size_t kinds[4];
+  count_kinds(cs, kinds);
+  std::cout << "prefix cyclic: " << prefix << " euclidean + " << seq.size() - prefix << " ptolemy flips, " << cs.vertices.size() << " vertices ("
+            << kinds[1] << " T0 x T, " << kinds[2] << " T0 x T0', " << kinds[3] << " T0' x T), " << cs.polygons.size() << " polygons; map error "
+            << cs.max_projective_map_error << ", isometry error " << cs.max_correspondence_error << "\n";
+  RF_CHECK(kinds[1] > 50 && kinds[2] > 50 && kinds[3] > 50); // every kind of vertex occurs
+  std::vector<std::array<double, 2> > uv;
+  std::vector<std::array<double, 3> > xyz;
+  std::vector<std::vector<std::array<double, 2> > > puv;
+  uv_and_points(t0, cs, pts, mobius, uv, xyz, puv);
+  const Itr& tp = cs.intermediate;
+  auto ends = [&](const Itr& tr, Index e, P2& a, P2& b) {
+    const Index h = tr.edge_halfedge(e);
+    a = pts[tr.input_vertex(tr.origin(h))]; b = pts[tr.input_vertex(tr.target(h))];
+  };
+  double e_xyz = 0, e_uv = 0, e_puv = 0;
+  for(Index v = 0; v < Index(cs.vertices.size()); ++v) {
+    const RF::Common_subdivision::Vertex& x = cs.vertices[v];
+    P2 X0, X1;
+    if(x.t0_vertex != Itr::null()) { X0 = pts[t0.input_vertex(x.t0_vertex)]; X1 = mp[t0.input_vertex(x.t0_vertex)]; }
+    else {
+      P2 a, b, c, d;
+      if(x.t0_edge != Itr::null()) ends(t0, x.t0_edge, a, b); else ends(tp, x.intermediate_edge, a, b);
+      if(x.t_edge != Itr::null()) ends(cs.t, x.t_edge, c, d); else ends(tp, x.intermediate_edge, c, d);
+      X0 = line_intersection(a, b, c, d);
+      X1 = line_intersection(p2(mobius(cx(a))), p2(mobius(cx(b))), p2(mobius(cx(c))), p2(mobius(cx(d))));
+    }
+    e_xyz = (std::max)(e_xyz, std::hypot(dist({ xyz[v][0], xyz[v][1] }, X0), xyz[v][2]));
+    e_uv = (std::max)(e_uv, dist(uv[v], X1));
+  }
+  for(std::size_t p = 0; p < cs.polygons.size(); ++p)
+    for(std::size_t c = 0; c < puv[p].size(); ++c) e_puv = (std::max)(e_puv, dist(puv[p][c], uv[cs.polygons[p].vertices[c]]));
+  std::cout << "prefix cyclic: max error xyz " << e_xyz << ", uv " << e_uv << ", polygon uv " << e_puv << "\n";
+  RF_CHECK_MSG(e_xyz < 1e-12, "prefix cyclic: 3D points are the chord intersections");
+  RF_CHECK_MSG(e_uv < 1e-11 && e_puv < 1e-11, "prefix cyclic: UVs are the chord intersections of the Moebius image");
+  RF_CHECK(cs.max_projective_map_error < 1e-11 && cs.max_correspondence_error < 1e-10); // sliver strips of random flips
+  check_invariants("prefix cyclic", t0, cs, fl, true, false);
+  // the same flips, all read as Ptolemy flips (they are, up to rounding): the same T0 x T crossings
+  RF::Common_subdivision c0;
+  RF_CHECK(RF::compute_common_subdivision(t0, seq, fl, c0) == Status::OK);
+  std::size_t matched = 0;
+  std::map<std::pair<Index, Index>, std::vector<Index> > by_pair;
+  for(Index v = 0; v < Index(c0.vertices.size()); ++v) if(c0.vertices[v].t0_edge != Itr::null()) by_pair[{ c0.vertices[v].t0_edge, c0.vertices[v].t_edge }].push_back(v);
+  double worst = 0;
+  std::vector<std::array<double, 2> > uv0;
+  std::vector<std::array<double, 3> > xyz0;
+  std::vector<std::vector<std::array<double, 2> > > puv0;
+  uv_and_points(t0, c0, pts, mobius, uv0, xyz0, puv0);
+  for(Index v = 0; v < Index(cs.vertices.size()); ++v) {
+    const auto& x = cs.vertices[v];
+    if(x.t0_edge == Itr::null() || x.t_edge == Itr::null()) continue;
+    double best = 1e300;
+    for(Index w : by_pair[{ x.t0_edge, x.t_edge }]) best = (std::min)(best, dist(uv[v], uv0[w]) + std::hypot(xyz[v][0] - xyz0[w][0], xyz[v][1] - xyz0[w][1]));
+    worst = (std::max)(worst, best);
+    ++matched;
+  }
+  RF_CHECK_MSG(matched == std::size_t(c0.vertices.size() - c0.t0_vertex_map.size()) && worst < 1e-11,
+               "prefix cyclic: the T0 x T crossings are those without the prefix (" + std::to_string(matched) + ", " + std::to_string(worst) + ")");
+}
+
+static void test_prefix_planar_moebius()
+{
+  // a planar grid that is not Delaunay, Euclidean flips to Delaunay (T0' is the planar Delaunay
+  // triangulation of the same points), final metric on T = T0' the Moebius image (a vertex
+  // scaling of T0''s lengths by |M'|): the map of a face of T0' is the hyperbolic isometry of its
+  // circumdisk that is M on the circle, so a point of the face maps to the intersection of the
+  // images of two chords of that circle through it (checked with the circles of both faces of the edge)
+  std::mt19937 rng(29);
+  std::vector<P2> pts;
+  std::vector<std::array<std::size_t, 3> > tris;
+  grid(9, rng, 0.3, pts, tris);
+  const Itr t0 = build(pts.size(), tris, pts);
+  RF_CHECK(!RF::is_delaunay(t0, t0.lengths()));
+  Itr t = t0;
+  std::vector<double> lam = t0.lengths();
+  std::vector<Index> seq;
+  delaunay_flips_rule(t, lam, seq, RF::Flip_rule::EUCLIDEAN);
+  RF_CHECK(RF::is_delaunay(t, lam) && seq.size() > 20);
+  std::vector<P2> mp(pts.size());
+  for(std::size_t i = 0; i < pts.size(); ++i) mp[i] = p2(mobius(cx(pts[i])));
+  std::vector<double> fl(t.number_of_edges());
+  double planar = 0;
+  for(Index e = 0; e < Index(t.number_of_edges()); ++e) {
+    const Index h = t.edge_halfedge(e);
+    fl[e] = dist(mp[t.input_vertex(t.origin(h))], mp[t.input_vertex(t.target(h))]);
+    planar = (std::max)(planar, std::fabs(lam[e] / dist(pts[t.input_vertex(t.origin(h))], pts[t.input_vertex(t.target(h))]) - 1));
+  }
+  RF_CHECK(planar < 1e-12); // Euclidean flips of a planar mesh give its straight edges
+  RF::Common_subdivision cs;
+  std::string msg;
+  RF_CHECK_MSG(RF::compute_common_subdivision(t0, seq, fl, cs, &msg, seq.size()) == Status::OK, msg);
+  std::size_t kinds[4];
+  count_kinds(cs, kinds);
+  RF_CHECK(kinds[1] > 20 && kinds[2] == 0 && kinds[3] == 0); // T = T0': every crossing is on a T edge
+  std::vector<std::array<double, 2> > uv;
+  std::vector<std::array<double, 3> > xyz;
+  std::vector<std::vector<std::array<double, 2> > > puv;
+  uv_and_points(t0, cs, pts, mobius, uv, xyz, puv);
+  const Itr& T = cs.t;
+  double e_xyz = 0, e_uv = 0, e_puv = 0;
+  for(Index v = 0; v < Index(cs.vertices.size()); ++v) {
+    const RF::Common_subdivision::Vertex& x = cs.vertices[v];
+    if(x.t0_vertex != Itr::null()) { e_uv = (std::max)(e_uv, dist(uv[v], mp[t0.input_vertex(x.t0_vertex)])); continue; }
+    const Index g = t0.edge_halfedge(x.t0_edge), h = T.edge_halfedge(x.t_edge);
+    const P2 &a = pts[t0.input_vertex(t0.origin(g))], &b = pts[t0.input_vertex(t0.target(g))];
+    const P2 &k = pts[T.input_vertex(T.origin(h))], &l = pts[T.input_vertex(T.target(h))];
+    const P2 X = line_intersection(a, b, k, l);
+    e_xyz = (std::max)(e_xyz, std::hypot(dist({ xyz[v][0], xyz[v][1] }, X), xyz[v][2]));
+    for(Index hh : { h, T.twin(h) }) {
+      if(hh == Itr::null()) continue;
+      double R;
+      const Index f = Itr::face(hh);
+      const P2 o = circumcentre(pts[T.input_vertex(T.origin(3 * f))], pts[T.input_vertex(T.origin(3 * f + 1))], pts[T.input_vertex(T.origin(3 * f + 2))], R);
+      P2 p, q;
+      line_circle(X, { b[0] - a[0], b[1] - a[1] }, o, R, p, q);
+      const P2 Y = line_intersection(p2(mobius(cx(p))), p2(mobius(cx(q))), p2(mobius(cx(k))), p2(mobius(cx(l))));
+      e_uv = (std::max)(e_uv, dist(uv[v], Y));
+    }
+  }
+  for(std::size_t p = 0; p < cs.polygons.size(); ++p)
+    for(std::size_t c = 0; c < puv[p].size(); ++c) e_puv = (std::max)(e_puv, dist(puv[p][c], uv[cs.polygons[p].vertices[c]]));
+  std::cout << "prefix planar Moebius: " << seq.size() << " euclidean flips, " << cs.vertices.size() << " vertices, " << cs.polygons.size()
+            << " polygons; max error xyz " << e_xyz << ", uv " << e_uv << ", polygon uv " << e_puv << "\n";
+  RF_CHECK_MSG(e_xyz < 1e-12, "prefix planar: 3D points are the segment intersections");
+  RF_CHECK_MSG(e_uv < 1e-12 && e_puv < 1e-12, "prefix planar: UVs are the Moebius images of chords of the circumcircles");
+  check_invariants("prefix planar Moebius", t0, cs, fl, true, false);
+  // the direct Moebius image of a crossing is NOT its image (the map is not M inside a face): a sanity check of the oracle
+  double off = 0;
+  for(Index v = 0; v < Index(cs.vertices.size()); ++v)
+    if(cs.vertices[v].t0_vertex == Itr::null()) off = (std::max)(off, dist(uv[v], p2(mobius(Cx(xyz[v][0], xyz[v][1])))));
+  RF_CHECK(off > 1e-4);
+}
+
+static void test_prefix_general()
+{
+  std::mt19937 rng(31);
+  std::vector<P2> pts;
+  std::vector<std::array<std::size_t, 3> > tris;
+  grid(10, rng, 0.3, pts, tris);
+  for(int closed = 0; closed < 2; ++closed) {
+    std::vector<std::array<std::size_t, 3> > Tr = tris;
+    std::size_t nv = pts.size();
+    std::vector<double> lens;
+    if(closed) {
+      const int n = 10;
+      std::vector<std::size_t> mirror(pts.size());
+      for(std::size_t v = 0; v < pts.size(); ++v) {
+        const int x = int(v) % n, y = int(v) / n;
+        mirror[v] = (x == 0 || y == 0 || x == n - 1 || y == n - 1) ? v : nv++;
+      }
+      for(const auto& f : tris) Tr.push_back({ mirror[f[0]], mirror[f[2]], mirror[f[1]] });
+      std::vector<P2> P(nv);
+      for(std::size_t v = 0; v < pts.size(); ++v) { P[v] = pts[v]; P[mirror[v]] = pts[v]; }
+      for(const auto& f : Tr) for(int k = 0; k < 3; ++k) lens.push_back(dist(P[f[k]], P[f[(k + 1) % 3]]));
+    } else
+      for(const auto& f : Tr) for(int k = 0; k < 3; ++k) lens.push_back(dist(pts[f[k]], pts[f[(k + 1) % 3]]));
+    Itr t0;
+    RF_CHECK(t0.build(nv, Tr, lens) == Status::OK);
+    const std::string name = closed ? "prefix closed double" : "prefix grid";
+    Itr t = t0;
+    std::vector<double> lam = t0.lengths();
+    std::vector<Index> seq;
+    delaunay_flips_rule(t, lam, seq, RF::Flip_rule::EUCLIDEAN);
+    const std::size_t prefix = seq.size();
+    random_flips(t, lam, seq, 1500, rng, RF::Flip_rule::PTOLEMY);
+    std::uniform_real_distribution<double> uu(-0.7, 0.7);
+    std::vector<double> u(t.number_of_vertices());
+    for(double& x : u) x = uu(rng);
+    std::vector<double> fl(lam.size());
+    for(Index e = 0; e < Index(lam.size()); ++e) {
+      const Index h = t.edge_halfedge(e);
+      fl[e] = lam[e] * std::exp(0.5 * (u[t.origin(h)] + u[t.target(h)]));
+    }
+    delaunay_flips(t, fl, seq);
+    RF::Common_subdivision cs;
+    std::string msg;
+    RF_CHECK_MSG(RF::compute_common_subdivision(t0, seq, fl, cs, &msg, prefix) == Status::OK, msg);
+    std::size_t kinds[4];
+    count_kinds(cs, kinds);
+    std::cout << name << ": " << prefix << " euclidean + " << seq.size() - prefix << " ptolemy flips, " << cs.vertices.size() << " vertices ("
+              << kinds[1] << " T0 x T, " << kinds[2] << " T0 x T0', " << kinds[3] << " T0' x T), " << cs.polygons.size() << " polygons; map error "
+              << cs.max_projective_map_error << ", isometry error " << cs.max_correspondence_error << ", strips " << cs.max_strip_length_error << "\n";
+    RF_CHECK(kinds[1] > 50 && kinds[2] > 10 && kinds[3] > 10);
+    RF_CHECK_MSG(cs.max_projective_map_error < 1e-11, name + ": the projective maps of the pieces reproduce the Ptolemy part's crossings");
+    RF_CHECK_MSG(cs.max_correspondence_error < 1e-12, name + ": the isometries of the overlay pieces");
+    RF_CHECK(cs.max_scale_factor_spread < 1e-12);
+    check_invariants(name, t0, cs, fl, true, false);
+  }
+  // the status of a prefix longer than the sequence
+  {
+    const Itr t0 = build(pts.size(), tris, pts);
+    RF::Common_subdivision cs;
+    std::string msg;
+    RF_CHECK(RF::compute_common_subdivision(t0, {}, t0.lengths(), cs, &msg, 1) == Status::INVALID_PARAMETER && !msg.empty());
+  }
+}
+
+static void test_prefix_flow(const std::string& name);
+static void test_prefix_flow()
+{
+  for(const std::string name : { "igl_camelhead.off", "cgal_mannequin-devil.off" }) test_prefix_flow(name);
+}
+
+static void test_prefix_flow(const std::string& name)
+{
+  const std::string dir = ricci_flow_test::shared_meshes();
+  const std::string path = dir.empty() ? std::string() : dir + "/disk/" + name;
+  std::ifstream probe(path);
+  if(dir.empty() || !probe) { ricci_flow_test::skip(name + " flow (shared corpus absent)"); return; }
+  RF::Polygon_soup soup;
+  std::string detail;
+  RF_CHECK_MSG(RF::IO::read_polygon_soup(path, soup, &detail) == Status::OK, detail);
+  Itr t0;
+  const RF::Input_report rep = RF::make_intrinsic_triangulation(soup, t0);
+  RF_CHECK_MSG(bool(rep), rep.message);
+  if(!rep) return;
+  RF::Flow_settings settings;
+  settings.flips = true;
+  settings.record_flips = true;
+  std::vector<double> u;
+  RF::Flow_geometry geometry;
+  const auto c0 = std::chrono::steady_clock::now();
+  const RF::Flow_result r = RF::compute_ricci_flow(t0, RF::make_free_boundary_target(t0), u, settings, RF::Flow_callbacks(), nullptr, &geometry);
+  RF_CHECK_MSG(r.status == Status::OK, r.message);
+  if(r.status != Status::OK) return;
+  RF::Common_subdivision cs;
+  std::string msg;
+  const auto c1 = std::chrono::steady_clock::now();
+  const Status s = RF::compute_common_subdivision(t0, geometry.flip_sequence, geometry.lengths, cs, &msg, geometry.euclidean_flips);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - c1).count();
+  RF_CHECK_MSG(s == Status::OK, msg);
+  if(s != Status::OK) return;
+  std::size_t kinds[4];
+  count_kinds(cs, kinds);
+  std::vector<std::array<double, 2> > corner_uv;
+  const auto lr = RF::layout_planar(geometry.triangulation, geometry.lengths, corner_uv);
+  RF_CHECK_MSG(lr.status == Status::OK, lr.message);
+  const auto puv = RF::subdivision_polygon_uv(cs, corner_uv);
+  std::size_t negative = 0, nonconvex = 0;
+  double worst = 0;
+  for(std::size_t p = 0; p < puv.size(); ++p) {
+    const std::size_t n = puv[p].size();
+    double a = 0;
+    for(std::size_t c = 0; c < n; ++c) {
+      a += 0.5 * (puv[p][c][0] * puv[p][(c + 1) % n][1] - puv[p][(c + 1) % n][0] * puv[p][c][1]);
+      if(!(orient(puv[p][c], puv[p][(c + 1) % n], puv[p][(c + 2) % n]) > 0)) ++nonconvex;
+    }
+    if(!(a > 0)) { ++negative; worst = (std::min)(worst, a); }
+  }
+  const Invariant_report ir = check_invariants(name + " flow", t0, cs, geometry.lengths, false, false);
+  std::cout << name << " flow: " << std::chrono::duration<double>(c1 - c0).count() << " s, " << geometry.euclidean_flips << " euclidean + "
+            << geometry.flip_sequence.size() - geometry.euclidean_flips << " ptolemy flips; subdivision " << secs << " s, " << cs.vertices.size()
+            << " vertices (" << kinds[1] << " T0 x T, " << kinds[2] << " T0 x T0', " << kinds[3] << " T0' x T), " << cs.polygons.size()
+            << " polygons; map error " << cs.max_projective_map_error << ", isometry error " << cs.max_correspondence_error << ", scale spread "
+            << cs.max_scale_factor_spread << "; UV: " << negative << " polygons not positive (worst area " << worst << "), " << nonconvex
+            << " non-convex corners; non-convex corners of the charts " << ir.nonconvex0 << " / " << ir.nonconvex1 << "\n";
+  RF_CHECK(geometry.euclidean_flips > 0 && geometry.flip_sequence.size() > geometry.euclidean_flips);
+  RF_CHECK_MSG(negative == 0, name + " flow: every polygon is positively oriented in the layout");
+  RF_CHECK(nonconvex + ir.nonconvex0 + ir.nonconvex1 <= cs.polygons.size() / 100000 + 5);
+  RF_CHECK(cs.max_projective_map_error < 1e-8 && cs.max_correspondence_error < 1e-9); // long sliver strips unfolded
+}
+
 int main()
 {
   const auto t0 = std::chrono::steady_clock::now();
@@ -699,6 +1089,10 @@ int main()
   test_cyclic();
   test_ptolemy_general();
   test_corpus();
+  test_prefix_cyclic();
+  test_prefix_planar_moebius();
+  test_prefix_general();
+  test_prefix_flow();
   std::cout << "time " << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n";
   return ricci_flow_test::finish();
 }

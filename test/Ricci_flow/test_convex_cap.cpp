@@ -13,8 +13,9 @@
 //  (c) reconstruction: random points of an ellipse disk lifted to a concave paraboloid (the
 //      lift over the Delaunay triangulation of the affine image circle is convex), only the edge
 //      lengths kept; the heights, the planar positions (up to a rigid motion) and the lengths
-//      are recovered; also from a triangulation scrambled by intrinsic flips (the embedding must
-//      flip back), from a warm start, and by gradient ascent;
+//      are recovered (up to 10k vertices, where the start-up has to raise a vertex stuck below
+//      its neighbours; the raise is checked on its own); also from a triangulation scrambled by
+//      intrinsic flips (the embedding must flip back), from a warm start, and by gradient ascent;
 //  (d) refusals: negative interior curvature, boundary angle sums = pi and > pi, not a disk,
 //      bad lengths; interruption leaves a consistent partial state;
 //  (e) the corpus mesh disk/bff_hemisphere.obj (skipped when ../shared is absent).
@@ -389,11 +390,11 @@ static void run_reconstruction(const char* name, std::size_t n_target, double a,
   const RF::Cap_result r = RF::convex_cap_embedding(itr, lengths);
   const Cap_errors e = compare(c, itr, lengths, r);
   const bool same_edges = r.status == Status::OK && edge_set(r.triangulation) == edge_set(itr);
-  std::printf("%s: %zu vertices (%zu boundary), a=%.2f b=%.2f H=%.2f: %s, %zu Newton steps (+%zu start), "
+  std::printf("%s: %zu vertices (%zu boundary), a=%.2f b=%.2f H=%.2f: %s, %zu Newton steps (+%zu start, %zu raised), "
               "%zu flips, max|kappa| %.2e, height err %.2e H, planar err %.2e diam, length err %.2e (cap edges %.2e), "
               "same triangulation %d, %.3f s\n",
               name, c.points.size(), c.boundary, a, b, H, RF::status_name(r.status), r.iterations, r.start_attempts,
-              r.flips, r.max_defect, e.height, e.planar, e.input_lengths, r.max_relative_length_error, int(same_edges), r.seconds);
+              r.start_raised_vertices, r.flips, r.max_defect, e.height, e.planar, e.input_lengths, r.max_relative_length_error, int(same_edges), r.seconds);
   RF_CHECK_MSG(r.status == Status::OK, r.message);
   RF_CHECK(r.iterations <= max_newton);
   RF_CHECK(r.max_defect <= 1e-11);
@@ -403,6 +404,56 @@ static void run_reconstruction(const char* name, std::size_t n_target, double a,
   RF_CHECK(r.max_relative_length_error <= 1e-10);
   RF_CHECK(same_edges);
   (void)print_only_timing;
+}
+
+/// the start-up repair on the configuration that needs it: the torsion start of the 10k-vertex
+/// ellipse cap. The flips get stuck at reflex edges with non-convex quads around a vertex below
+/// its neighbours; raising it (cap_raise_vertex) makes its edges convex with the least raise
+/// (to the bisection's 1e-3), keeps every prism, and lets the flips finish
+static void test_start_raise()
+{
+  const Cap_mesh c = make_paraboloid_cap(10000, 1.5, 1.0, 0.8, 6);
+  Itr itr;
+  RF_CHECK(build_itr(c, itr));
+  const std::vector<double> g = RF::internal::cap_torsion_shape(itr, itr.lengths());
+  RF_CHECK(g.size() == itr.number_of_vertices());
+  RF::internal::Cap_state s;
+  s.tri = itr; s.len = itr.lengths(); s.h.assign(g.size(), 0.0);
+  for(Index v = 0; v < Index(g.size()); ++v) if(!itr.is_boundary_vertex(v)) s.h[v] = 0.5 * g[v];
+  RF_CHECK(s.compute_prisms());
+  std::vector<Index> stuck;
+  RF_CHECK(RF::internal::cap_make_convex(s, 1e-12, stuck));
+  RF_CHECK(!stuck.empty()); // (if the generator changes and this fails, find another stuck start)
+  if(stuck.empty()) return;
+  const Index v = RF::internal::cap_reflex_end(s, stuck[0]);
+  RF_CHECK(v != Itr::null() && !s.tri.is_boundary_vertex(v));
+  if(v == Itr::null()) return;
+  std::vector<Index> out;
+  s.tri.for_each_outgoing(v, [&](Index h) { out.push_back(h); });
+  auto theta_max_at_v = [&](RF::internal::Cap_state& t) {
+    double m = -HUGE_VAL;
+    for(Index h : out) m = (std::max)(m, t.theta(t.tri.edge(h)));
+    return m;
+  };
+  const double before = theta_max_at_v(s) - PI, h0 = s.h[v];
+  const std::size_t n_stuck = stuck.size();
+  RF_CHECK(RF::internal::cap_raise_vertex(s, v));
+  const double d = s.h[v] - h0;
+  RF::internal::Cap_state t = s;
+  RF_CHECK(t.compute_prisms()); // every prism, from scratch
+  const double after = theta_max_at_v(t) - PI;
+  RF::internal::Cap_state u = s;
+  u.h[v] = h0 + 0.99 * d;
+  RF_CHECK(u.compute_prisms());
+  const double below = theta_max_at_v(u) - PI;
+  const std::size_t flips0 = s.flips;
+  const bool ok = RF::internal::cap_make_convex(s, 1e-12, stuck);
+  std::printf("start-up raise: %zu stuck reflex edges at vertex %u (degree %zu), raised by %.3e: max theta - pi "
+              "at it %.3e -> %.3e (%.3e at 0.99 of the raise); then %zu more flips, %zu stuck\n", n_stuck, v,
+              out.size(), d, before, after, below, s.flips - flips0, stuck.size());
+  RF_CHECK(d > 0);
+  RF_CHECK(before > 0 && after <= 0 && below >= 0);
+  RF_CHECK(ok && stuck.empty());
 }
 
 /// the same cap, but first the triangulation is scrambled by intrinsic (isometric) flips of
@@ -659,11 +710,13 @@ int main()
   run_reconstruction("ellipse", 2000, 1.6, 1.0, 0.9, 2, 30);
   run_reconstruction("flat ellipse", 2000, 1.5, 1.0, 0.15, 3, 30);
   run_reconstruction("steep ellipse", 2000, 1.3, 1.0, 2.5, 4, 30);
+  // 10k vertices: the torsion start gets stuck at a degree-3 vertex in a sliver below its
+  // neighbours, which the start-up raises (test_start_raise)
+  run_reconstruction("ellipse 10k", 10000, 1.5, 1.0, 0.8, 6, 30);
+  test_start_raise();
   test_scrambled_triangulation();
   test_warm_start_and_gradient_ascent();
   test_refusals();
   test_hemisphere();
-  // (the 10k-vertex reconstruction does not start yet: a degree-3 vertex in a sliver stays below
-  // its neighbours' plane and the start-up flips get stuck; open, see the closing note)
   return ricci_flow_test::finish();
 }

@@ -42,6 +42,8 @@ enum class Status
   GAUSS_BONNET_VIOLATED,           ///< the target curvatures do not sum to 2 pi chi
   TARGET_CURVATURE_OUT_OF_BOUNDS,  ///< a target violates k < 2 pi inside or k < pi on the boundary, or is not finite
   INVALID_PARAMETER,               ///< a named parameter has a value out of its documented range
+  METRIC_NOT_CONVEX,               ///< convex cap: an interior vertex has negative curvature (angle sum above 2 pi)
+  BOUNDARY_NOT_STRICTLY_CONVEX,    ///< convex cap: a boundary vertex has angle sum pi or more (the cap would need vertical walls)
   // ---- numerics ----
   TRIANGLE_INEQUALITY_VIOLATED,    ///< the flow reached the boundary of the set of valid metrics (needs flips)
   LINE_SEARCH_FAILED,              ///< no acceptable step along the Newton direction
@@ -88,6 +90,8 @@ inline const char* status_name(Status s)
     case Status::GAUSS_BONNET_VIOLATED: return "GAUSS_BONNET_VIOLATED";
     case Status::TARGET_CURVATURE_OUT_OF_BOUNDS: return "TARGET_CURVATURE_OUT_OF_BOUNDS";
     case Status::INVALID_PARAMETER: return "INVALID_PARAMETER";
+    case Status::METRIC_NOT_CONVEX: return "METRIC_NOT_CONVEX";
+    case Status::BOUNDARY_NOT_STRICTLY_CONVEX: return "BOUNDARY_NOT_STRICTLY_CONVEX";
     case Status::TRIANGLE_INEQUALITY_VIOLATED: return "TRIANGLE_INEQUALITY_VIOLATED";
     case Status::LINE_SEARCH_FAILED: return "LINE_SEARCH_FAILED";
     case Status::SOLVER_FAILED: return "SOLVER_FAILED";
@@ -132,6 +136,8 @@ inline const char* status_message(Status s)
     case Status::GAUSS_BONNET_VIOLATED: return "the target curvatures do not satisfy Gauss-Bonnet (sum must be 2 pi chi)";
     case Status::TARGET_CURVATURE_OUT_OF_BOUNDS: return "a target curvature is not finite, or not below 2 pi (interior) or pi (boundary)";
     case Status::INVALID_PARAMETER: return "a parameter has a value outside its documented range";
+    case Status::METRIC_NOT_CONVEX: return "the metric is not convex: an interior vertex has negative curvature (angle sum above 2 pi)";
+    case Status::BOUNDARY_NOT_STRICTLY_CONVEX: return "the boundary is not strictly convex: a boundary vertex has angle sum pi or more (a convex cap would need vertical walls)";
     case Status::TRIANGLE_INEQUALITY_VIOLATED: return "the flow cannot proceed without breaking a triangle inequality (the mesh needs edge flips)";
     case Status::LINE_SEARCH_FAILED: return "the line search found no acceptable step";
     case Status::SOLVER_FAILED: return "the sparse linear solver failed";

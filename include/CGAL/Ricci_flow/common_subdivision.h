@@ -7,17 +7,20 @@
 #define CGAL_RICCI_FLOW_COMMON_SUBDIVISION_H
 
 /// \file common_subdivision.h
-/// The common subdivision of an input triangulation and of the triangulation that Ptolemy flips
-/// made of it, with the exact (piecewise projective) correspondence of the two metrics.
+/// The common subdivision of an input triangulation and of the triangulation that flips made of
+/// it (Euclidean flips, then Ptolemy flips), with the exact correspondence of the two metrics.
 
 #include <CGAL/Ricci_flow/Intrinsic_triangulation.h>
 #include <CGAL/Ricci_flow/Status.h>
 #include <CGAL/Ricci_flow/flip_to_delaunay.h>
 #include <CGAL/Ricci_flow/internal/Normal_coordinates.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -51,6 +54,18 @@ are linear in the face's Euclidean chart (T0's lengths, resp. T's final lengths)
 the input's 3D positions with `t0_barycentric` and a planar layout of T with `t_barycentric` gives
 the exact images of every subdivision vertex. Inside a polygon the exact map is projective; linear
 interpolation over a triangulated polygon is an approximation of it.
+
+<b>Euclidean prefix.</b> When the first flips are Euclidean (`compute_common_subdivision()` with
+`euclidean_prefix` > 0, as the flow records them: T0' = the intrinsic Delaunay triangulation of
+T0's metric, then Ptolemy flips of T0''s lengths), the correspondence is the identity of the flat
+surface from T0 to T0' (T0's edges are straight in T0''s Euclidean charts), then the map above
+from T0' to T. It is projective on every piece of (face of T0) ∩ (face of T0') ∩ (face of T):
+the polygons are these pieces, convex in both charts. T0's edges bend where they cross an edge
+of T0' (in T's chart) and T's edges where they cross an edge of T0' (in T0's chart), so these
+crossings are vertices too: a vertex is then a vertex of T0, a crossing of a T0 edge and a T edge
+(inside a face of T0'), of a T0 edge and a T0' edge (`t_edge` is `null()` unless that T0' edge is
+an edge of T), or of a T0' edge and a T edge (`t0_edge` is `null()` unless that T0' edge is an
+edge of T0); `intermediate_edge` is the T0' edge of the last two kinds.
 */
 struct Common_subdivision
 {
@@ -66,6 +81,8 @@ struct Common_subdivision
     Index t0_vertex;                      ///< the vertex of T0 (= of T), or `null()` for a crossing
     Index t0_edge;                        ///< for a crossing: the edge of T0, else `null()`
     Index t_edge;                         ///< for a crossing: the edge of T, else `null()`
+    /// with a Euclidean prefix: the edge of T0' the vertex lies on (a crossing with a T0 or a T edge), else `null()`
+    Index intermediate_edge = Intrinsic_triangulation::null();
   };
 
   /// a polygon: a convex piece of one face of T0 and one face of T
@@ -79,16 +96,28 @@ struct Common_subdivision
   };
 
   std::vector<Vertex> vertices;       ///< the T0 vertices first (in T0's order), then the crossings, edge of T by edge of T
-  std::vector<Polygon> polygons;      ///< grouped by face of T
+  std::vector<Polygon> polygons;      ///< grouped by face of T (by face of T0' with a Euclidean prefix)
   std::vector<Index> t0_vertex_map;   ///< T0 vertex -> subdivision vertex (the identity, by the order above)
   Intrinsic_triangulation t;          ///< T: T0 after the flips
-  std::vector<double> ptolemy_lengths;///< T's edge lengths in T0's conformal metric (Ptolemy flips of T0's lengths)
+  /// T's edge lengths in T0's conformal metric (Ptolemy flips of T0's lengths); with a Euclidean
+  /// prefix, in the conformal metric of T0' (Ptolemy flips of the lengths of `intermediate`)
+  std::vector<double> ptolemy_lengths;
   std::vector<int> normal_coordinates;///< per edge of T: crossings with T0's edges, -1 for an edge of T0
+  /// with a Euclidean prefix: T0', T0 after the Euclidean flips, with its (Euclidean) lengths; else empty
+  Intrinsic_triangulation intermediate;
+  std::size_t euclidean_prefix = 0;   ///< the number of Euclidean flips the subdivision was computed with
   /// diagnostics: max relative deviation of a T edge's Ptolemy length recomputed across its strip
   double max_strip_length_error = 0;
   /// diagnostics: max deviation |u(corner) - u(vertex)| of the scale factors: 0 iff the final
   /// lengths are exactly a vertex scaling of `ptolemy_lengths`
   double max_scale_factor_spread = 0;
+  /// diagnostics, with a Euclidean prefix: max deviation of T0-barycentric coordinates recomputed by
+  /// the isometries of the pieces of T0 ∩ T0' from those the vertices get on their edges
+  double max_correspondence_error = 0;
+  /// diagnostics, with a Euclidean prefix: max deviation of T-barycentric coordinates recomputed by
+  /// the projective maps of the pieces of T0' ∩ T (from the light-cone vectors of the vertices)
+  /// from those of the Ptolemy part's crossings and vertices
+  double max_projective_map_error = 0;
 };
 
 #ifndef DOXYGEN_RUNNING
@@ -102,24 +131,22 @@ struct Subdivision_corner
   Intrinsic_triangulation::Index t0_vertex;  // vertex: its index, else null
 };
 
-} // namespace internal
-#endif
 
-/*!
-\ingroup PkgRicciFlowRef
-computes the common subdivision of `t0` and of T = `t0` after the flips `flip_sequence` (edge
-indices, in order, each a successful `Intrinsic_triangulation::flip_edge()`), for the final metric
-`final_lengths` on T (per edge of T; a vertex scaling of the Ptolemy-flipped lengths of `t0`).
-T0's metric is `t0.length()`. Closed triangulations and triangulations with boundary are accepted.
 
-\return `Status::OK`; `Status::INVALID_PARAMETER` (and `*message` says why) if `final_lengths`
-has the wrong size or a non-positive length, if a flip of the sequence is refused, or if the
-combinatorics turn out inconsistent (which happens only if the sequence is not a flip sequence of t0).
-*/
-inline Status compute_common_subdivision(const Intrinsic_triangulation& t0,
-                                         const std::vector<Intrinsic_triangulation::Index>& flip_sequence,
-                                         const std::vector<double>& final_lengths,
-                                         Common_subdivision& out, std::string* message = nullptr)
+// what the Ptolemy (or Euclidean) part keeps for the Euclidean prefix: the strips of the crossings
+struct Subdivision_extra
+{
+  std::vector<std::size_t> offset;                   // per edge of T: its first crossing
+  std::vector<std::array<double, 4> > lambda;        // per crossing: lambda(k,L), lambda(k,R), lambda(l,L), lambda(l,R)
+  std::vector<Intrinsic_triangulation::Index> strip; // per crossing: the halfedge of the reference from R to L
+  std::vector<double> u;                             // per vertex: the scale factors
+  std::vector<Intrinsic_triangulation::Index> shared;// per edge of T: the reference edge it is, or null
+  std::vector<char> shared_same_direction;           // per edge of T
+};
+
+inline Status subdivision_impl(const Intrinsic_triangulation& t0, const Intrinsic_triangulation::Index* flip_sequence,
+                               std::size_t n_flips, Flip_rule rule, const std::vector<double>* final_lengths_in,
+                               Common_subdivision& out, std::string* message, Subdivision_extra* extra)
 {
   typedef Intrinsic_triangulation Itr;
   typedef Itr::Index Index;
@@ -128,9 +155,14 @@ inline Status compute_common_subdivision(const Intrinsic_triangulation& t0,
   auto fail = [&](const std::string& m) { if(message) *message = "compute_common_subdivision: " + m; return Status::INVALID_PARAMETER; };
   out = Common_subdivision();
   const std::size_t ne = t0.number_of_edges(), nv = t0.number_of_vertices(), nf = t0.number_of_faces();
-  if(final_lengths.size() != ne) return fail(std::to_string(final_lengths.size()) + " final lengths for " + std::to_string(ne) + " edges");
-  for(std::size_t e = 0; e < ne; ++e)
-    if(!(final_lengths[e] > 0) || !std::isfinite(final_lengths[e])) return fail("final length of edge " + std::to_string(e) + " is not positive and finite");
+  if(final_lengths_in) {
+    const std::vector<double>& fl = *final_lengths_in;
+    if(fl.size() != ne) return fail(std::to_string(fl.size()) + " final lengths for " + std::to_string(ne) + " edges");
+    for(std::size_t e = 0; e < ne; ++e)
+      if(!(fl[e] > 0) || !std::isfinite(fl[e])) return fail("final length of edge " + std::to_string(e) + " is not positive and finite");
+  }
+  // without final lengths (the Euclidean overlay), the final metric is the flipped one
+  const std::vector<double>& final_lengths = final_lengths_in ? *final_lengths_in : out.ptolemy_lengths;
 
   // 1. replay the flips: connectivity, Ptolemy lengths of T0's metric, crossings
   Itr& t = out.t;
@@ -139,12 +171,12 @@ inline Status compute_common_subdivision(const Intrinsic_triangulation& t0,
   lambda = t0.lengths();
   internal::Normal_coordinates nc;
   nc.init(t0);
-  for(std::size_t s = 0; s < flip_sequence.size(); ++s) {
+  for(std::size_t s = 0; s < n_flips; ++s) {
     const Index e = flip_sequence[s];
     if(e >= ne) return fail("flip " + std::to_string(s) + ": edge " + std::to_string(e) + " does not exist");
     const internal::Normal_coordinates::Edge_state saved = nc.state(e);
     if(!nc.flip(t, e)) return fail("flip " + std::to_string(s) + " of edge " + std::to_string(e) + " is refused or inconsistent");
-    if(!flip_edge(t, lambda, e, Flip_rule::PTOLEMY)) {
+    if(!flip_edge(t, lambda, e, rule)) {
       nc.set_state(e, saved);
       return fail("flip " + std::to_string(s) + " of edge " + std::to_string(e) + " is refused");
     }
@@ -186,20 +218,63 @@ inline Status compute_common_subdivision(const Intrinsic_triangulation& t0,
   // (from T0.edge_halfedge(e0)'s origin): (1 - t, t)
   std::vector<std::array<double, 2> > t_param(offset[ne]), t0_param(offset[ne]);
   std::vector<double> aL, aR, bL, bR;
+  std::vector<std::array<double, 2> > pRL, pkl; // per crossing: (1 - t, t) along R->L, (1 - tau, tau) along k->l
   std::vector<Index> g;
+  if(extra) {
+    extra->offset = offset;
+    extra->lambda.assign(offset[ne], std::array<double, 4>{ { 0, 0, 0, 0 } });
+    extra->strip.assign(offset[ne], Itr::null());
+  }
   for(Index e = 0; e < Index(ne); ++e) {
     const std::vector<internal::Normal_crossing>& S = nc.crossings(e);
     const std::size_t M = S.size();
     if(M == 0) continue;
     const Index hT = t.edge_halfedge(e), k = t.origin(hT), l = t.target(hT);
-    g.resize(M); aL.resize(M); aR.resize(M); bL.resize(M); bR.resize(M);
+    g.resize(M); aL.resize(M); aR.resize(M); bL.resize(M); bR.resize(M); pRL.resize(M); pkl.resize(M);
     for(std::size_t m = 0; m < M; ++m) {
       const Index g0 = t0.edge_halfedge(S[m].e0);
       g[m] = S[m].r2l ? g0 : t0.twin(g0); // from the right of k->l to its left
       if(g[m] == Itr::null()) return fail("a boundary edge of T0 is crossed");
     }
-    // forward sweep: lambda(k, L_m), lambda(k, R_m)
     if(t0.apex(g[0]) != k) return fail("inconsistent strip (start) of edge " + std::to_string(e));
+    for(std::size_t m = 0; m + 1 < M; ++m) {
+      const Index tw = t0.twin(g[m]);
+      if(g[m + 1] != Itr::next(tw) && g[m + 1] != Itr::prev(tw)) return fail("inconsistent strip of edge " + std::to_string(e));
+    }
+    if(t0.apex(t0.twin(g[M - 1])) != l) return fail("inconsistent strip (end) of edge " + std::to_string(e));
+    if(rule == Flip_rule::EUCLIDEAN) {
+      // the strip unfolded in the plane (T0's metric is flat around the edge): segment intersections
+      typedef std::array<double, 2> P2;
+      auto L = [&](Index h) { return t0.length(t0.edge(h)); };
+      auto apex_of = [](const P2& p, const P2& q, double d_pa, double d_qa) { // on the left of p->q
+        const double dx = q[0] - p[0], dy = q[1] - p[1], d = std::sqrt(dx * dx + dy * dy);
+        const double x = (d_pa * d_pa - d_qa * d_qa + d * d) / (2 * d);
+        const double y = std::sqrt((std::max)(0.0, d_pa * d_pa - x * x));
+        return P2{ p[0] + (x * dx - y * dy) / d, p[1] + (x * dy + y * dx) / d };
+      };
+      auto orient = [](const P2& a, const P2& b, const P2& c) { return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]); };
+      std::vector<P2> R(M), Lp(M);
+      R[0] = P2{ 0, 0 }; Lp[0] = P2{ L(g[0]), 0 };
+      const P2 pk = apex_of(R[0], Lp[0], L(Itr::prev(g[0])), L(Itr::next(g[0])));
+      for(std::size_t m = 0; m + 1 < M; ++m) {
+        const Index tw = t0.twin(g[m]); // L_m -> R_m, apex x on its left
+        const P2 x = apex_of(Lp[m], R[m], L(Itr::prev(tw)), L(Itr::next(tw)));
+        if(g[m + 1] == Itr::next(tw)) { R[m + 1] = R[m]; Lp[m + 1] = x; }
+        else { R[m + 1] = x; Lp[m + 1] = Lp[m]; }
+      }
+      const Index twl = t0.twin(g[M - 1]);
+      const P2 pl = apex_of(Lp[M - 1], R[M - 1], L(Itr::prev(twl)), L(Itr::next(twl)));
+      const double lkl = std::hypot(pl[0] - pk[0], pl[1] - pk[1]);
+      out.max_strip_length_error = (std::max)(out.max_strip_length_error, std::fabs(lkl / lambda[e] - 1));
+      for(std::size_t m = 0; m < M; ++m) {
+        const double oR = orient(pk, pl, R[m]), oL = orient(pk, pl, Lp[m]); // oR < 0 < oL
+        const double ok = orient(R[m], Lp[m], pk), ol = orient(R[m], Lp[m], pl); // ok > 0 > ol
+        const double tt = oR / (oR - oL), tau = ok / (ok - ol);
+        pRL[m] = { 1 - tt, tt };
+        pkl[m] = { 1 - tau, tau };
+      }
+    } else {
+    // forward sweep: lambda(k, L_m), lambda(k, R_m)
     aL[0] = t0.length(t0.edge(Itr::next(g[0])));
     aR[0] = t0.length(t0.edge(Itr::prev(g[0])));
     for(std::size_t m = 0; m + 1 < M; ++m) {
@@ -207,10 +282,8 @@ inline Status compute_common_subdivision(const Intrinsic_triangulation& t0,
       const double l_Rx = t0.length(t0.edge(Itr::next(tw))), l_xL = t0.length(t0.edge(Itr::prev(tw)));
       const double l_kx = (aL[m] * l_Rx + aR[m] * l_xL) / t0.length(S[m].e0);
       if(g[m + 1] == Itr::next(tw)) { aR[m + 1] = aR[m]; aL[m + 1] = l_kx; }
-      else if(g[m + 1] == Itr::prev(tw)) { aR[m + 1] = l_kx; aL[m + 1] = aL[m]; }
-      else return fail("inconsistent strip of edge " + std::to_string(e));
+      else { aR[m + 1] = l_kx; aL[m + 1] = aL[m]; }
     }
-    if(t0.apex(t0.twin(g[M - 1])) != l) return fail("inconsistent strip (end) of edge " + std::to_string(e));
     // backward sweep: lambda(l, L_m), lambda(l, R_m)
     {
       const Index tw = t0.twin(g[M - 1]);
@@ -230,10 +303,19 @@ inline Status compute_common_subdivision(const Intrinsic_triangulation& t0,
       out.max_strip_length_error = (std::max)(out.max_strip_length_error, std::fabs(lkl / lambda[e] - 1));
       const double rho0 = (aR[m] / aL[m]) * (bR[m] / bL[m]); // t/(1-t) along R->L
       const double rho = (aR[m] / bR[m]) * (aL[m] / bL[m]) * scale; // tau/(1-tau) along k->l
+      pRL[m] = { 1 / (1 + rho0), rho0 / (1 + rho0) };
+      pkl[m] = { 1 / (1 + rho), rho / (1 + rho) };
+      if(extra) {
+        extra->lambda[offset[e] + m] = { { aL[m], aR[m], bL[m], bR[m] } };
+        extra->strip[offset[e] + m] = g[m];
+      }
+    }
+    }
+    for(std::size_t m = 0; m < M; ++m) {
       const std::size_t id = offset[e] + m;
-      const std::array<double, 2> pR = { 1 / (1 + rho0), rho0 / (1 + rho0) };
+      const std::array<double, 2> pR = pRL[m];
       t0_param[id] = S[m].r2l ? pR : std::array<double, 2>{ pR[1], pR[0] };
-      t_param[id] = { 1 / (1 + rho), rho / (1 + rho) };
+      t_param[id] = pkl[m];
       Vertex& x = V[nv + id];
       x.t0_vertex = Itr::null(); x.t0_edge = S[m].e0; x.t_edge = e;
       const Index g0 = t0.edge_halfedge(S[m].e0);
@@ -342,6 +424,602 @@ inline Status compute_common_subdivision(const Intrinsic_triangulation& t0,
     }
   }
   if(!ok) return fail("a polygon's vertex is not on its T0 face (inconsistent combinatorics)");
+  if(extra) {
+    extra->u = u;
+    extra->shared.resize(ne);
+    extra->shared_same_direction.resize(ne);
+    for(Index e = 0; e < Index(ne); ++e) {
+      extra->shared[e] = nc.shared_edge(e);
+      extra->shared_same_direction[e] = nc.shared_same_direction(e) ? 1 : 0;
+    }
+  }
+  if(message) message->clear();
+  return Status::OK;
+}
+
+
+// a corner of a cell in a face f' of T0'
+struct Overlay_point
+{
+  Intrinsic_triangulation::Index v;  // subdivision vertex
+  std::array<double, 3> b;           // barycentric coordinates in f' (T0' metric)
+  double pos;                        // on the boundary of f': side s at parameter t is s + t, corner k is k; inside: -1
+  int alpha, beta;                   // inside: the T0 arc and the T arc through it
+};
+
+// a chord of f': a piece of a T0 edge (T0 arc) or of a T edge (T arc)
+struct Overlay_arc
+{
+  bool t0_arc;
+  Intrinsic_triangulation::Index v[2];
+  double pos[2];
+  std::array<double, 3> b[2];
+  Intrinsic_triangulation::Index edge; // the T0 edge or the T edge
+  double param[2];                     // T0 arcs: parameter of each end point along T0.edge_halfedge(edge)
+  int piece[2];                        // T0 arcs: the overlay piece on the side containing (pos min, pos max), on the other
+};
+
+inline Overlay_point overlay_point(Intrinsic_triangulation::Index v, const std::array<double, 3>& b)
+{
+  Overlay_point p;
+  p.v = v; p.b = b; p.alpha = p.beta = -1; p.pos = -1;
+  int zeros = 0, z = -1;
+  for(int k = 0; k < 3; ++k) if(b[k] == 0) { ++zeros; z = k; }
+  if(zeros >= 2) { for(int k = 0; k < 3; ++k) if(b[k] != 0) p.pos = k; }
+  else if(zeros == 1) { const int s = (z + 1) % 3; p.pos = s + b[(s + 1) % 3]; }
+  return p;
+}
+// the side of f' that p and q both lie on, or -1
+inline int common_side(const Overlay_point& p, const Overlay_point& q)
+{
+  if(p.pos < 0 || q.pos < 0) return -1;
+  for(int z = 0; z < 3; ++z) if(p.b[z] == 0 && q.b[z] == 0) return (z + 1) % 3;
+  return -1;
+}
+// parameter along side s of f' (from corner s) of a boundary point on it
+inline double side_parameter(const Overlay_point& p, int s)
+{
+  if(p.b[s] == 1) return 0;
+  if(p.b[(s + 1) % 3] == 1) return 1;
+  return p.b[(s + 1) % 3];
+}
+
+inline std::array<std::array<double, 2>, 3> face_chart(const Intrinsic_triangulation& t, Intrinsic_triangulation::Index f)
+{
+  const double a = t.length(t.edge(3 * f)), b = t.length(t.edge(3 * f + 1)), c = t.length(t.edge(3 * f + 2));
+  const double x = (a * a + c * c - b * b) / (2 * a);
+  const double y = std::sqrt((std::max)(0.0, c * c - x * x));
+  return { { { { 0, 0 } }, { { a, 0 } }, { { x, y } } } };
+}
+inline std::array<double, 2> chart_point(const std::array<std::array<double, 2>, 3>& q, const std::array<double, 3>& b)
+{ return { { b[0] * q[0][0] + b[1] * q[1][0] + b[2] * q[2][0], b[0] * q[0][1] + b[1] * q[1][1] + b[2] * q[2][1] } }; }
+inline double orient2(const std::array<double, 2>& a, const std::array<double, 2>& b, const std::array<double, 2>& c)
+{ return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]); }
+
+/*
+The Euclidean prefix: `ov` is the subdivision of T0 and T0' (Euclidean overlay, ov.t = T0'), `tp`
+is T0' with its (Euclidean) lengths, `cs` the subdivision of T0' and T (Ptolemy part) with its
+strips `xs`, `xo` those of the overlay. Every cell of the output is a piece of a polygon P of `cs`
+(in a face f' of T0', a face f of T) cut by the T0 arcs in f' (the chords that bound the overlay
+pieces Q of f'): all chords are straight in the Euclidean chart of f', which is also its Klein
+chart. Which side of a chord a point lies on is decided by the order of the end points along the
+boundary of f'; positions are chord intersections in the chart of f'. The chart of f' maps to
+T0's face of Q by the isometry of Q, and to T's face f by the projective map of P.
+*/
+inline Status refine_by_euclidean_overlay(const Intrinsic_triangulation& t0, const Intrinsic_triangulation& tp,
+                                          const Common_subdivision& ov, const Subdivision_extra& xo,
+                                          const Common_subdivision& cs, const Subdivision_extra& xs,
+                                          Common_subdivision& out, std::string* message)
+{
+  typedef Intrinsic_triangulation Itr;
+  typedef Itr::Index Index;
+  typedef std::array<double, 3> B3;
+  typedef std::array<double, 2> P2;
+  typedef Common_subdivision::Vertex Vertex;
+  typedef Common_subdivision::Polygon Polygon;
+  auto fail = [&](const std::string& m) { if(message) *message = "compute_common_subdivision: " + m; return Status::INVALID_PARAMETER; };
+  const Itr& t = cs.t;
+  const std::size_t nv = t0.number_of_vertices(), nf = t0.number_of_faces(), ne = t0.number_of_edges();
+  const std::size_t nA = ov.vertices.size() - nv, nB = cs.vertices.size() - nv;
+  const Index null = Itr::null();
+
+  // T0' edge -> the T edge that is it (shared in the Ptolemy part)
+  std::vector<Index> tp_to_t(ne, null);
+  std::vector<char> tp_to_t_same(ne, 1);
+  for(Index e = 0; e < Index(ne); ++e)
+    if(xs.shared[e] != null) { tp_to_t[xs.shared[e]] = e; tp_to_t_same[xs.shared[e]] = xs.shared_same_direction[e]; }
+
+  // vertices: T0's, then the crossings of T0 and T0' edges, then those of T0' and T edges, then T0 x T
+  std::vector<Vertex>& V = out.vertices;
+  V.assign(nv + nA + nB, Vertex());
+  std::vector<Index> vt0e(V.size(), null), vte(V.size(), null); // the T0 edge, the T edge a vertex lies on
+  std::vector<double> vt0p(V.size(), 0), vtp(V.size(), 0);       // its parameters along their reference halfedges
+  std::vector<char> vt_known(V.size(), 1), vrec0(V.size(), 1), vrec1(V.size(), 1);
+  for(Index v = 0; v < Index(nv); ++v) { V[v] = cs.vertices[v]; V[v].t0_face = ov.vertices[v].t0_face; V[v].t0_barycentric = ov.vertices[v].t0_barycentric; V[v].intermediate_edge = null; }
+  for(std::size_t i = 0; i < nA; ++i) {
+    const Vertex& a = ov.vertices[nv + i];
+    Vertex& x = V[nv + i];
+    x = a;
+    x.intermediate_edge = a.t_edge; x.t_edge = null;
+    const Index g0 = t0.edge_halfedge(a.t0_edge);
+    vt0e[nv + i] = a.t0_edge; vt0p[nv + i] = a.t0_barycentric[(g0 + 1) % 3];
+    const Index et = tp_to_t[a.t_edge];
+    if(et != null) { // on a T edge
+      const Index hp = tp.edge_halfedge(a.t_edge), h = t.edge_halfedge(et);
+      const double s0 = a.t_barycentric[(hp + 1) % 3], s = tp_to_t_same[a.t_edge] ? s0 : 1 - s0; // from T's k, T0' chart
+      // the face maps b' ~ e^{-u} b agree on the edge
+      const double wk = std::exp(-xs.u[t.origin(h)]) * (1 - s), wl = std::exp(-xs.u[t.target(h)]) * s;
+      const double tau = wl / (wk + wl);
+      x.t_edge = et; x.t_face = Itr::face(h); x.t_barycentric = { 0, 0, 0 };
+      x.t_barycentric[h % 3] = 1 - tau; x.t_barycentric[(h + 1) % 3] = tau;
+      vte[nv + i] = et; vtp[nv + i] = tau;
+    } else { vrec1[nv + i] = 0; x.t_face = null; }
+  }
+  for(std::size_t j = 0; j < nB; ++j) {
+    const Vertex& c = cs.vertices[nv + j];
+    Vertex& x = V[nv + nA + j];
+    x = c;
+    x.intermediate_edge = c.t0_edge; x.t0_edge = null;
+    const Index h = t.edge_halfedge(c.t_edge);
+    vte[nv + nA + j] = c.t_edge; vtp[nv + nA + j] = c.t_barycentric[(h + 1) % 3];
+    const Index e0 = xo.shared[c.t0_edge];
+    if(e0 != null) { // on a T0 edge
+      const Index hp = tp.edge_halfedge(c.t0_edge), g0 = t0.edge_halfedge(e0);
+      const double s = c.t0_barycentric[(hp + 1) % 3];
+      const double tt = xo.shared_same_direction[c.t0_edge] ? s : 1 - s;
+      x.t0_edge = e0; x.t0_face = Itr::face(g0); x.t0_barycentric = { 0, 0, 0 };
+      x.t0_barycentric[g0 % 3] = 1 - tt; x.t0_barycentric[(g0 + 1) % 3] = tt;
+      vt0e[nv + nA + j] = e0; vt0p[nv + nA + j] = tt;
+    } else { vrec0[nv + nA + j] = 0; x.t0_face = null; }
+  }
+  auto id_ov = [&](Index v) { return v; };                                   // overlay vertex -> output
+  auto id_cs = [&](Index v) { return v < nv ? v : Index(v + nA); };          // Ptolemy-part vertex -> output
+
+  // the projective map of every polygon P of cs: final T-barycentric ~ K (T0'-barycentric)
+  const std::vector<Polygon>& PP = cs.polygons;
+  std::vector<std::array<double, 9> > K(PP.size());
+  for(std::size_t pi = 0; pi < PP.size(); ++pi) {
+    const Polygon& P = PP[pi];
+    const Index f = P.t_face, fp = P.t0_face;
+    const std::size_t n = P.vertices.size();
+    double C[3][3];
+    bool have[3] = { false, false, false };
+    for(std::size_t c = 0; c < n; ++c) {
+      if(P.vertices[c] >= nv) continue;
+      for(int j = 0; j < 3; ++j)
+        if(P.t_barycentric[c][j] == 1)
+          for(int a = 0; a < 3; ++a) if(P.t0_barycentric[c][a] == 1) { have[j] = true; for(int k = 0; k < 3; ++k) C[j][k] = (k == a); }
+    }
+    const double l01 = tp.length(tp.edge(3 * fp)), l12 = tp.length(tp.edge(3 * fp + 1)), l20 = tp.length(tp.edge(3 * fp + 2));
+    const double z = l01 * l01, x = l12 * l12, y = l20 * l20;
+    const double Gi[3][3] = { { -x * x, x * y, x * z }, { x * y, -y * y, y * z }, { x * z, y * z, -z * z } };
+    const double Gs = 1 / (2 * x * y * z);
+    for(std::size_t c = 0; c < n && !(have[0] && have[1] && have[2]); ++c) {
+      const std::size_t d = (c + 1) % n;
+      int s = -1;
+      for(int zz = 0; zz < 3; ++zz) if(P.t_barycentric[c][zz] == 0 && P.t_barycentric[d][zz] == 0) s = (zz + 1) % 3;
+      if(s < 0) continue;
+      std::size_t cx = c, cy = d; // cx: a crossing on the side
+      if(P.vertices[cx] < nv) std::swap(cx, cy);
+      if(P.vertices[cx] < nv) continue; // a side of f that is a side of f'
+      const Index e = cs.vertices[P.vertices[cx]].t_edge, hT = t.edge_halfedge(e);
+      if(t.edge(Itr::halfedge(f, s)) != e) return fail("inconsistent polygon side (Euclidean prefix)");
+      const int jk = (Itr::halfedge(f, s) == hT) ? s : (s + 1) % 3, jl = (jk == s) ? (s + 1) % 3 : s; // the corners k, l of f
+      const std::size_t m = P.vertices[cx] - nv - xs.offset[e], M = xs.offset[e + 1] - xs.offset[e];
+      bool towards_k;
+      if(P.vertices[cy] >= nv) towards_k = P.vertices[cy] - nv - xs.offset[e] < m;
+      else towards_k = P.t_barycentric[cy][jk] == 1;
+      const std::size_t id = xs.offset[e] + m;
+      const std::array<double, 4>& lm = xs.lambda[id]; // kL, kR, lL, lR
+      const double lkl = cs.ptolemy_lengths[e];
+      Index H;
+      double lk[3], ll[3];
+      if(towards_k) {
+        H = xs.strip[id]; // R -> L, apex on k's side
+        lk[H % 3] = lm[1]; ll[H % 3] = lm[3]; lk[(H + 1) % 3] = lm[0]; ll[(H + 1) % 3] = lm[2];
+        double ak, al;
+        if(m == 0) { ak = 0; al = lkl; }
+        else {
+          const Index tw = tp.twin(xs.strip[id - 1]);
+          const std::array<double, 4>& lq = xs.lambda[id - 1];
+          if(H == Itr::next(tw)) { ak = lq[0]; al = lq[2]; } else { ak = lq[1]; al = lq[3]; }
+        }
+        lk[(H + 2) % 3] = ak; ll[(H + 2) % 3] = al;
+      } else {
+        H = tp.twin(xs.strip[id]); // L -> R, apex on l's side
+        lk[H % 3] = lm[0]; ll[H % 3] = lm[2]; lk[(H + 1) % 3] = lm[1]; ll[(H + 1) % 3] = lm[3];
+        double ak, al;
+        if(m + 1 == M) { ak = lkl; al = 0; }
+        else {
+          const std::array<double, 4>& lq = xs.lambda[id + 1];
+          if(xs.strip[id + 1] == Itr::next(H)) { ak = lq[0]; al = lq[2]; } else { ak = lq[1]; al = lq[3]; }
+        }
+        lk[(H + 2) % 3] = ak; ll[(H + 2) % 3] = al;
+      }
+      if(Itr::face(H) != fp) return fail("inconsistent strip face (Euclidean prefix)");
+      for(int w = 0; w < 2; ++w) {
+        const int j = w ? jl : jk;
+        if(have[j]) continue;
+        const double* lv = w ? ll : lk;
+        const double L2[3] = { lv[0] * lv[0], lv[1] * lv[1], lv[2] * lv[2] };
+        for(int a = 0; a < 3; ++a) C[j][a] = Gs * (Gi[a][0] * L2[0] + Gi[a][1] * L2[1] + Gi[a][2] * L2[2]);
+        have[j] = true;
+      }
+    }
+    if(!(have[0] && have[1] && have[2])) return fail("a polygon without enough sides on T (Euclidean prefix)");
+    // beta = C^T gamma: gamma = (C^T)^{-1} beta; K = diag(e^{-u}) (C^T)^{-1}
+    const double a00 = C[0][0], a01 = C[1][0], a02 = C[2][0], a10 = C[0][1], a11 = C[1][1], a12 = C[2][1], a20 = C[0][2], a21 = C[1][2], a22 = C[2][2];
+    const double inv[9] = { a11 * a22 - a12 * a21, a02 * a21 - a01 * a22, a01 * a12 - a02 * a11,
+                            a12 * a20 - a10 * a22, a00 * a22 - a02 * a20, a02 * a10 - a00 * a12,
+                            a10 * a21 - a11 * a20, a01 * a20 - a00 * a21, a00 * a11 - a01 * a10 };
+    const double det = a00 * inv[0] + a01 * inv[3] + a02 * inv[6];
+    for(int j = 0; j < 3; ++j) {
+      const double w = std::exp(-xs.u[t.origin(Itr::halfedge(f, j))]) / det;
+      for(int k = 0; k < 3; ++k) K[pi][3 * j + k] = w * inv[3 * j + k];
+    }
+  }
+  auto apply_K = [&](std::size_t pi, const B3& b) {
+    B3 r;
+    double s = 0;
+    for(int j = 0; j < 3; ++j) { r[j] = K[pi][3 * j] * b[0] + K[pi][3 * j + 1] * b[1] + K[pi][3 * j + 2] * b[2]; s += r[j]; }
+    for(int j = 0; j < 3; ++j) r[j] /= s;
+    return r;
+  };
+
+  // the isometry of every overlay piece Q: chart of f' -> chart of its T0 face
+  const std::vector<Polygon>& QQ = ov.polygons;
+  struct Iso { P2 c0, c1; double cr, sr; };
+  std::vector<Iso> iso(QQ.size());
+  for(std::size_t qi = 0; qi < QQ.size(); ++qi) {
+    const Polygon& Q = QQ[qi];
+    const auto ch1 = face_chart(tp, Q.t_face), ch0 = face_chart(t0, Q.t0_face);
+    const std::size_t n = Q.vertices.size();
+    std::vector<P2> a(n), b(n);
+    P2 ca = { 0, 0 }, cb = { 0, 0 };
+    for(std::size_t c = 0; c < n; ++c) {
+      a[c] = chart_point(ch1, Q.t_barycentric[c]); b[c] = chart_point(ch0, Q.t0_barycentric[c]);
+      for(int d = 0; d < 2; ++d) { ca[d] += a[c][d] / double(n); cb[d] += b[c][d] / double(n); }
+    }
+    double re = 0, im = 0; // sum (b - cb) conj(a - ca)
+    for(std::size_t c = 0; c < n; ++c) {
+      const double ax = a[c][0] - ca[0], ay = a[c][1] - ca[1], bx = b[c][0] - cb[0], by = b[c][1] - cb[1];
+      re += bx * ax + by * ay; im += by * ax - bx * ay;
+    }
+    const double r = std::hypot(re, im);
+    iso[qi] = Iso{ ca, cb, re / r, im / r };
+  }
+
+  // polygons and pieces by face of T0'
+  std::vector<std::vector<std::size_t> > P_of(nf), Q_of(nf);
+  for(std::size_t pi = 0; pi < PP.size(); ++pi) P_of[PP[pi].t0_face].push_back(pi);
+  for(std::size_t qi = 0; qi < QQ.size(); ++qi) Q_of[QQ[qi].t_face].push_back(qi);
+
+  struct Cell { std::vector<Overlay_point> c; std::size_t P; int arc; int side; };
+  std::vector<Overlay_arc> arcs;
+  std::map<std::pair<Index, Index>, int> arc_of;
+  std::map<std::pair<int, int>, Index> cut_vertex;
+  std::vector<Cell> cells, next;
+  for(Index fp = 0; fp < Index(nf); ++fp) {
+    const auto chp = face_chart(tp, fp);
+    arcs.clear(); arc_of.clear(); cut_vertex.clear(); cells.clear();
+    auto on = [&](const Overlay_point& p, int a) {
+      if(p.pos < 0) return p.alpha == a || p.beta == a;
+      return p.v == arcs[std::size_t(a)].v[0] || p.v == arcs[std::size_t(a)].v[1];
+    };
+    auto inside = [&](double x, const Overlay_arc& a) {
+      const double lo = (std::min)(a.pos[0], a.pos[1]), hi = (std::max)(a.pos[0], a.pos[1]);
+      return x > lo && x < hi;
+    };
+    auto side_of = [&](const Overlay_point& p, int ai) -> int {
+      if(on(p, ai)) return 0;
+      const Overlay_arc& a = arcs[std::size_t(ai)];
+      if(p.pos >= 0) { // (an equal position: a T edge through the end point of a T0 arc, i.e. the same curve)
+        if(p.pos == a.pos[0] || p.pos == a.pos[1]) return 0;
+        return inside(p.pos, a) ? 1 : -1;
+      }
+      const Overlay_arc& b = arcs[std::size_t(p.alpha)];
+      for(int k = 0; k < 2; ++k)
+        if(b.v[k] != a.v[0] && b.v[k] != a.v[1]) return inside(b.pos[k], a) ? 1 : -1;
+      return 0;
+    };
+    auto key = [](Index a, Index b) { return a < b ? std::make_pair(a, b) : std::make_pair(b, a); };
+    // the T0 arcs (chords of the overlay pieces)
+    for(std::size_t qi : Q_of[fp]) {
+      const Polygon& Q = QQ[qi];
+      const std::size_t n = Q.vertices.size();
+      for(std::size_t c = 0; c < n; ++c) {
+        const std::size_t d = (c + 1) % n;
+        const Overlay_point p = overlay_point(id_ov(Q.vertices[c]), Q.t_barycentric[c]), q = overlay_point(id_ov(Q.vertices[d]), Q.t_barycentric[d]);
+        if(p.pos < 0 || q.pos < 0) return fail("an overlay vertex is not on its face of T0'");
+        if(common_side(p, q) >= 0) continue;
+        auto it = arc_of.find(key(p.v, q.v));
+        int ai;
+        if(it == arc_of.end()) {
+          Overlay_arc a;
+          a.t0_arc = true; a.v[0] = p.v; a.v[1] = q.v; a.pos[0] = p.pos; a.pos[1] = q.pos; a.b[0] = p.b; a.b[1] = q.b;
+          a.piece[0] = a.piece[1] = -1;
+          a.edge = vt0e[p.v >= nv ? p.v : q.v];
+          if(a.edge == null) return fail("a T0 arc between two corners (Euclidean prefix)");
+          const Index g0 = t0.edge_halfedge(a.edge);
+          for(int k = 0; k < 2; ++k) {
+            const Index w = a.v[k];
+            if(w >= nv) a.param[k] = vt0p[w];
+            else a.param[k] = (t0.origin(g0) == w && !(t0.target(g0) == w && vt0p[a.v[1 - k]] > 0.5)) ? 0 : 1;
+          }
+          ai = int(arcs.size());
+          arcs.push_back(a);
+          arc_of[key(p.v, q.v)] = ai;
+        } else ai = it->second;
+        // the side of Q: a corner of Q not on the arc
+        for(std::size_t e = 0; e < n; ++e) {
+          const Overlay_point r = overlay_point(id_ov(Q.vertices[e]), Q.t_barycentric[e]);
+          if(r.v == arcs[std::size_t(ai)].v[0] || r.v == arcs[std::size_t(ai)].v[1]) continue;
+          arcs[std::size_t(ai)].piece[inside(r.pos, arcs[std::size_t(ai)]) ? 0 : 1] = int(qi);
+          break;
+        }
+      }
+    }
+    const std::size_t n_t0_arcs = arcs.size();
+    // the cells: the polygons of cs in fp, with their T arcs
+    for(std::size_t pi : P_of[fp]) {
+      const Polygon& P = PP[pi];
+      Cell cell;
+      cell.P = pi; cell.arc = -1; cell.side = 0;
+      const std::size_t n = P.vertices.size();
+      for(std::size_t c = 0; c < n; ++c) {
+        cell.c.push_back(overlay_point(id_cs(P.vertices[c]), P.t0_barycentric[c]));
+        if(cell.c.back().pos < 0) return fail("a vertex of the Ptolemy part is not on its face of T0'");
+      }
+      for(std::size_t c = 0; c < n; ++c) {
+        const Overlay_point &p = cell.c[c], &q = cell.c[(c + 1) % n];
+        if(common_side(p, q) >= 0 || arc_of.count(key(p.v, q.v))) continue;
+        Overlay_arc a;
+        a.t0_arc = false; a.v[0] = p.v; a.v[1] = q.v; a.pos[0] = p.pos; a.pos[1] = q.pos; a.b[0] = p.b; a.b[1] = q.b;
+        a.piece[0] = a.piece[1] = -1; a.param[0] = a.param[1] = 0;
+        a.edge = vte[p.v >= nv ? p.v : q.v];
+        arc_of[key(p.v, q.v)] = int(arcs.size());
+        arcs.push_back(a);
+      }
+      cells.push_back(cell);
+    }
+    // the chord of the cell side p -> q
+    auto chord = [&](const Overlay_point& p, const Overlay_point& q) -> int {
+      if(p.pos < 0 || q.pos < 0) {
+        const Overlay_point& r = p.pos < 0 ? p : q;
+        for(int a : { r.alpha, r.beta }) if(a >= 0 && on(p, a) && on(q, a)) return a;
+        return -1;
+      }
+      auto it = arc_of.find(key(p.v, q.v));
+      return it == arc_of.end() ? -1 : it->second;
+    };
+    // cut every cell by every T0 arc
+    for(std::size_t ai = 0; ai < n_t0_arcs; ++ai) {
+      const Overlay_arc& A = arcs[ai];
+      next.clear();
+      for(Cell& cell : cells) {
+        const std::size_t n = cell.c.size();
+        std::vector<int> sd(n);
+        bool plus = false, minus = false;
+        for(std::size_t c = 0; c < n; ++c) { sd[c] = side_of(cell.c[c], int(ai)); plus |= sd[c] > 0; minus |= sd[c] < 0; }
+        if(!(plus && minus)) { next.push_back(std::move(cell)); continue; }
+        Cell cp, cm;
+        cp.P = cm.P = cell.P; cp.arc = cm.arc = int(ai); cp.side = 0; cm.side = 1;
+        for(std::size_t c = 0; c < n; ++c) {
+          const std::size_t d = (c + 1) % n;
+          if(sd[c] >= 0) cp.c.push_back(cell.c[c]);
+          if(sd[c] <= 0) cm.c.push_back(cell.c[c]);
+          if(sd[c] * sd[d] >= 0) continue;
+          const Overlay_point &p = cell.c[c], &q = cell.c[d];
+          Overlay_point X;
+          if(common_side(p, q) >= 0) { // the arc's end point on this piece of the boundary
+            int k = -1;
+            for(int w = 0; w < 2; ++w) {
+              const double x = A.pos[w];
+              const bool between = p.pos < q.pos ? (x > p.pos && x < q.pos) : (x > p.pos || x < q.pos);
+              if(between) k = w;
+            }
+            if(k < 0) return fail("a T0 arc leaves a cell through no end point (Euclidean prefix)");
+            X = overlay_point(A.v[k], A.b[k]);
+          } else {
+            const int bi = chord(p, q);
+            if(bi < 0 || arcs[std::size_t(bi)].t0_arc) return fail("two T0 arcs cross, or a cell side is not a chord (Euclidean prefix)");
+            const Overlay_arc& Bc = arcs[std::size_t(bi)];
+            auto it = cut_vertex.find(std::make_pair(int(ai), bi));
+            Index vid;
+            double sigma;
+            const P2 p1 = chart_point(chp, A.b[0]), p2 = chart_point(chp, A.b[1]);
+            const P2 q1 = chart_point(chp, Bc.b[0]), q2 = chart_point(chp, Bc.b[1]);
+            const double o1 = orient2(q1, q2, p1), o2 = orient2(q1, q2, p2);
+            sigma = o1 / (o1 - o2);
+            if(!(sigma > 0 && sigma < 1)) sigma = (std::min)(1.0, (std::max)(0.0, sigma));
+            if(it == cut_vertex.end()) {
+              vid = Index(V.size());
+              cut_vertex[std::make_pair(int(ai), bi)] = vid;
+              Vertex x;
+              x.t0_vertex = null; x.t0_edge = A.edge; x.t_edge = Bc.edge; x.intermediate_edge = null;
+              const double tt = (1 - sigma) * A.param[0] + sigma * A.param[1];
+              const Index g0 = t0.edge_halfedge(A.edge);
+              x.t0_face = Itr::face(g0); x.t0_barycentric = { 0, 0, 0 };
+              x.t0_barycentric[g0 % 3] = 1 - tt; x.t0_barycentric[(g0 + 1) % 3] = tt;
+              x.t_face = null; x.t_barycentric = { 0, 0, 0 };
+              V.push_back(x);
+              vt0e.push_back(A.edge); vt0p.push_back(tt); vte.push_back(Bc.edge); vtp.push_back(0);
+              vt_known.push_back(0); vrec0.push_back(1); vrec1.push_back(1);
+            } else vid = it->second;
+            X.v = vid; X.pos = -1; X.alpha = int(ai); X.beta = bi;
+            for(int k = 0; k < 3; ++k) X.b[k] = (1 - sigma) * A.b[0][k] + sigma * A.b[1][k];
+          }
+          cp.c.push_back(X); cm.c.push_back(X);
+        }
+        next.push_back(std::move(cp)); next.push_back(std::move(cm));
+      }
+      cells.swap(next);
+    }
+    // output
+    for(const Cell& cell : cells) {
+      const Polygon& P = PP[cell.P];
+      int qi = -1;
+      if(cell.arc >= 0) qi = arcs[std::size_t(cell.arc)].piece[cell.side];
+      else {
+        const std::size_t n = cell.c.size();
+        for(std::size_t c = 0; c < n && qi < 0; ++c) {
+          const Overlay_point &p = cell.c[c], &q = cell.c[(c + 1) % n];
+          const int s = common_side(p, q);
+          if(s < 0) continue;
+          const double mid = 0.5 * (side_parameter(p, s) + side_parameter(q, s));
+          for(std::size_t qj : Q_of[fp]) {
+            const Polygon& Q = QQ[qj];
+            const std::size_t m = Q.vertices.size();
+            for(std::size_t e = 0; e < m && qi < 0; ++e) {
+              const Overlay_point a = overlay_point(Q.vertices[e], Q.t_barycentric[e]), b = overlay_point(Q.vertices[(e + 1) % m], Q.t_barycentric[(e + 1) % m]);
+              if(common_side(a, b) != s) continue;
+              const double ta = side_parameter(a, s), tb = side_parameter(b, s);
+              if(mid > (std::min)(ta, tb) && mid < (std::max)(ta, tb)) qi = int(qj);
+            }
+            if(qi >= 0) break;
+          }
+        }
+      }
+      if(qi < 0) return fail("a cell in no overlay piece (Euclidean prefix)");
+      const Polygon& Q = QQ[std::size_t(qi)];
+      const Iso& I = iso[std::size_t(qi)];
+      const Index g = Q.t0_face, f = P.t_face;
+      const auto ch0 = face_chart(t0, g);
+      const double A0 = orient2(ch0[0], ch0[1], ch0[2]);
+      Polygon out_p;
+      out_p.t0_face = g; out_p.t_face = f;
+      for(const Overlay_point& x : cell.c) {
+        const Index v = x.v;
+        // T0 side
+        const P2 pf = chart_point(chp, x.b);
+        const double dx = pf[0] - I.c0[0], dy = pf[1] - I.c0[1];
+        const P2 pg = { I.c1[0] + I.cr * dx - I.sr * dy, I.c1[1] + I.sr * dx + I.cr * dy };
+        B3 b0 = { orient2(pg, ch0[1], ch0[2]) / A0, orient2(ch0[0], pg, ch0[2]) / A0, orient2(ch0[0], ch0[1], pg) / A0 };
+        B3 e0b = { 0, 0, 0 };
+        if(v < nv) {
+          int best = -1;
+          for(int k = 0; k < 3; ++k) if(t0.origin(Itr::halfedge(g, k)) == v && (best < 0 || b0[k] > b0[best])) best = k;
+          if(best < 0) return fail("a vertex is not a corner of its T0 face (Euclidean prefix)");
+          e0b[best] = 1;
+        } else if(vt0e[v] != null) {
+          int best = -1;
+          for(int k = 0; k < 3; ++k) if(t0.edge(Itr::halfedge(g, k)) == vt0e[v] && (best < 0 || b0[(k + 2) % 3] < b0[(best + 2) % 3])) best = k;
+          if(best < 0) return fail("a vertex is not on its T0 edge (Euclidean prefix)");
+          const Index H = Itr::halfedge(g, best);
+          const double tt = vt0p[v];
+          const bool ref = t0.edge_halfedge(vt0e[v]) == H;
+          e0b[H % 3] = ref ? 1 - tt : tt; e0b[(H + 1) % 3] = ref ? tt : 1 - tt;
+        } else if(vrec0[v]) e0b = V[v].t0_barycentric;
+        else { V[v].t0_face = g; V[v].t0_barycentric = b0; vrec0[v] = 1; e0b = b0; }
+        for(int k = 0; k < 3; ++k) out.max_correspondence_error = (std::max)(out.max_correspondence_error, std::fabs(e0b[k] - b0[k]));
+        // T side
+        const B3 b1 = apply_K(cell.P, x.b);
+        B3 e1b = { 0, 0, 0 };
+        if(v < nv) {
+          int best = -1;
+          for(int k = 0; k < 3; ++k) if(t.origin(Itr::halfedge(f, k)) == v && (best < 0 || b1[k] > b1[best])) best = k;
+          if(best < 0) return fail("a vertex is not a corner of its T face (Euclidean prefix)");
+          e1b[best] = 1;
+        } else if(vte[v] != null) {
+          int best = -1;
+          for(int k = 0; k < 3; ++k) if(t.edge(Itr::halfedge(f, k)) == vte[v] && (best < 0 || b1[(k + 2) % 3] < b1[(best + 2) % 3])) best = k;
+          if(best < 0) return fail("a vertex is not on its T edge (Euclidean prefix)");
+          const Index H = Itr::halfedge(f, best);
+          const bool ref = t.edge_halfedge(vte[v]) == H;
+          if(!vt_known[v]) {
+            const double s = b1[(H + 1) % 3] / (b1[H % 3] + b1[(H + 1) % 3]);
+            vtp[v] = ref ? s : 1 - s;
+            vt_known[v] = 1;
+            const Index h = t.edge_halfedge(vte[v]);
+            V[v].t_face = Itr::face(h); V[v].t_barycentric = { 0, 0, 0 };
+            V[v].t_barycentric[h % 3] = 1 - vtp[v]; V[v].t_barycentric[(h + 1) % 3] = vtp[v];
+          }
+          const double tau = vtp[v];
+          e1b[H % 3] = ref ? 1 - tau : tau; e1b[(H + 1) % 3] = ref ? tau : 1 - tau;
+        } else if(vrec1[v]) e1b = V[v].t_barycentric;
+        else { V[v].t_face = f; V[v].t_barycentric = b1; vrec1[v] = 1; e1b = b1; }
+        for(int k = 0; k < 3; ++k) out.max_projective_map_error = (std::max)(out.max_projective_map_error, std::fabs(e1b[k] - b1[k]));
+        out_p.vertices.push_back(v);
+        out_p.t0_barycentric.push_back(e0b);
+        out_p.t_barycentric.push_back(e1b);
+      }
+      out.polygons.push_back(std::move(out_p));
+    }
+  }
+  for(std::size_t v = 0; v < V.size(); ++v)
+    if(!vrec0[v] || !vrec1[v] || !vt_known[v]) return fail("vertex " + std::to_string(v) + " is in no polygon (Euclidean prefix)");
+  return Status::OK;
+}
+
+} // namespace internal
+#endif
+
+/*!
+\ingroup PkgRicciFlowRef
+computes the common subdivision of `t0` and of T = `t0` after the flips `flip_sequence` (edge
+indices, in order, each a successful `Intrinsic_triangulation::flip_edge()`), for the final metric
+`final_lengths` on T (per edge of T). T0's metric is `t0.length()`. Closed triangulations and
+triangulations with boundary are accepted.
+
+The first `euclidean_prefix` flips are Euclidean (`Flip_rule::EUCLIDEAN` of T0's metric, which
+they keep: they lead to T0'), the others Ptolemy flips of T0''s lengths; `final_lengths` is a
+vertex scaling of the lengths these give. The default, 0, is a sequence of Ptolemy flips of T0's
+lengths. A flow run with `Flow_settings::flips` and `record_flips` gives such a sequence:
+`Flow_geometry::flip_sequence`, `Flow_geometry::euclidean_flips` and `Flow_geometry::lengths`.
+
+\return `Status::OK`; `Status::INVALID_PARAMETER` (and `*message` says why) if `final_lengths`
+has the wrong size or a non-positive length, if `euclidean_prefix` exceeds the sequence, if a flip
+of the sequence is refused, or if the combinatorics turn out inconsistent (which happens only if
+the sequence is not a flip sequence of t0).
+*/
+inline Status compute_common_subdivision(const Intrinsic_triangulation& t0,
+                                         const std::vector<Intrinsic_triangulation::Index>& flip_sequence,
+                                         const std::vector<double>& final_lengths,
+                                         Common_subdivision& out, std::string* message = nullptr,
+                                         std::size_t euclidean_prefix = 0)
+{
+  typedef Intrinsic_triangulation Itr;
+  typedef Itr::Index Index;
+  const Index* seq = flip_sequence.data();
+  if(euclidean_prefix == 0)
+    return internal::subdivision_impl(t0, seq, flip_sequence.size(), Flip_rule::PTOLEMY, &final_lengths, out, message, nullptr);
+  out = Common_subdivision();
+  if(euclidean_prefix > flip_sequence.size()) {
+    if(message) *message = "compute_common_subdivision: a Euclidean prefix of " + std::to_string(euclidean_prefix) + " flips in a sequence of " +
+                           std::to_string(flip_sequence.size());
+    return Status::INVALID_PARAMETER;
+  }
+  if(final_lengths.size() != t0.number_of_edges())
+    return internal::subdivision_impl(t0, seq, 0, Flip_rule::PTOLEMY, &final_lengths, out, message, nullptr); // reports the size
+  // T0 x T0' (Euclidean), then T0' x T (Ptolemy)
+  Common_subdivision ov, cs;
+  internal::Subdivision_extra xo, xs;
+  Status s = internal::subdivision_impl(t0, seq, euclidean_prefix, Flip_rule::EUCLIDEAN, nullptr, ov, message, &xo);
+  if(s != Status::OK) return s;
+  Itr tp = ov.t;
+  for(Index e = 0; e < Index(tp.number_of_edges()); ++e) tp.set_length(e, ov.ptolemy_lengths[e]);
+  std::vector<Index> rest(flip_sequence.begin() + std::ptrdiff_t(euclidean_prefix), flip_sequence.end());
+  s = internal::subdivision_impl(tp, rest.data(), rest.size(), Flip_rule::PTOLEMY, &final_lengths, cs, message, &xs);
+  if(s != Status::OK) {
+    if(message) *message += " (after the Euclidean prefix)";
+    return s;
+  }
+  s = internal::refine_by_euclidean_overlay(t0, tp, ov, xo, cs, xs, out, message);
+  if(s != Status::OK) { out = Common_subdivision(); return s; }
+  out.t = cs.t;
+  out.ptolemy_lengths = cs.ptolemy_lengths;
+  out.intermediate = tp;
+  out.euclidean_prefix = euclidean_prefix;
+  out.max_strip_length_error = (std::max)(ov.max_strip_length_error, cs.max_strip_length_error);
+  out.max_scale_factor_spread = cs.max_scale_factor_spread;
+  const std::size_t nv = t0.number_of_vertices(), ne = t0.number_of_edges();
+  out.t0_vertex_map.resize(nv);
+  for(Index v = 0; v < Index(nv); ++v) out.t0_vertex_map[v] = v;
+  out.normal_coordinates.assign(ne, 0);
+  for(const Common_subdivision::Vertex& x : out.vertices)
+    if(x.t0_edge != Itr::null() && x.t_edge != Itr::null()) ++out.normal_coordinates[x.t_edge];
+  for(Index e = 0; e < Index(ne); ++e)
+    if(xs.shared[e] != Itr::null() && xo.shared[xs.shared[e]] != Itr::null()) out.normal_coordinates[e] = -1;
   if(message) message->clear();
   return Status::OK;
 }

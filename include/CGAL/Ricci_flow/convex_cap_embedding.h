@@ -59,6 +59,14 @@ The shape of the starting heights h = c g of `convex_cap_embedding()` (the Hessi
 h = 0, so the iteration cannot start there). The start must lie in the domain of generalized
 convex caps: the prisms exist and flips make every interior dihedral angle <= pi; for small c
 this asks g to be concave across the edges of some triangulation of the metric.
+
+The flips can get stuck at a reflex edge whose quad is not convex, as Lawson flips towards a
+weighted Delaunay triangulation do: a vertex, typically left by the flips in a sliver with
+three neighbours, lies below them. Such a vertex is then raised, by bisection, just enough that
+its edges become convex while its prisms still exist, and the flips go on (the edges of its
+link may now be flipped, which removes the sliver); at most 20 rounds, counted in
+`Cap_result::start_raised_vertices`. Raising a vertex makes the edges at it more convex
+whether their quads are convex or not.
 */
 enum class Cap_start
 {
@@ -99,8 +107,8 @@ struct Cap_settings
   /// the shape g of the start h = c g; if it fails (for every c) the other shape is tried
   Cap_start start = Cap_start::TORSION;
   /// the factor c of the start h = c g, in (0, 1) (then |h_i - h_j| < l_ij on every edge). If the
-  /// prisms at this start do not exist or flips cannot make the triangulation convex, c is halved
-  /// (at most 30 times)
+  /// prisms at this start do not exist or flips and vertex raising (see `Cap_start`) cannot make
+  /// the triangulation convex, c is halved (at most 30 times)
   double initial_height_factor = 0.5;
   /// optional warm start, one height per vertex of the triangulation (boundary entries are
   /// ignored and set to 0), for example the heights of a previous, nearby metric; used if it
@@ -139,14 +147,16 @@ dihedral angles are <= pi + `flip_angle_tolerance`, but its defects kappa are no
 struct Cap_result
 {
   /// `OK`, or: `WRONG_TOPOLOGY` (not a disk), `INVALID_PARAMETER` (lengths or settings),
-  /// `TRIANGLE_INEQUALITY_VIOLATED` (an input face), `TARGET_CURVATURE_OUT_OF_BOUNDS` (the
-  /// metric is not convex, or the boundary is not strictly convex; see `message`),
-  /// `NOT_CONVERGED`, `LINE_SEARCH_FAILED`, `TIME_LIMIT_REACHED`, `INTERRUPTED`, `OUT_OF_MEMORY`,
-  /// or a status of `layout_planar()` for the final planar layout
+  /// `TRIANGLE_INEQUALITY_VIOLATED` (an input face), `METRIC_NOT_CONVEX`,
+  /// `BOUNDARY_NOT_STRICTLY_CONVEX`, `NOT_CONVERGED`, `LINE_SEARCH_FAILED`, `SOLVER_FAILED`,
+  /// `TIME_LIMIT_REACHED`, `INTERRUPTED`, `OUT_OF_MEMORY`, or a status of `layout_planar()` for
+  /// the final planar layout
   Status status = Status::OK;
   std::string message;                     ///< `status_message(status)` with details
   std::size_t iterations = 0;              ///< accepted Newton (or gradient) steps, start-up excluded
   std::size_t start_attempts = 0;          ///< starting heights tried (1 if the first start was in the domain)
+  /// vertices raised during the start-up to free flips stuck at non-convex quads (see `Cap_start`)
+  std::size_t start_raised_vertices = 0;
   double max_defect = 0;                   ///< max over interior vertices of |kappa_i| at `heights`
   std::size_t flips = 0;                   ///< edge flips done (start-up included)
   double seconds = 0;                      ///< wall-clock time of the call
@@ -162,8 +172,8 @@ struct Cap_result
 namespace internal {
 
 // The statuses of the refusals, in one place (the package may later give them their own values).
-constexpr Status cap_status_metric_not_convex = Status::TARGET_CURVATURE_OUT_OF_BOUNDS;
-constexpr Status cap_status_boundary_not_strictly_convex = Status::TARGET_CURVATURE_OUT_OF_BOUNDS;
+constexpr Status cap_status_metric_not_convex = Status::METRIC_NOT_CONVEX;
+constexpr Status cap_status_boundary_not_strictly_convex = Status::BOUNDARY_NOT_STRICTLY_CONVEX;
 
 /// a generalized convex cap: triangulation, metric and heights, with the derived quantities
 struct Cap_state
@@ -271,11 +281,13 @@ inline double cap_flip_length(const Cap_state& s, Intrinsic_triangulation::Index
   return std::hypot(xk - xl, yk + yl);
 }
 
-/// flips interior edges with theta > pi + tol until none is left (prisms must be computed);
-/// false if a reflex edge cannot be flipped (non-convex quad in M, degree-2 vertex), a new prism
-/// does not exist, or the flip cap (10 flips per edge) is reached. With `stuck`, reflex edges
-/// with a non-convex quad are skipped and listed there (the result is then false if any remain).
-inline bool cap_make_convex(Cap_state& s, double tol, std::vector<Intrinsic_triangulation::Index>* stuck = nullptr)
+/// flips interior edges with theta > pi + tol until none is left (prisms must be computed).
+/// A reflex edge whose quad is not strictly convex in the metric cannot be flipped (the low
+/// vertex would have to leave the triangulation, as in Lawson flips for weighted Delaunay
+/// triangulations): it is kept, and listed in `stuck` (the reflex edges left at the end).
+/// Returns false on a hard failure: a flip that the data structure refuses (degree-2 vertex,
+/// self-folded quad), a new prism that does not exist, or the flip cap (10 flips per edge).
+inline bool cap_make_convex(Cap_state& s, double tol, std::vector<Intrinsic_triangulation::Index>& stuck)
 {
   typedef Intrinsic_triangulation Itr;
   typedef Itr::Index Index;
@@ -287,6 +299,7 @@ inline bool cap_make_convex(Cap_state& s, double tol, std::vector<Intrinsic_tria
   for(Index e = 0; e < Index(ne); ++e) push(e);
   const std::size_t cap = 10 * ne + 100;
   std::size_t done = 0;
+  stuck.clear();
   while(!queue.empty()) {
     const Index e = queue.front();
     queue.pop_front();
@@ -296,10 +309,7 @@ inline bool cap_make_convex(Cap_state& s, double tol, std::vector<Intrinsic_tria
     const Index g = s.tri.edge_halfedge(e), t = s.tri.twin(g);
     if(Itr::face(g) == Itr::face(t)) return false;
     const double l_kl = cap_flip_length(s, e);
-    if(!(l_kl > 0) || !std::isfinite(l_kl)) {
-      if(!stuck) return false;
-      continue;
-    }
+    if(!(l_kl > 0) || !std::isfinite(l_kl)) continue; // non-convex quad: kept (re-examined when a neighbour flips)
     if(!s.tri.flip_edge(e)) return false;
     s.len[e] = l_kl;
     ++done; ++s.flips;
@@ -309,12 +319,8 @@ inline bool cap_make_convex(Cap_state& s, double tol, std::vector<Intrinsic_tria
     push(s.tri.edge(Itr::next(g2))); push(s.tri.edge(Itr::prev(g2)));
     push(s.tri.edge(Itr::next(t2))); push(s.tri.edge(Itr::prev(t2)));
   }
-  if(stuck) {
-    stuck->clear();
-    for(Index e = 0; e < Index(ne); ++e)
-      if(!s.tri.is_boundary_edge(e) && s.theta(e) > pi + tol) stuck->push_back(e);
-    return stuck->empty();
-  }
+  for(Index e = 0; e < Index(ne); ++e)
+    if(!s.tri.is_boundary_edge(e) && s.theta(e) > pi + tol) stuck.push_back(e);
   return true;
 }
 
@@ -337,40 +343,83 @@ inline Intrinsic_triangulation::Index cap_reflex_end(const Cap_state& s, Intrins
   return Itr::null();
 }
 
-/// prisms, flips to convexity, curvatures: false if the heights are outside the domain of
-/// generalized convex caps reachable by flips from the current triangulation
+/// raises interior vertex v just enough that the interior edges at v get theta <= pi (its
+/// prisms recomputed); false (heights and prisms unchanged) if a prism around v would cease to
+/// exist first. Raising v makes the edges at v more convex whether their quads are convex or
+/// not (and the edges of its link less convex: they may then be flipped, which removes the
+/// sliver that held v below its neighbours).
+inline bool cap_raise_vertex(Cap_state& s, Intrinsic_triangulation::Index v)
+{
+  typedef Intrinsic_triangulation Itr;
+  typedef Itr::Index Index;
+  const double pi = 3.14159265358979323846;
+  std::vector<Index> out;
+  s.tri.for_each_outgoing(v, [&](Index h) { out.push_back(h); });
+  if(out.empty() || s.tri.is_boundary_vertex(v)) return false;
+  double lmin = std::numeric_limits<double>::infinity();
+  for(Index h : out) lmin = (std::min)(lmin, s.len[s.tri.edge(h)]);
+  const double h0 = s.h[v];
+  // max theta over the edges at v with h_v = h0 + d; +inf if a prism around v does not exist
+  auto theta_max = [&](double d) {
+    s.h[v] = h0 + d;
+    double m = -std::numeric_limits<double>::infinity();
+    for(Index h : out)
+      if(!s.compute_prism(Itr::face(h))) return std::numeric_limits<double>::infinity();
+    for(Index h : out) if(!s.tri.is_boundary_edge(s.tri.edge(h))) m = (std::max)(m, s.theta(s.tri.edge(h)));
+    return m;
+  };
+  auto restore = [&]() { theta_max(0); s.h[v] = h0; return false; };
+  double lo = 0, hi = 1e-9 * lmin, t = theta_max(hi);
+  while(t >= pi) {
+    if(t == std::numeric_limits<double>::infinity() || hi > lmin) return restore();
+    lo = hi; hi *= 2; t = theta_max(hi);
+  }
+  for(int k = 0; k < 60 && hi - lo > 1e-3 * hi; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    const double tm = theta_max(mid);
+    if(tm == std::numeric_limits<double>::infinity()) return restore(); // not monotone: give up
+    if(tm < pi) hi = mid; else lo = mid;
+  }
+  return theta_max(hi) < pi || restore();
+}
+
+/// prisms, flips to convexity, curvatures: false if a prism does not exist, the flips fail or
+/// reflex edges with non-convex quads remain (the heights are outside the domain of generalized
+/// convex caps reachable by flips from the current triangulation)
 inline bool cap_evaluate(Cap_state& s, double flip_tol)
 {
   if(!s.compute_prisms()) return false;
-  if(!cap_make_convex(s, flip_tol)) return false;
+  std::vector<Intrinsic_triangulation::Index> stuck;
+  if(!cap_make_convex(s, flip_tol, stuck) || !stuck.empty()) return false;
   s.compute_curvatures();
   return std::isfinite(s.S);
 }
 
-/// the Hessian d kappa_i / d h_j restricted to the unknowns (interior vertices), negated (so
-/// positive semidefinite on convex caps), lower triangle, with `shift` added to the diagonal
+/// the Hessian d kappa_i / d h_j restricted to the unknowns (interior vertices), negated, lower
+/// triangle, with `shift` added to the diagonal. -H is the weighted Laplacian with the edge
+/// weights w_ij = l_ij (cot alpha_ij + cot alpha'_ij) / lbar_ij^2 (boundary edges: one prism;
+/// their boundary ends are not unknowns), positive exactly on the edges with theta_ij < pi: so
+/// -H is positive semidefinite on convex caps.
 inline void cap_negative_hessian(const Cap_state& s, const std::vector<Intrinsic_triangulation::Index>& unknown,
                                  std::size_t n, double shift, Eigen::SparseMatrix<double>& A)
 {
   typedef Intrinsic_triangulation::Index Index;
   const Index none = Intrinsic_triangulation::null();
+  // per edge: q = d omega_a / d h_b summed over its prisms (= -w)
+  std::vector<double> q(s.tri.number_of_edges(), 0.0);
+  for(Index f = 0; f < Index(s.tri.number_of_faces()); ++f)
+    for(int k = 0; k < 3; ++k) q[s.tri.edge(3 * f + Index(k))] += s.prism[f].d_omega[k];
   std::vector<Eigen::Triplet<double> > trip;
-  trip.reserve(9 * s.tri.number_of_faces() + n);
-  for(Index f = 0; f < Index(s.tri.number_of_faces()); ++f) {
-    const Prism& p = s.prism[f];
-    for(int k = 0; k < 3; ++k) {
-      // edge k joins corners a = k and b = k+1: d omega_a/d h_b = d omega_b/d h_a = q,
-      // d omega_a/d h_a gets -q, and kappa = 2 pi - omega; -H collects +d omega
-      const Index a = unknown[s.tri.origin(3 * f + Index(k))];
-      const Index b = unknown[s.tri.origin(3 * f + Index((k + 1) % 3))];
-      const double q = p.d_omega[k];
-      if(a != none) trip.emplace_back(int(a), int(a), -q);
-      if(b != none) trip.emplace_back(int(b), int(b), -q);
-      if(a != none && b != none) {
-        if(a == b) trip.emplace_back(int(a), int(a), 2 * q);
-        else trip.emplace_back(int((std::max)(a, b)), int((std::min)(a, b)), q);
-      }
-    }
+  trip.reserve(3 * s.tri.number_of_edges() + n);
+  for(Index e = 0; e < Index(s.tri.number_of_edges()); ++e) {
+    // kappa = 2 pi - omega, so -H collects +d omega: -H += w (e_a - e_b)(e_a - e_b)^T, w = -q
+    const Index g = s.tri.edge_halfedge(e);
+    const Index a = unknown[s.tri.origin(g)], b = unknown[s.tri.target(g)];
+    const double w = q[e];
+    if(a == b) continue; // a loop: (e_a - e_a) = 0 (and boundary-boundary edges have no unknown)
+    if(a != none) trip.emplace_back(int(a), int(a), -w);
+    if(b != none) trip.emplace_back(int(b), int(b), -w);
+    if(a != none && b != none) trip.emplace_back(int((std::max)(a, b)), int((std::min)(a, b)), w);
   }
   for(std::size_t i = 0; i < n; ++i) trip.emplace_back(int(i), int(i), shift);
   A.resize(Eigen::Index(n), Eigen::Index(n));
@@ -560,35 +609,36 @@ inline Cap_result convex_cap_embedding(const Intrinsic_triangulation& itr, const
     cur.len = lengths;
     bool started = false;
     // A start is accepted when its prisms exist and flips make it convex. Flipping can get stuck
-    // at a reflex edge whose quad is not convex (as Lawson flips for weighted Delaunay
-    // triangulations do: the low vertex would have to leave the triangulation); then that vertex
-    // is raised by a tenth of the edge's length times the slope scale and the flips are resumed
-    // (at most 30 rounds).
-    auto try_start = [&](const std::vector<double>& h0, double slope_scale) {
+    // at reflex edges whose quads are not convex (as Lawson flips for weighted Delaunay
+    // triangulations do: a vertex sits below its neighbours, typically in a sliver made by the
+    // flips, and would have to leave the triangulation). Then that vertex is raised just enough
+    // that its edges become convex, if its prisms allow (cap_raise_vertex), and the flips go on
+    // (at most 20 rounds).
+    auto try_start = [&](const std::vector<double>& h0) {
       internal::Cap_state s;
       s.tri = itr; s.len = lengths; s.h = h0;
       for(Index v = 0; v < Index(nv); ++v) if(itr.is_boundary_vertex(v)) s.h[v] = 0;
       ++r.start_attempts;
+      std::size_t raised = 0;
       bool ok = s.compute_prisms();
       std::vector<Index> stuck;
-      for(int round = 0; ok && round <= 30; ++round) {
-        if(internal::cap_make_convex(s, settings.flip_angle_tolerance, &stuck)) break;
-        if(stuck.empty() || round == 30) { ok = false; break; }
-        std::vector<char> raised(nv, 0);
+      for(int round = 0; ok; ++round) {
+        if(!internal::cap_make_convex(s, settings.flip_angle_tolerance, stuck)) { ok = false; break; }
+        if(stuck.empty()) break;
+        if(round == 20) { ok = false; break; }
         for(Index e : stuck) {
+          if(!(s.theta(e) > pi + settings.flip_angle_tolerance)) continue; // fixed by an earlier raise
           const Index v = internal::cap_reflex_end(s, e);
-          if(v == Itr::null() || s.tri.is_boundary_vertex(v) || raised[v]) continue;
-          raised[v] = 1;
-          s.h[v] += 0.1 * slope_scale * s.len[e];
+          if(v == Itr::null() || !internal::cap_raise_vertex(s, v)) { ok = false; break; }
+          ++raised;
         }
-        ok = s.compute_prisms();
       }
       if(ok) { s.compute_curvatures(); ok = std::isfinite(s.S); }
       r.flips += s.flips;
-      if(ok) { s.flips = 0; cur = std::move(s); }
+      if(ok) { s.flips = 0; cur = std::move(s); r.start_raised_vertices = raised; }
       return ok;
     };
-    if(!settings.initial_heights.empty()) started = try_start(settings.initial_heights, settings.initial_height_factor);
+    if(!settings.initial_heights.empty()) started = try_start(settings.initial_heights);
     for(int pass = 0; pass < 2 && !started; ++pass) {
       const bool torsion = (settings.start == Cap_start::TORSION) == (pass == 0);
       const std::vector<double> g = torsion ? internal::cap_torsion_shape(itr, lengths)
@@ -598,7 +648,7 @@ inline Cap_result convex_cap_embedding(const Intrinsic_triangulation& itr, const
       for(int attempt = 0; attempt <= 30 && !started; ++attempt, c *= 0.5) {
         std::vector<double> h0(nv);
         for(Index v = 0; v < Index(nv); ++v) h0[v] = c * g[v];
-        started = try_start(h0, c);
+        started = try_start(h0);
       }
     }
     if(!started)
