@@ -96,6 +96,11 @@ const char* const usage_text =
   "                         of the current metric (Ptolemy flips); boundary edges never flip. The\n"
   "                         OBJ keeps the input faces with the intrinsic layout's vertex positions;\n"
   "                         the report counts the input faces that fold (input_faces_flipped)\n"
+  "  --subdivision          also write the common subdivision of the input and the flipped\n"
+  "                         intrinsic triangulation, <OUT stem>_subdivision.obj: every input face\n"
+  "                         cut along the intrinsic edges, positions on the input surface, texture\n"
+  "                         coordinates in the intrinsic layout (exact texture mapping; its\n"
+  "                         triangles do not fold where the intrinsic layout is injective)\n"
   "  --repair               if the faces are not consistently oriented, re-orient them (the\n"
   "                         repair is recorded in the report); nothing else is ever repaired\n"
   "  --reject-unreferenced  refuse vertices used by no face (UNREFERENCED_VERTICES); by default\n"
@@ -115,7 +120,7 @@ const char* const short_usage =
   "usage: ricci_flow disk INPUT [--boundary free|circle|polygon|mixed] [--corners FILE]\n"
   "                  [--scale FILE] [--cones FILE] [--solver newton|gradient]\n"
   "                  [--tolerance T] [--max-iterations N] [--time-step DT] [--max-seconds S]\n"
-  "                  [--flips on|off] [--repair] [--reject-unreferenced] [-o OUT.obj]\n"
+  "                  [--flips on|off] [--subdivision] [--repair] [--reject-unreferenced] [-o OUT.obj]\n"
   "                  [--report REPORT.json] [--quiet]\n"
   "       ricci_flow --help | --version\n";
 
@@ -143,6 +148,7 @@ struct Options
   double time_step = 0.5;
   double max_seconds = std::numeric_limits<double>::infinity();
   bool flips = true;
+  bool subdivision = false;
   bool repair = false;
   bool reject_unreferenced = false;
   bool quiet = false;
@@ -267,6 +273,7 @@ bool parse_command_line(int argc, char** argv, Options& o)
       if(v != "on" && v != "off") throw Usage_error{"unknown --flips '" + v + "' (use on or off)"};
       o.flips = v == "on";
     }
+    else if(name == "--subdivision") { flag(); o.subdivision = true; }
     else if(name == "--repair") { flag(); o.repair = true; }
     else if(name == "--reject-unreferenced") { flag(); o.reject_unreferenced = true; }
     else if(name == "--quiet") { flag(); o.quiet = true; }
@@ -617,6 +624,8 @@ struct Run_state
   RF::Layout_result layout;
   std::size_t input_faces_flipped = 0;
   std::size_t cones = 0;
+  std::string subdivision_path;        // set when --subdivision was written
+  std::size_t subdivision_triangles = 0, subdivision_faces_flipped = 0;
   std::vector<std::string> repairs;
   bool output_written = false;
 };
@@ -668,6 +677,15 @@ std::string report_text(const Run_state& s)
   repair.set("applied", applied_marker); // replaced by an array of strings below
   o.set("repair", repair);
   if(s.output_written) o.set("output", s.output_path); else o.set_null("output");
+  if(!s.subdivision_path.empty()) {
+    o.set("subdivision", s.subdivision_path);
+    o.set("subdivision_triangles", s.subdivision_triangles);
+    o.set("subdivision_faces_flipped", s.subdivision_faces_flipped);
+  } else {
+    o.set_null("subdivision");
+    o.set_null("subdivision_triangles");
+    o.set_null("subdivision_faces_flipped");
+  }
 
   std::string text = o.str(2);
   std::string list = "[";
@@ -840,6 +858,7 @@ int run_disk(Run_state& s)
   settings.max_iterations = o.max_iterations;
   settings.max_seconds = o.max_seconds;
   settings.flips = o.flips;
+  settings.record_flips = o.subdivision;
   settings.time_step = o.time_step;
   RF::Flow_callbacks callbacks;
   bool printed_progress = false;
@@ -878,6 +897,35 @@ int run_disk(Run_state& s)
   if(!pr)
     return fail(s, pr.status, pr.message);
 
+  // the common subdivision (computed before anything is written: a failure leaves no output)
+  std::vector<std::array<double, 3> > sub_points;
+  std::vector<std::array<std::size_t, 3> > sub_triangles, sub_uv_index;
+  std::vector<std::array<double, 2> > sub_uvs;
+  if(o.subdivision) {
+    RF::Common_subdivision cs;
+    std::string message;
+    const RF::Status ss = RF::compute_common_subdivision(itr, pr.flip_sequence, pr.lengths, cs, &message, pr.euclidean_flips);
+    if(ss != RF::Status::OK)
+      return fail(s, ss, std::string(RF::status_message(ss)) + " (common subdivision: " + message + ")");
+    sub_points = RF::subdivision_vertex_points(itr, cs, soup.points);
+    const std::vector<std::vector<std::array<double, 2> > > puv = RF::subdivision_polygon_uv(cs, pr.corner_uv);
+    // each convex polygon as a fan of triangles; its corners have uv indices of their own (seams)
+    for(std::size_t p = 0; p < cs.polygons.size(); ++p) {
+      const std::vector<RF::Intrinsic_triangulation::Index>& pv = cs.polygons[p].vertices;
+      const std::size_t base = sub_uvs.size();
+      sub_uvs.insert(sub_uvs.end(), puv[p].begin(), puv[p].end());
+      for(std::size_t c = 1; c + 1 < pv.size(); ++c) {
+        sub_triangles.push_back({{std::size_t(pv[0]), std::size_t(pv[c]), std::size_t(pv[c + 1])}});
+        sub_uv_index.push_back({{base, base + c, base + c + 1}});
+      }
+    }
+    std::vector<std::array<double, 2> > corners; // three per triangle, for the exact orientation test
+    corners.reserve(3 * sub_triangles.size());
+    for(const auto& t : sub_uv_index) for(std::size_t k : t) corners.push_back(sub_uvs[k]);
+    s.subdivision_faces_flipped = RF::internal::count_non_positive_faces(corners, sub_triangles.size());
+    s.subdivision_triangles = sub_triangles.size();
+  }
+
   // OBJ: input vertices and faces in input order
   typedef RF::Intrinsic_triangulation::Index Index;
   std::vector<std::array<std::size_t, 3> > triangles(soup.polygons.size());
@@ -902,6 +950,19 @@ int run_disk(Run_state& s)
     return fail(s, ws, std::string(RF::status_message(ws)) + " (" + s.output_path + ")");
   s.output_written = true;
   if(!o.quiet) std::printf("wrote %s\n", s.output_path.c_str());
+  if(o.subdivision) {
+    const std::string stem = ends_with(lower(s.output_path), ".obj") ? s.output_path.substr(0, s.output_path.size() - 4) : s.output_path;
+    const std::string path = stem + "_subdivision.obj";
+    const RF::Status ss = RF::IO::write_textured_obj(path, sub_points, sub_triangles, sub_uvs, sub_uv_index,
+                                                     header + "\ncommon subdivision of the input and the intrinsic triangulation");
+    if(ss != RF::Status::OK) {
+      std::remove(s.output_path.c_str());
+      s.output_written = false;
+      return fail(s, ss, std::string(RF::status_message(ss)) + " (" + path + ")");
+    }
+    s.subdivision_path = path;
+    if(!o.quiet) std::printf("wrote %s\n", path.c_str());
+  }
   s.status = "OK";
   s.message = RF::status_message(RF::Status::OK);
   if(!write_report(s)) {

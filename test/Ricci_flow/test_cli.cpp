@@ -1938,6 +1938,48 @@ void test_flips(const Mesh& nef)
       }
     RF_CHECK_MSG(worst <= 1e-9, "flips " + name + ": boundary lengths kept, " + num(worst));
   }
+  // --subdivision: the common subdivision tiles the input surface (total 3D area), its texture
+  // triangles are all positively oriented (exact) and tile the layout (total uv area = that of
+  // the input OBJ's triangles, which do not fold here)
+  auto area3 = [](const P3& a, const P3& b, const P3& c) {
+    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] }, v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+    const double x = u[1] * v[2] - u[2] * v[1], y = u[2] * v[0] - u[0] * v[2], z = u[0] * v[1] - u[1] * v[0];
+    return 0.5 * std::sqrt(x * x + y * y + z * z);
+  };
+  auto area2 = [](const P2& a, const P2& b, const P2& c) { return 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])); };
+  auto check_subdivision = [&](const std::string& input, const std::string& name, const std::vector<std::string>& extra) {
+    std::vector<std::string> args = {"disk", input, "--subdivision", "-o", tmp("flips/" + name + ".obj")};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const Run r = run(args);
+    RF_CHECK_MSG(r.exited && r.code == 0, "subdivision " + name + ": " + describe(r));
+    bool ok = false;
+    const Json j = load_report(tmp("flips/" + name + "_report.json"), ok, "subdivision " + name);
+    if(!ok) return;
+    RF_CHECK_MSG(str_of(j, "subdivision") == tmp("flips/" + name + "_subdivision.obj"), "subdivision " + name + ": path in the report");
+    const Obj in = read_obj(tmp("flips/" + name + ".obj")), sub = read_obj(tmp("flips/" + name + "_subdivision.obj"));
+    RF_CHECK_MSG(in.parsed && sub.parsed && sub.textured_faces, "subdivision " + name + ": both OBJ files parse");
+    if(!in.parsed || !sub.parsed) return;
+    RF_CHECK_MSG(double(sub.f.size()) == num_of(j, "subdivision_triangles") && sub.f.size() >= in.f.size(),
+                 "subdivision " + name + ": triangle count");
+    double a_in = 0, a_sub = 0, uv_in = 0, uv_sub = 0;
+    std::size_t folded = 0;
+    for(std::size_t f = 0; f < in.f.size(); ++f) {
+      a_in += area3(in.v[in.f[f][0]], in.v[in.f[f][1]], in.v[in.f[f][2]]);
+      uv_in += area2(in.vt[in.ft[f][0]], in.vt[in.ft[f][1]], in.vt[in.ft[f][2]]);
+    }
+    for(std::size_t f = 0; f < sub.f.size(); ++f) {
+      a_sub += area3(sub.v[sub.f[f][0]], sub.v[sub.f[f][1]], sub.v[sub.f[f][2]]);
+      uv_sub += area2(sub.vt[sub.ft[f][0]], sub.vt[sub.ft[f][1]], sub.vt[sub.ft[f][2]]);
+      if(CGAL::orientation(K::Point_2(sub.vt[sub.ft[f][0]][0], sub.vt[sub.ft[f][0]][1]), K::Point_2(sub.vt[sub.ft[f][1]][0], sub.vt[sub.ft[f][1]][1]),
+                           K::Point_2(sub.vt[sub.ft[f][2]][0], sub.vt[sub.ft[f][2]][1])) != CGAL::POSITIVE) ++folded;
+    }
+    RF_CHECK_MSG(folded == 0 && num_of(j, "subdivision_faces_flipped") == 0, "subdivision " + name + ": no folded texture triangle");
+    RF_CHECK_MSG(std::abs(a_sub - a_in) <= 1e-9 * a_in, "subdivision " + name + ": it tiles the input surface, area " + num(a_sub) + " vs " + num(a_in));
+    if(num_of(j, "input_faces_flipped") == 0)
+      RF_CHECK_MSG(std::abs(uv_sub - uv_in) <= 1e-9 * uv_in, "subdivision " + name + ": it tiles the layout, uv area " + num(uv_sub) + " vs " + num(uv_in));
+  };
+  check_subdivision(nefertiti, "sub_nefertiti", {});
+  check_subdivision(nefertiti, "sub_nefertiti_circle", {"--boundary", "circle"});
   const Run bad = run({"disk", nefertiti, "--flips", "maybe"});
   RF_CHECK_MSG(bad.exited && bad.code == 2 && bad.err.find("--flips") != std::string::npos, "--flips maybe: a usage error");
   const std::string dir = ricci_flow_test::shared_meshes();
@@ -1948,6 +1990,7 @@ void test_flips(const Mesh& nef)
   bool ok = false;
   Json j = load_report(tmp("flips/devil_off_report.json"), ok, "devil off");
   if(ok) RF_CHECK_MSG(str_of(j, "status") == "TRIANGLE_INEQUALITY_VIOLATED", "devil --flips off: " + str_of(j, "status"));
+  check_subdivision(devil, "sub_devil", {});
   const Run on = run({"disk", devil, "-o", tmp("flips/devil_on.obj")});
   RF_CHECK_MSG(on.exited && on.code == 0, "devil (flips on by default): " + describe(on));
   j = load_report(tmp("flips/devil_on_report.json"), ok, "devil on");

@@ -52,6 +52,10 @@ struct Parameterization_result
   /// the flips changed the triangulation.
   std::size_t input_faces_flipped = 0;
   std::vector<Intrinsic_triangulation::Index> cones; ///< interior vertices with a non-zero target, cut to the boundary
+  /// with `Flow_settings::record_flips`: the flow's flips (`Flow_geometry::flip_sequence`), which
+  /// turn the input triangulation into `triangulation`; for `compute_common_subdivision()`
+  std::vector<Intrinsic_triangulation::Index> flip_sequence;
+  std::size_t euclidean_flips = 0; ///< the Euclidean prefix of `flip_sequence` (`Flow_geometry::euclidean_flips`)
   explicit operator bool() const { return status == Status::OK; } ///< `status == Status::OK`
 };
 
@@ -273,6 +277,8 @@ inline Parameterization_result ricci_flow_parameterization(const Intrinsic_trian
   r.triangulation = std::move(g.triangulation);
   r.lengths = std::move(g.lengths);
   r.input_edge = std::move(g.input_edge);
+  r.flip_sequence = std::move(g.flip_sequence);
+  r.euclidean_flips = g.euclidean_flips;
   const Intrinsic_triangulation& T = r.triangulation;
   for(Index v = 0; v < Index(itr.number_of_vertices()); ++v)
     if(!itr.is_boundary_vertex(v) && target.kind[v] == Flow_target::Kind::CURVATURE && target.value[v] != 0.0)
