@@ -18,6 +18,9 @@
 #include <CGAL/Ricci_flow/IO/read_polygon_soup.h>
 #include <CGAL/Ricci_flow/IO/write_textured_obj.h>
 
+#include "cap_commands.h"
+#include "cli_common.h"
+
 #include <algorithm>
 #include <array>
 #include <cerrno>
@@ -46,16 +49,28 @@ namespace RF = CGAL::Ricci_flow;
 
 namespace {
 
-const char* const program_version = "0.1.0";
-const char* const default_output_directory = "ricci_flow_output";
+const char* const program_version = ricci_flow_cli::program_version();
+const char* const default_output_directory = ricci_flow_cli::default_output_directory();
 
-typedef std::chrono::steady_clock Clock;
+using ricci_flow_cli::Clock;
+using ricci_flow_cli::Usage_error;
+using ricci_flow_cli::ends_with;
+using ricci_flow_cli::lower;
+using ricci_flow_cli::make_parent_directories;
+using ricci_flow_cli::parse_positive_double;
+using ricci_flow_cli::parse_positive_integer;
+using ricci_flow_cli::same_file;
+using ricci_flow_cli::seconds_since;
+using ricci_flow_cli::stem_of;
+using ricci_flow_cli::without_extension;
 
 // ------------------------------------------------------------------------------------------------
 // usage
 
 const char* const usage_text =
   "usage: ricci_flow disk INPUT [options]\n"
+  "       ricci_flow cap INPUT [--flow [EPS]] [-o OUT.obj] [--report R.json]   (ricci_flow cap --help)\n"
+  "       ricci_flow deform INPUT [--frames N] [-o DIR]                          (ricci_flow deform --help)\n"
   "       ricci_flow --help | --version\n"
   "\n"
   "Flat conformal map of a topological disk (one component, one boundary loop, genus 0) by\n"
@@ -96,6 +111,15 @@ const char* const usage_text =
   "                         of the current metric (Ptolemy flips); boundary edges never flip. The\n"
   "                         OBJ keeps the input faces with the intrinsic layout's vertex positions;\n"
   "                         the report counts the input faces that fold (input_faces_flipped)\n"
+  "  --boundary-flips on|off\n"
+  "                         with --flips on: let flips cross the boundary, through the symmetric\n"
+  "                         double of the disk (default off; not with --boundary circle). Boundary\n"
+  "                         edges that a flip crossed get the length of the final metric\n"
+  "  --mollify EPS          intrinsic mollification of a degenerate input (zero-length edges,\n"
+  "                         collinear triangles, which are refused otherwise): every edge length\n"
+  "                         grows by the smallest delta that gives every triangle inequality a\n"
+  "                         margin of EPS times the mean edge length (EPS in (0, 1); the report\n"
+  "                         gives mollified_edges and mollification_delta); off by default\n"
   "  --subdivision          also write the common subdivision of the input and the flipped\n"
   "                         intrinsic triangulation, <OUT stem>_subdivision.obj: every input face\n"
   "                         cut along the intrinsic edges, positions on the input surface, texture\n"
@@ -120,14 +144,12 @@ const char* const short_usage =
   "usage: ricci_flow disk INPUT [--boundary free|circle|polygon|mixed] [--corners FILE]\n"
   "                  [--scale FILE] [--cones FILE] [--solver newton|gradient]\n"
   "                  [--tolerance T] [--max-iterations N] [--time-step DT] [--max-seconds S]\n"
-  "                  [--flips on|off] [--subdivision] [--repair] [--reject-unreferenced] [-o OUT.obj]\n"
+  "                  [--flips on|off] [--boundary-flips on|off] [--subdivision] [--mollify EPS] [--repair]\n"
+  "                  [--reject-unreferenced] [-o OUT.obj]\n"
   "                  [--report REPORT.json] [--quiet]\n"
+  "       ricci_flow cap INPUT [--flow [EPS]] [-o OUT.obj] [--report R.json]\n"
+  "       ricci_flow deform INPUT [--frames N] [-o DIR]\n"
   "       ricci_flow --help | --version\n";
-
-struct Usage_error
-{
-  std::string message;
-};
 
 // ------------------------------------------------------------------------------------------------
 // command line
@@ -149,41 +171,14 @@ struct Options
   double max_seconds = std::numeric_limits<double>::infinity();
   bool flips = true;
   bool subdivision = false;
+  bool boundary_flips = false;
+  double mollify = 0;
   bool repair = false;
   bool reject_unreferenced = false;
   bool quiet = false;
   std::string output;
   std::string report;
 };
-
-bool parse_positive_double(const std::string& s, double& value)
-{
-  if(s.empty() || std::isspace(static_cast<unsigned char>(s[0])))
-    return false;
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if(end == s.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(v) || !(v > 0))
-    return false;
-  value = v;
-  return true;
-}
-
-bool parse_positive_integer(const std::string& s, std::size_t& value)
-{
-  if(s.empty() || s.size() > 18)
-    return false;
-  std::size_t v = 0;
-  for(char c : s) {
-    if(c < '0' || c > '9')
-      return false;
-    v = 10 * v + std::size_t(c - '0');
-  }
-  if(v == 0)
-    return false;
-  value = v;
-  return true;
-}
 
 /// parses argv; returns false if the program should stop with exit code 0 (help, version)
 bool parse_command_line(int argc, char** argv, Options& o)
@@ -200,7 +195,7 @@ bool parse_command_line(int argc, char** argv, Options& o)
     return false;
   }
   if(cmd != "disk")
-    throw Usage_error{"unknown subcommand '" + cmd + "' (the only subcommand is 'disk')"};
+    throw Usage_error{"unknown subcommand '" + cmd + "' (use disk, cap or deform)"};
 
   bool have_input = false;
   bool options_done = false;
@@ -274,6 +269,16 @@ bool parse_command_line(int argc, char** argv, Options& o)
       o.flips = v == "on";
     }
     else if(name == "--subdivision") { flag(); o.subdivision = true; }
+    else if(name == "--boundary-flips") {
+      const std::string v = value();
+      if(v != "on" && v != "off") throw Usage_error{"unknown --boundary-flips '" + v + "' (use on or off)"};
+      o.boundary_flips = v == "on";
+    }
+    else if(name == "--mollify") {
+      const std::string v = value();
+      if(!parse_positive_double(v, o.mollify) || !(o.mollify < 1))
+        throw Usage_error{"--mollify needs a number in (0, 1), got '" + v + "'"};
+    }
     else if(name == "--repair") { flag(); o.repair = true; }
     else if(name == "--reject-unreferenced") { flag(); o.reject_unreferenced = true; }
     else if(name == "--quiet") { flag(); o.quiet = true; }
@@ -294,6 +299,10 @@ bool parse_command_line(int argc, char** argv, Options& o)
     throw Usage_error{"--boundary polygon needs --corners FILE"};
   if(o.has_corners && o.boundary != "polygon")
     throw Usage_error{"--corners is only read with --boundary polygon"};
+  if(o.boundary_flips && !o.flips)
+    throw Usage_error{"--boundary-flips on needs --flips on"};
+  if(o.boundary_flips && o.subdivision)
+    throw Usage_error{"--subdivision is not available with --boundary-flips on yet (the subdivision of a cut double)"};
   if(o.boundary == "mixed" && !o.has_scale)
     throw Usage_error{"--boundary mixed needs --scale FILE"};
   if(o.has_scale && o.boundary != "mixed")
@@ -303,77 +312,6 @@ bool parse_command_line(int argc, char** argv, Options& o)
 
 // ------------------------------------------------------------------------------------------------
 // paths
-
-std::string lower(std::string s)
-{
-  for(char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-bool ends_with(const std::string& s, const std::string& suffix)
-{
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-/// the file name of `path` without directories, without `.gz` and without its mesh extension
-std::string stem_of(const std::string& path)
-{
-  std::string name = path;
-  while(!name.empty() && name.back() == '/') name.pop_back();
-  const std::size_t slash = name.rfind('/');
-  if(slash != std::string::npos) name = name.substr(slash + 1);
-  if(ends_with(lower(name), ".gz")) name.resize(name.size() - 3);
-  const std::size_t dot = name.rfind('.');
-  if(dot != std::string::npos && dot > 0) name.resize(dot);
-  if(name.empty() || name == "." || name == "..") name = "mesh";
-  return name;
-}
-
-/// `path` without the extension of its file name (`out/map.obj` -> `out/map`; `out.d/map` stays)
-std::string without_extension(const std::string& path)
-{
-  const std::size_t slash = path.rfind('/');
-  const std::size_t name = (slash == std::string::npos) ? 0 : slash + 1;
-  const std::size_t dot = path.rfind('.');
-  if(dot != std::string::npos && dot > name) return path.substr(0, dot);
-  return path;
-}
-
-/// true if `a` and `b` name the same file: equal strings, or both exist and are one inode
-bool same_file(const std::string& a, const std::string& b)
-{
-  if(a == b) return true;
-  struct stat sa, sb;
-  return stat(a.c_str(), &sa) == 0 && stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
-}
-
-/// creates the directories leading to the file `path` (like `mkdir -p`); false, with `error` set,
-/// if one of them cannot be created (for example a component is a regular file)
-bool make_parent_directories(const std::string& path, std::string& error)
-{
-  const std::size_t slash = path.rfind('/');
-  if(slash == std::string::npos || slash == 0) return true; // the current directory, or "/"
-  const std::string dir = path.substr(0, slash);
-  // every prefix ending before a '/', and the directory itself
-  for(std::size_t at = 1; at <= dir.size(); ++at) {
-    if(at < dir.size() && dir[at] != '/') continue;
-    if(dir[at - 1] == '/') continue; // repeated slashes
-    const std::string prefix = dir.substr(0, at);
-    struct stat st;
-    if(stat(prefix.c_str(), &st) == 0) {
-      if(S_ISDIR(st.st_mode)) continue;
-      error = "cannot create directory '" + dir + "': '" + prefix + "' exists and is not a directory";
-      return false;
-    }
-    if(mkdir(prefix.c_str(), 0777) != 0) {
-      const int e = errno;
-      if(e == EEXIST && stat(prefix.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) continue; // made meanwhile
-      error = "cannot create directory '" + prefix + "': " + std::strerror(e);
-      return false;
-    }
-  }
-  return true;
-}
 
 // ------------------------------------------------------------------------------------------------
 // repair: consistent re-orientation
@@ -630,11 +568,6 @@ struct Run_state
   bool output_written = false;
 };
 
-double seconds_since(Clock::time_point t)
-{
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
-
 std::string report_text(const Run_state& s)
 {
   using RF::IO::Json_object;
@@ -656,6 +589,9 @@ std::string report_text(const Run_state& s)
   o.set("linear_solves", s.flow.linear_solves);
   o.set("flips_enabled", s.options.flips);
   o.set("flips", s.flow.flips);
+  o.set("boundary_flips", s.options.boundary_flips);
+  o.set("mollified_edges", s.flow.mollified_edges);
+  o.set("mollification_delta", s.flow.mollification_delta);
   o.set("max_curvature_error", s.flow.max_curvature_error); // NaN (not computed) -> null
   o.set("seconds_total", seconds_since(s.start));
   o.set("seconds_flow", s.flow.seconds);
@@ -810,6 +746,7 @@ int run_disk(Run_state& s)
   RF::Input_check_options check_options;
   check_options.allow_unreferenced_vertices = !o.reject_unreferenced;
   check_options.allow_multiple_components = false;
+  check_options.allow_degenerate_triangles = o.mollify > 0;
   RF::Intrinsic_triangulation itr;
   RF::Input_report in = RF::make_intrinsic_triangulation(soup, itr, check_options);
   if(o.repair && in.status == RF::Status::INCONSISTENT_ORIENTATION) {
@@ -859,6 +796,8 @@ int run_disk(Run_state& s)
   settings.max_seconds = o.max_seconds;
   settings.flips = o.flips;
   settings.record_flips = o.subdivision;
+  settings.mollification = o.mollify;
+  settings.symmetric_double = o.boundary_flips;
   settings.time_step = o.time_step;
   RF::Flow_callbacks callbacks;
   bool printed_progress = false;
@@ -992,6 +931,8 @@ int main(int argc, char** argv)
   // output to a closed pipe (`ricci_flow ... | head -1`) fails the write instead of killing the program
   std::signal(SIGPIPE, SIG_IGN);
 #endif
+  if(argc >= 2 && std::strcmp(argv[1], "cap") == 0) return run_cap_command(argc - 1, argv + 1);
+  if(argc >= 2 && std::strcmp(argv[1], "deform") == 0) return run_deform_command(argc - 1, argv + 1);
   std::unique_ptr<Run_state> state;
   auto report_exception = [&state](const char* status, const std::string& message) {
     std::fprintf(stderr, "ricci_flow: %s: %s\n", status, message.c_str());

@@ -1,7 +1,7 @@
 # Test suite: a few executables (CGAL templates compile slowly), each a plain main() that prints
 # "N passed, M failed" and returns non-zero on failure. Tests run from the repository root, so the
 # shared corpus is found at ../shared/meshes when it exists (tests that need it skip otherwise).
-set(RICCI_FLOW_TESTS test_io test_input_checks test_flow test_layout test_riemann_map test_flips test_convex_cap test_common_subdivision)
+set(RICCI_FLOW_TESTS test_io test_input_checks test_flow test_layout test_riemann_map test_flips test_convex_cap test_common_subdivision test_symmetric_double)
 foreach(t ${RICCI_FLOW_TESTS})
   add_executable(${t} ${t}.cpp)
   target_link_libraries(${t} PRIVATE Ricci_flow_programs)
@@ -19,6 +19,13 @@ if(TARGET ricci_flow)
     RICCI_FLOW_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/Ricci_flow/data"
     RICCI_FLOW_PROGRAM="$<TARGET_FILE:ricci_flow>")
   add_test(NAME test_cli COMMAND test_cli WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  add_executable(test_cap_commands test_cap_commands.cpp)
+  target_link_libraries(test_cap_commands PRIVATE Ricci_flow_programs)
+  target_include_directories(test_cap_commands PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_compile_definitions(test_cap_commands PRIVATE
+    RICCI_FLOW_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/Ricci_flow/data"
+    RICCI_FLOW_PROGRAM="$<TARGET_FILE:ricci_flow>")
+  add_test(NAME test_cap_commands COMMAND test_cap_commands WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
 
 # The package as a user's project sees it: find_package after cmake --install, and add_subdirectory

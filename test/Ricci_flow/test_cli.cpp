@@ -1980,6 +1980,24 @@ void test_flips(const Mesh& nef)
   };
   check_subdivision(nefertiti, "sub_nefertiti", {});
   check_subdivision(nefertiti, "sub_nefertiti_circle", {"--boundary", "circle"});
+  // --boundary-flips on: the symmetric double (nefertiti doubles: a boundary triangle is obtuse)
+  {
+    const Run r = run({"disk", nefertiti, "--boundary-flips", "on", "-o", tmp("flips/bf.obj")});
+    RF_CHECK_MSG(r.exited && r.code == 0, "--boundary-flips on: " + describe(r));
+    bool ok = false;
+    const Json j = load_report(tmp("flips/bf_report.json"), ok, "boundary flips");
+    if(ok) {
+      const Json* bf = j.get("boundary_flips");
+      RF_CHECK_MSG(bf && bf->type == Json::BOOL && bf->boolean && str_of(j, "status") == "OK" && num_of(j, "max_curvature_error") <= 1e-10,
+                   "--boundary-flips on: OK, reported");
+      const Json* inj = j.get("layout_injective");
+      RF_CHECK_MSG(inj && inj->type == Json::BOOL && inj->boolean, "--boundary-flips on: injective layout");
+    }
+    const Run u1 = run({"disk", nefertiti, "--boundary-flips", "on", "--flips", "off"});
+    RF_CHECK_MSG(u1.exited && u1.code == 2, "--boundary-flips on --flips off: a usage error");
+    const Run u2 = run({"disk", nefertiti, "--boundary-flips", "on", "--subdivision"});
+    RF_CHECK_MSG(u2.exited && u2.code == 2, "--boundary-flips on --subdivision: a usage error (not available yet)");
+  }
   const Run bad = run({"disk", nefertiti, "--flips", "maybe"});
   RF_CHECK_MSG(bad.exited && bad.code == 2 && bad.err.find("--flips") != std::string::npos, "--flips maybe: a usage error");
   const std::string dir = ricci_flow_test::shared_meshes();

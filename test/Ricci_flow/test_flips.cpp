@@ -807,6 +807,58 @@ static void test_flow_with_flips()
   }
 }
 
+/// intrinsic mollification: a disk with a collinear face (a boundary vertex exactly at the midpoint
+/// of an edge) is refused by the input checks, breaks the flow when let through, and maps once
+/// mollified: every edge grows by delta = eps (the worst corner has l_a + l_b - l_c = 0)
+static void test_mollification()
+{
+  std::printf("intrinsic mollification\n");
+  RF::Polygon_soup soup;
+  soup.points.push_back({ { 0, 0, 0 } });
+  const int m = 6;
+  for(int k = 0; k < m; ++k) soup.points.push_back({ { std::cos(2 * M_PI * k / m), std::sin(2 * M_PI * k / m), 0 } });
+  // b1 = (1, 0), b2 = (0, 1) and their midpoint, exact in binary: an exactly collinear face
+  soup.points.push_back({ { 0.5, 0.5, 0 } });
+  soup.points[1] = { { 1, 0, 0 } };
+  soup.points[2] = { { 0, 1, 0 } };
+  for(int k = 0; k < m; ++k) soup.polygons.push_back({ 0, std::size_t(1 + k), std::size_t(1 + (k + 1) % m) });
+  soup.polygons.push_back({ 2, 1, 7 }); // collinear: 1 -> 7 -> 2 on the boundary
+  Itr itr;
+  RF_CHECK_MSG(RF::make_intrinsic_triangulation(soup, itr).status == Status::DEGENERATE_TRIANGLE, "a collinear face is refused by default");
+  RF::Input_check_options opt;
+  opt.allow_degenerate_triangles = true;
+  RF_CHECK_MSG(bool(RF::make_intrinsic_triangulation(soup, itr, opt)), "accepted for mollification");
+  const RF::Flow_target t = RF::make_free_boundary_target(itr);
+  std::size_t events = 0;
+  const RF::Parameterization_result none = run_with_flips(itr, t, false, events);
+  RF_CHECK_MSG(none.status == Status::TRIANGLE_INEQUALITY_VIOLATED && none.flow.mollified_edges == 0,
+               "without mollification or flips: TRIANGLE_INEQUALITY_VIOLATED, got " + std::string(RF::status_name(none.status)));
+  // (here the flips alone remove the degenerate face: the Euclidean flip of the edge opposite its
+  // straight angle gives two strict triangles)
+  const RF::Parameterization_result flipped = run_with_flips(itr, t, true, events);
+  RF_CHECK_MSG(flipped.status == Status::OK && flipped.flow.flips > 0 && all_faces_strict_triangles(flipped.triangulation, flipped.lengths),
+               "flips alone: the degenerate face is flipped away, " + flipped.message);
+  RF::Flow_settings s;
+  s.flips = true;
+  s.mollification = 1e-3;
+  const RF::Parameterization_result p = RF::ricci_flow_parameterization(itr, t, s);
+  RF_CHECK_MSG(p.status == Status::OK, "mollified: " + p.message);
+  double mean = 0;
+  for(Index e = 0; e < Index(itr.number_of_edges()); ++e) mean += itr.length(e);
+  mean /= double(itr.number_of_edges());
+  RF_CHECK_MSG(p.flow.mollified_edges == itr.number_of_edges(), "mollified: every edge changed");
+  RF_CHECK_MSG(std::fabs(p.flow.mollification_delta - 1e-3 * mean) <= 1e-15 * mean,
+               "mollified: delta = eps for an exactly collinear face, " + std::to_string(p.flow.mollification_delta));
+  if(p) {
+    RF_CHECK_MSG(all_faces_strict_triangles(p.triangulation, p.lengths) && p.layout.injective, "mollified: strict triangles, injective layout");
+    RF_CHECK_MSG(p.flow.max_curvature_error <= 1e-10, "mollified: the flow converged");
+  }
+  RF::Flow_settings bad = s;
+  bad.mollification = -1;
+  std::vector<double> u;
+  RF_CHECK(RF::compute_ricci_flow(itr, t, u, bad).status == Status::INVALID_PARAMETER);
+}
+
 int main()
 {
   const auto t0 = std::chrono::steady_clock::now();
@@ -816,6 +868,7 @@ int main()
   test_parameters();
   test_corpus();
   test_flow_with_flips();
+  test_mollification();
   std::cout << "time " << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n";
   return ricci_flow_test::finish();
 }

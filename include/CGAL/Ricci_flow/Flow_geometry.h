@@ -36,6 +36,24 @@ struct Flow_geometry
   /// flips of the flow (`euclidean_flips` tells where the first part ends)
   std::vector<Index> flip_sequence;
   std::size_t euclidean_flips = 0; ///< the length of the Euclidean prefix of `flip_sequence`
+  /// true if the flow ran on the symmetric double of the surface (`Flow_settings::symmetric_double`)
+  /// and `triangulation` is its cut: the input's vertices and boundary vertices, the input's
+  /// boundary edges as vertex pairs (a boundary edge that a flip crossed has its length in the final
+  /// metric, found by the Euclidean flip that restored it), interior edges that may be any curves
+  /// of the surface. `flip_sequence` is then empty (the flips do not live on the input).
+  bool symmetric_double = false;
+  /// with `symmetric_double` and `Flow_settings::record_flips`: the flips in the edge numbering
+  /// of the double built from the input (`internal::make_symmetric_double()`): the flips done
+  /// before the flow doubled the surface (each on both copies), the double's own flips (Euclidean
+  /// first, `double_euclidean_flips` of them counted from the start, then Ptolemy), and at the
+  /// end the `restoring_flips` Euclidean flips that put the boundary edges back
+  std::vector<Index> double_flip_sequence;
+  std::size_t double_euclidean_flips = 0; ///< the length of the Euclidean prefix of `double_flip_sequence`
+  std::size_t restoring_flips = 0;  ///< with `symmetric_double`: edges crossing the boundary, flipped back onto it
+  /// with `symmetric_double`: non-Delaunay edges of the double at the final metric (mirror pairs
+  /// that no symmetric flip could resolve; 0 when the double's triangulation is Delaunay)
+  std::size_t stuck_edges = 0;
+  std::size_t resolutions = 0;      ///< with `symmetric_double`: self-symmetric edges flipped to free a mirror pair
 };
 
 } // namespace Ricci_flow

@@ -43,6 +43,8 @@ struct Flow_result
   /// intrinsic Delaunay triangulation of the input metric, then the Ptolemy flips to the Delaunay
   /// triangulation of the metric at every evaluation, line-search trial points included
   std::size_t flips = 0;
+  std::size_t mollified_edges = 0;     ///< edges whose length the intrinsic mollification changed (`Flow_settings::mollification`)
+  double mollification_delta = 0;      ///< the length added to every edge by the mollification (0: none)
   explicit operator bool() const { return status == Status::OK; } ///< `status == Status::OK`
 };
 

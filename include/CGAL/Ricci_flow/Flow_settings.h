@@ -53,8 +53,23 @@ struct Flow_settings
   /// `false` (the default for now): the triangulation is fixed, and a metric leaving it is
   /// `Status::TRIANGLE_INEQUALITY_VIOLATED`.
   bool flips = false;
+  /// with `flips`, on a surface with boundary whose target is not a cyclic boundary (the Riemann
+  /// map keeps its boundary edges): `true` lets flips cross the boundary. The flow then runs on the
+  /// symmetric double (the surface and its mirror glued along the boundary), from the first time
+  /// a boundary edge ij of a face (i, j, k) is not Delaunay there (l_ik^2 + l_jk^2 < l_ij^2, the
+  /// angle at k obtuse), with flips in mirror pairs, and the result is cut back to the surface
+  /// (`Flow_geometry::symmetric_double`). A boundary triangle whose angle at k tends to pi then no
+  /// longer stops the flow. `false` (the default): boundary edges are never flipped.
+  bool symmetric_double = false;
   /// keep the sequence of flips (`Flow_geometry::flip_sequence`), for the common subdivision
   bool record_flips = false;
+  /// intrinsic mollification (Sharp and Crane 2020) of inputs that are degenerate before any flow:
+  /// with eps = `mollification` times the mean edge length, every edge length grows by
+  /// delta = max(0, max over the corners of the faces of eps - (l_a + l_b - l_c)), the smallest
+  /// common amount that makes every triangle inequality hold with margin eps. It changes the input
+  /// metric (by delta, reported in `Flow_result::mollification_delta`, with the number of changed
+  /// edges); 0 (the default) leaves the input alone.
+  double mollification = 0.0;
   /// effective iteration cap
   std::size_t iteration_cap() const
   { return max_iterations != 0 ? max_iterations : (method == Flow_method::NEWTON ? 100 : 100000); }

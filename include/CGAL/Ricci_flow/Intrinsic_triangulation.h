@@ -135,6 +135,62 @@ public:
     return Status::OK;
   }
 
+  /*!
+  builds the triangulation from its halfedge arrays directly, for structures that `build()`
+  cannot express (multi-edges, self-loops, the double of a surface with boundary): `origin[h]`
+  and `twin[h]` per halfedge (face `f` owns `3f`, `3f+1`, `3f+2`; `twin[h] == null()` on the
+  boundary), `halfedge_length[h]` the length of the edge of `h`, `input_vertex` per vertex (the
+  vertices are `0 .. input_vertex.size()-1`), `input_face` per face; `flipped` sets `has_flips()`.
+  Edges are numbered in the order of their smallest halfedge, and `edge_halfedge(e)` is that
+  halfedge; a boundary vertex's `vertex_halfedge()` is an outgoing boundary halfedge.
+
+  \return `Status::OK`, or `Status::INVALID_PARAMETER` (the triangulation is then left empty) if
+  the sizes disagree, a vertex index is out of range or unused, `twin` is not an involution
+  without fixed points, a twin does not run backwards along its halfedge, or the two halfedges
+  of an edge have different lengths.
+  */
+  Status assign(const std::vector<Index>& origin, const std::vector<Index>& twin,
+                const std::vector<double>& halfedge_length, const std::vector<Index>& input_vertex,
+                const std::vector<Index>& input_face, bool flipped)
+  {
+    clear();
+    const std::size_t nh = origin.size(), nv = input_vertex.size();
+    auto fail = [this]() { clear(); return Status::INVALID_PARAMETER; };
+    if(nh % 3 != 0 || twin.size() != nh || halfedge_length.size() != nh || input_face.size() != nh / 3) return fail();
+    std::vector<char> used(nv, 0);
+    for(Index h = 0; h < Index(nh); ++h) {
+      if(origin[h] >= nv) return fail();
+      used[origin[h]] = 1;
+    }
+    for(std::size_t v = 0; v < nv; ++v) if(!used[v]) return fail();
+    for(Index h = 0; h < Index(nh); ++h) {
+      const Index t = twin[h];
+      if(t == null()) continue;
+      if(t >= nh || t == h || twin[t] != h || origin[t] != origin[next(h)] || origin[next(t)] != origin[h] ||
+         halfedge_length[t] != halfedge_length[h]) return fail();
+    }
+    origin_ = origin; twin_ = twin;
+    input_vertex_ = input_vertex; input_face_ = input_face;
+    edge_.assign(nh, null());
+    for(Index h = 0; h < Index(nh); ++h) {
+      if(edge_[h] != null()) continue;
+      const Index e = Index(edge_halfedge_.size());
+      edge_[h] = e;
+      if(twin_[h] != null()) edge_[twin_[h]] = e;
+      edge_halfedge_.push_back(h);
+      length_.push_back(halfedge_length[h]);
+    }
+    vertex_halfedge_.assign(nv, null());
+    is_boundary_vertex_.assign(nv, 0);
+    for(Index h = 0; h < Index(nh); ++h) {
+      const Index v = origin_[h];
+      if(vertex_halfedge_[v] == null()) vertex_halfedge_[v] = h;
+      if(twin_[h] == null()) { vertex_halfedge_[v] = h; is_boundary_vertex_[v] = 1; }
+    }
+    has_flips_ = flipped;
+    return Status::OK;
+  }
+
   /// removes everything
   void clear()
   {

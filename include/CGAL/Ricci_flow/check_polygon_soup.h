@@ -34,6 +34,10 @@ struct Input_check_options
   bool allow_unreferenced_vertices = false;
   /// accept several connected components
   bool allow_multiple_components = false;
+  /// accept zero-length edges and collinear triangles (`ZERO_LENGTH_EDGE`, `DEGENERATE_TRIANGLE`),
+  /// for a flow with intrinsic mollification (`Flow_settings::mollification`), which makes them
+  /// strict triangles; without it the flow refuses them (`TRIANGLE_INEQUALITY_VIOLATED`)
+  bool allow_degenerate_triangles = false;
 };
 
 /*!
@@ -215,6 +219,7 @@ inline Input_report check_polygon_soup(const Polygon_soup& soup,
   if(!options.allow_multiple_components && r.components > 1)
   { r.status = Status::MULTIPLE_COMPONENTS; r.message = std::string(status_message(r.status)) + " (" + std::to_string(r.components) + " components)"; return r; }
 
+  if(options.allow_degenerate_triangles) { r.message = status_message(Status::OK); return r; }
   for(std::size_t f = 0; f < nf; ++f)
     for(int k = 0; k < 3; ++k) {
       const auto& p = soup.points[soup.polygons[f][k]];

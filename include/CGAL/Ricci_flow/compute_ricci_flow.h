@@ -53,10 +53,12 @@ starts from, is the input's), then every evaluation of k(u), line-search trial p
 flips the flow's triangulation to the intrinsic Delaunay triangulation of the metric at u (Ptolemy
 flips, `flip_to_delaunay()`), so that the metric does not leave the valid ones: for closed surfaces,
 vertex scaling with flips has a solution for every target with k_target < 2 pi that satisfies
-Gauss-Bonnet (Gu, Luo, Sun, Wu 2018; Springborn 2020). Boundary edges are never flipped: a surface
-with boundary flips its interior edges only (the symmetric double, whose flips may cross the
-boundary, is not used yet), so a boundary triangle can still degenerate
-(`TRIANGLE_INEQUALITY_VIOLATED`).
+Gauss-Bonnet (Gu, Luo, Sun, Wu 2018; Springborn 2020). Boundary edges are not flipped unless `Flow_settings::symmetric_double` is set: the flow then
+moves to the symmetric double of a surface with boundary (the surface and its mirror glued along
+the boundary) the first time a boundary edge is not Delaunay there, flips in mirror pairs, and
+cuts the result back to the surface (boundary edges that a flip crossed are restored by
+Euclidean flips, so their length is the true one of the final metric). Without it a boundary
+triangle can still degenerate (`TRIANGLE_INEQUALITY_VIOLATED`).
 
 Newton: the Hessian is the cotangent Laplacian of the current metric (exact for vertex scaling),
 assembled into a pattern analysed once; the line search accepts a step when the directional
@@ -81,6 +83,11 @@ inline Flow_result compute_ricci_flow(const Intrinsic_triangulation& itr, const 
   if(!(settings.accuracy > 0) || !std::isfinite(settings.accuracy) || !(settings.max_seconds > 0)) {
     r.status = Status::INVALID_PARAMETER;
     r.message = std::string(status_message(r.status)) + " (the accuracy must be positive and finite, the time limit positive)";
+    return r;
+  }
+  if(!(settings.mollification >= 0) || !(settings.mollification < 1)) {
+    r.status = Status::INVALID_PARAMETER;
+    r.message = std::string(status_message(r.status)) + " (the mollification must be in [0, 1))";
     return r;
   }
   if(settings.method == Flow_method::GRADIENT_FLOW && !(settings.time_step > 0 && std::isfinite(settings.time_step))) {
@@ -142,6 +149,8 @@ Flow_settings flow_settings_from(const NamedParameters& np)
   s.time_step = choose_parameter(get_parameter(np, Ricci_flow::internal_np::time_step), 0.5);
   s.solver = choose_parameter(get_parameter(np, Ricci_flow::internal_np::sparse_solver), static_cast<Sparse_symmetric_solver*>(nullptr));
   s.flips = choose_parameter(get_parameter(np, Ricci_flow::internal_np::edge_flips), false);
+  s.mollification = choose_parameter(get_parameter(np, Ricci_flow::internal_np::mollification), 0.0);
+  s.symmetric_double = choose_parameter(get_parameter(np, Ricci_flow::internal_np::symmetric_double), false);
   return s;
 }
 
@@ -279,6 +288,8 @@ satisfy Gauss-Bonnet.
   \cgalParamNBegin{maximum_running_time} \cgalParamDescription{seconds} \cgalParamDefault{no limit} \cgalParamNEnd
   \cgalParamNBegin{time_step} \cgalParamDescription{gradient-flow time step} \cgalParamDefault{0.5} \cgalParamNEnd
   \cgalParamNBegin{edge_flips} \cgalParamDescription{`bool`: intrinsic Delaunay flips inside the flow (`Flow_settings::flips`)} \cgalParamDefault{`false`} \cgalParamNEnd
+  \cgalParamNBegin{symmetric_double} \cgalParamDescription{`bool`: with `edge_flips`, flips may cross the boundary, through the symmetric double (`Flow_settings::symmetric_double`)} \cgalParamDefault{`false`} \cgalParamNEnd
+  \cgalParamNBegin{mollification} \cgalParamDescription{`double` in [0, 1): intrinsic mollification relative to the mean edge length (`Flow_settings::mollification`)} \cgalParamDefault{0 (off)} \cgalParamNEnd
   \cgalParamNBegin{sparse_solver} \cgalParamDescription{a pointer to a `Sparse_symmetric_solver` (not owned) that factors the flow's matrices} \cgalParamDefault{a `Sparse_cholesky_solver` of the flow's own} \cgalParamNEnd
   \cgalParamNBegin{visitor} \cgalParamDescription{a model of `RicciFlowVisitor` (or `std::ref` to one)} \cgalParamDefault{`Default_flow_visitor`} \cgalParamNEnd
   \cgalParamNBegin{vertex_conformal_factor_map} \cgalParamDescription{writable vertex map to `double`: u} \cgalParamDefault{not written} \cgalParamNEnd

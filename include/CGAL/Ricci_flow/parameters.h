@@ -56,6 +56,7 @@ enum anchor_vertex_t { anchor_vertex };
 enum sparse_solver_t { sparse_solver };
 enum edge_flips_t { edge_flips };
 enum mollification_t { mollification };
+enum symmetric_double_t { symmetric_double };
 } // namespace internal_np
 /// \endcond
 

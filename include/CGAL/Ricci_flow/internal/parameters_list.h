@@ -25,3 +25,4 @@ CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, anchor_vertex_t, anchor
 CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, sparse_solver_t, sparse_solver)
 CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, edge_flips_t, edge_flips)
 CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, mollification_t, mollification)
+CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, symmetric_double_t, symmetric_double)

@@ -13,7 +13,14 @@
 // The flow works on its own copy W of the input triangulation, with the same vertices. W's stored
 // lengths are the Penner coordinates at u = 0: Ptolemy flips commute with vertex scaling, so a
 // flipped edge's base length is its Ptolemy length at u times exp(-(u_k + u_l)/2). Boundary edges
-// are never flipped (the flips of a surface with boundary are those of its interior).
+// are never flipped (the flips of a surface with boundary are those of its interior), unless
+// Flow_settings::symmetric_double is set: then a surface with boundary (not a cyclic boundary) is
+// replaced by its symmetric double (internal/Symmetric_double.h) the first time the Delaunay test
+// of the double asks for a flip across the boundary (a boundary edge ij of face (i, j, k) with
+// l_ik^2 + l_jk^2 < l_ij^2). The unknowns stay the input's vertices ("classes"): W's vertex v
+// carries u[cls(v)], the class curvature is half the sum of its copies' curvatures (a boundary
+// vertex has one copy, whose angle sum is twice the surface's), and the Hessian is half the
+// double's, gathered into the class rows (0.5 P^T H P). The result is cut back to the surface.
 
 #include <CGAL/Ricci_flow/Flow_result.h>
 #include <CGAL/Ricci_flow/Flow_settings.h>
@@ -22,6 +29,7 @@
 #include <CGAL/Ricci_flow/Intrinsic_triangulation.h>
 #include <CGAL/Ricci_flow/flip_to_delaunay.h>
 #include <CGAL/Ricci_flow/internal/Cyclic_boundary.h>
+#include <CGAL/Ricci_flow/internal/Symmetric_double.h>
 #include <CGAL/Ricci_flow/internal/Vertex_scaling_metric.h>
 
 #include <chrono>
@@ -60,6 +68,10 @@ public:
     if(cyclic_) cyc_.init(W_);
     ever_flipped_.assign(W_.number_of_edges(), 0);
     flips_on_ = settings_.flips;
+    may_double_ = false;
+    if(flips_on_ && settings_.symmetric_double && !cyclic_)
+      for(Index v = 0; v < Index(nv) && !may_double_; ++v) may_double_ = W_.is_boundary_vertex(v);
+    if(settings_.mollification > 0) mollify(r);
     if(flips_on_) delaunay_input();
     const Eval e0 = evaluate_metric(u);
     if(e0 == Eval::FLIPS_FAILED) return finish(r, Status::NOT_CONVERGED, " (intrinsic Delaunay flips at the initial metric: " + flip_message_ + ")", u);
@@ -104,7 +116,7 @@ private:
   double error() const
   {
     double e = 0;
-    const std::vector<double>& k = metric_->curvature();
+    const std::vector<double>& k = curvature();
     for(std::size_t v = 0; v < k.size(); ++v)
       if(target_.kind[v] != Flow_target::Kind::SCALE) {
         const double d = std::abs(k[v] - goal(v));
@@ -117,23 +129,44 @@ private:
 
   enum class Eval { OK, INVALID_FACE, NO_CIRCLE, FLIPS_FAILED };
 
+  /// the curvature per input vertex: W's, or per class on the double
+  const std::vector<double>& curvature() const { return doubled_ ? kc_ : metric_->curvature(); }
+  /// u per vertex of W: `u` itself, or u of the class on the double
+  const std::vector<double>& vertex_u(const std::vector<double>& u)
+  {
+    if(!doubled_) return u;
+    uW_.resize(W_.number_of_vertices());
+    for(std::size_t v = 0; v < uW_.size(); ++v) uW_[v] = u[cls_[v]];
+    return uW_;
+  }
+
   /// flips to the Delaunay triangulation of the metric at u (with flips), then lengths, angles,
   /// curvature (and the circle of a cyclic boundary) at u
   Eval evaluate_metric(const std::vector<double>& u)
   {
     ++evaluation_;
-    metric_->compute_lengths(u);
+    metric_->compute_lengths(vertex_u(u));
     if(flips_on_) {
-      std::vector<double>& l = metric_->mutable_lengths();
       const std::size_t before = flips_;
-      const Flip_result fr = flip(l, Flip_rule::PTOLEMY, [&](Index e) {
-        const Index h = W_.edge_halfedge(e);
-        W_.set_length(e, l[e] * std::exp(-0.5 * (u[W_.origin(h)] + u[W_.target(h)])));
-      });
+      auto ptolemy = [&]() {
+        const std::vector<double>& uw = vertex_u(u);
+        std::vector<double>& l = metric_->mutable_lengths();
+        return flip(l, Flip_rule::PTOLEMY, [&](Index e) {
+          const Index h = W_.edge_halfedge(e);
+          W_.set_length(e, l[e] * std::exp(-0.5 * (uw[W_.origin(h)] + uw[W_.target(h)])));
+        });
+      };
+      Flip_result fr = ptolemy();
+      if(fr.status == Status::OK && may_double_ && !doubled_ && needs_flip_across_boundary(metric_->lengths())) {
+        if(!make_double()) return Eval::FLIPS_FAILED;
+        metric_->compute_lengths(vertex_u(u));
+        fr = ptolemy();
+      }
       if(flips_ != before) { metric_->update_connectivity(); pattern_dirty_ = true; }
       if(fr.status != Status::OK) { flip_message_ = fr.message; return Eval::FLIPS_FAILED; }
     }
     if(!metric_->evaluate_angles()) return Eval::INVALID_FACE;
+    if(doubled_) class_curvature();
     if(cyclic_ && !cyc_.update(metric_->lengths())) return Eval::NO_CIRCLE;
     return Eval::OK;
   }
@@ -148,7 +181,8 @@ private:
       set_base(e);
       ever_flipped_[e] = 1;
       ++flips_;
-      if(settings_.record_flips) flip_log_.push_back(e);
+      if(settings_.record_flips) (doubled_ ? double_log_ : flip_log_).push_back(e);
+      if(may_double_ && !doubled_) disk_flips_.push_back(e);
       if(callbacks_.on_flip) {
         const Index h = W_.edge_halfedge(e);
         Flip_event ev;
@@ -169,9 +203,38 @@ private:
                        (q[2] * q[2] + q[3] * q[3] - q[4] * q[4]) / (q[2] * q[3]);
       return d > -1e-12;
     };
+    if(doubled_) {
+      const Symmetric_flip_result sr = flip_symmetric_to_delaunay(W_, l, sd_.sigma_edge, rule, near_tie, on_flip);
+      resolutions_ += sr.resolutions;
+      stuck_ = sr.stuck;
+      if(r_) r_->flips = flips_;
+      return sr.flip;
+    }
     const Flip_result fr = flip_to_delaunay_impl(W_, l, 0, rule, near_tie, on_flip);
     if(r_) r_->flips = flips_;
     return fr;
+  }
+
+  /// intrinsic mollification: delta = max(0, max over corners of eps - (l_a + l_b - l_c)) added to
+  /// every edge, eps = settings.mollification times the mean edge length
+  void mollify(Flow_result& r)
+  {
+    const std::size_t ne = W_.number_of_edges(), nf = W_.number_of_faces();
+    if(ne == 0) return;
+    double mean = 0;
+    for(std::size_t e = 0; e < ne; ++e) mean += W_.length(Index(e));
+    mean /= double(ne);
+    const double eps = settings_.mollification * mean;
+    double delta = 0;
+    for(Index f = 0; f < Index(nf); ++f) {
+      double l[3];
+      for(int k = 0; k < 3; ++k) l[k] = W_.length(W_.edge(Intrinsic_triangulation::halfedge(f, k)));
+      for(int k = 0; k < 3; ++k) delta = (std::max)(delta, eps - (l[(k + 1) % 3] + l[(k + 2) % 3] - l[k]));
+    }
+    if(!(delta > 0)) return;
+    for(std::size_t e = 0; e < ne; ++e) W_.set_length(Index(e), W_.length(Index(e)) + delta);
+    r.mollified_edges = ne;
+    r.mollification_delta = delta;
   }
 
   /// the input metric's intrinsic Delaunay triangulation by Euclidean flips (which keep the metric
@@ -182,14 +245,73 @@ private:
   {
     std::vector<double> l = W_.lengths();
     flip(l, Flip_rule::EUCLIDEAN, [&](Index e) { W_.set_length(e, l[e]); });
+    if(may_double_ && needs_flip_across_boundary(l) && make_double()) {
+      l = W_.lengths();
+      flip(l, Flip_rule::EUCLIDEAN, [&](Index e) { W_.set_length(e, l[e]); });
+    }
     euclidean_flips_ = flips_;
+    double_euclidean_flips_ = double_log_.size();
     metric_->update_connectivity();
+  }
+
+  /// the curvature per class on the double: half the sum over the copies
+  void class_curvature()
+  {
+    const std::vector<double>& k = metric_->curvature();
+    kc_.assign(itr_.number_of_vertices(), 0.0);
+    for(std::size_t v = 0; v < k.size(); ++v) kc_[cls_[v]] += 0.5 * k[v];
+  }
+
+  /// true if a boundary edge ij of face (i, j, k) has l_ik^2 + l_jk^2 < l_ij^2 (exact test): in
+  /// the double, the kite (i, k, j, k') is not Delaunay
+  bool needs_flip_across_boundary(const std::vector<double>& l) const
+  {
+    for(Index e = 0; e < Index(W_.number_of_edges()); ++e) {
+      if(!W_.is_boundary_edge(e)) continue;
+      const Index h = W_.edge_halfedge(e);
+      const double a = l[W_.edge(Intrinsic_triangulation::prev(h))], b = l[W_.edge(Intrinsic_triangulation::next(h))];
+      if(delaunay_sign(a, b, a, b, l[e]) == CGAL::NEGATIVE) return true;
+    }
+    return false;
+  }
+
+  /// replaces W by the symmetric double of the input, with W's flips replayed on both copies and
+  /// W's base lengths; false (W unchanged) if that fails
+  bool make_double()
+  {
+    if(make_symmetric_double(itr_, sd_) != Status::OK) { flip_message_ = "the symmetric double could not be built"; return false; }
+    Intrinsic_triangulation& D = sd_.D;
+    std::vector<Index> log;
+    for(Index e : disk_flips_) {
+      if(!D.flip_edge(sd_.copy0[e]) || !D.flip_edge(sd_.copy1[e])) { flip_message_ = "a flip could not be replayed on the double"; return false; }
+      if(settings_.record_flips) { log.push_back(sd_.copy0[e]); log.push_back(sd_.copy1[e]); }
+    }
+    std::vector<char> ever(D.number_of_edges(), 0);
+    for(Index e = 0; e < Index(W_.number_of_edges()); ++e) {
+      D.set_length(sd_.copy0[e], W_.length(e)); D.set_length(sd_.copy1[e], W_.length(e));
+      ever[sd_.copy0[e]] = ever[sd_.copy1[e]] = ever_flipped_[e];
+    }
+    W_ = D;
+    sd_.D.clear();
+    cls_ = sd_.vertex_class;
+    ever_flipped_.swap(ever);
+    double_log_.swap(log);
+    metric_.reset(new Vertex_scaling_metric(W_));
+    doubled_ = true;
+    pattern_dirty_ = true;
+    return true;
   }
 
   /// the pattern of the Newton matrix on W's current connectivity
   void build_pattern()
   {
-    metric_->build_pattern(free_index_, n_free_, A_);
+    if(doubled_) {
+      std::vector<int> fw(W_.number_of_vertices());
+      for(std::size_t v = 0; v < fw.size(); ++v) fw[v] = free_index_[cls_[v]];
+      metric_->build_pattern(fw, n_free_, A_);
+    } else {
+      metric_->build_pattern(free_index_, n_free_, A_);
+    }
     pattern_dirty_ = false;
   }
   /// after flips: the new pattern; the solver analyses it at its next factorization, and its old
@@ -204,14 +326,14 @@ private:
   void residual(Vector& b) const // goal - k on the free vertices
   {
     b.resize(n_free_);
-    const std::vector<double>& k = metric_->curvature();
+    const std::vector<double>& k = curvature();
     for(std::size_t v = 0; v < free_index_.size(); ++v)
       if(free_index_[v] >= 0) b[free_index_[v]] = goal(v) - k[v];
   }
   double directional_derivative(const Vector& d) const // (k - goal) . d
   {
     double g = 0;
-    const std::vector<double>& k = metric_->curvature();
+    const std::vector<double>& k = curvature();
     for(std::size_t v = 0; v < free_index_.size(); ++v)
       if(free_index_[v] >= 0) g += (k[v] - goal(v)) * d[free_index_[v]];
     return g;
@@ -248,7 +370,7 @@ private:
   void assemble_operator(double shift, double scale)
   {
     refresh_pattern();
-    metric_->assemble(A_, shift, scale);
+    metric_->assemble(A_, shift, doubled_ ? 0.5 * scale : scale);
     w_.setZero(n_free_);
     if(!cyclic_) return;
     const std::size_t m = cyc_.size();
@@ -504,7 +626,7 @@ private:
     Flow_state s;
     s.iteration = it; s.step = step; s.max_curvature_error = err;
     s.triangulation = &W_;
-    s.u = &u; s.lengths = &metric_->lengths(); s.curvature = &metric_->curvature();
+    s.u = &u; s.lengths = &metric_->lengths(); s.curvature = &curvature();
     return s;
   }
   void notify_start(std::size_t it, double step, double err, const std::vector<double>& u)
@@ -523,7 +645,7 @@ private:
     }
     r.flips = flips_;
     try {
-      store_geometry();
+      store_geometry(r);
     } catch(const std::bad_alloc&) {
       geometry_ = Flow_geometry();
       if(r.status == Status::OK) { r.status = Status::OUT_OF_MEMORY; r.message = status_message(Status::OUT_OF_MEMORY); }
@@ -533,15 +655,67 @@ private:
     return r;
   }
 
-  /// the final triangulation and metric: W with its lengths at the last evaluated u
-  void store_geometry()
+  /// the final triangulation and metric: W with its lengths at the last evaluated u, or W cut
+  /// back to the surface (the double; a failing cut of a successful flow is an `INTERNAL_ERROR`)
+  void store_geometry(Flow_result& r)
   {
     geometry_ = Flow_geometry();
+    if(doubled_) { store_cut_geometry(r); return; }
     geometry_.triangulation = W_;
     geometry_.lengths = metric_->lengths();
     geometry_.input_edge.resize(W_.number_of_edges());
     for(std::size_t e = 0; e < W_.number_of_edges(); ++e) geometry_.input_edge[e] = ever_flipped_[e] ? Intrinsic_triangulation::null() : Index(e);
     if(settings_.record_flips) { geometry_.flip_sequence = flip_log_; geometry_.euclidean_flips = euclidean_flips_; }
+  }
+
+  void store_cut_geometry(Flow_result& r)
+  {
+    typedef Intrinsic_triangulation Itr;
+    std::vector<Index> boundary_next(itr_.number_of_vertices(), Itr::null());
+    for(Index h = 0; h < Index(itr_.number_of_halfedges()); ++h)
+      if(itr_.is_boundary_halfedge(h)) boundary_next[itr_.origin(h)] = itr_.target(h);
+    std::vector<double> lengths = metric_->lengths();
+    Intrinsic_triangulation D = W_;
+    std::vector<char> ever = ever_flipped_;
+    Cut_surface cs;
+    std::string message;
+    const Status st = cut_symmetric_double(D, lengths, sd_, boundary_next, cs, message, [&](Index e) {
+      ever[e] = 1;
+      ++flips_;
+      if(callbacks_.on_flip) {
+        const Index h = D.edge_halfedge(e);
+        Flip_event ev;
+        ev.edge = e; ev.from = D.input_vertex(D.origin(h)); ev.to = D.input_vertex(D.target(h));
+        ev.evaluation = evaluation_;
+        ev.euclidean = true;
+        callbacks_.on_flip(ev);
+      }
+    });
+    r.flips = flips_;
+    if(st != Status::OK) {
+      geometry_ = Flow_geometry();
+      if(r.status == Status::OK) {
+        r.status = st;
+        r.message = std::string(status_message(st)) + " (cutting the flowed double back to the surface: " + message + ")";
+      }
+      return;
+    }
+    geometry_.symmetric_double = true;
+    geometry_.triangulation = std::move(cs.T);
+    geometry_.lengths = std::move(cs.lengths);
+    std::vector<Index> input_of(D.number_of_edges(), Itr::null()); // copy0^-1
+    for(Index e = 0; e < Index(sd_.copy0.size()); ++e) input_of[sd_.copy0[e]] = e;
+    geometry_.input_edge.resize(cs.double_edge.size());
+    for(std::size_t e = 0; e < cs.double_edge.size(); ++e)
+      geometry_.input_edge[e] = ever[cs.double_edge[e]] ? Itr::null() : input_of[cs.double_edge[e]];
+    geometry_.restoring_flips = cs.restoring.size();
+    geometry_.stuck_edges = stuck_;
+    geometry_.resolutions = resolutions_;
+    if(settings_.record_flips) {
+      geometry_.double_flip_sequence = double_log_;
+      geometry_.double_flip_sequence.insert(geometry_.double_flip_sequence.end(), cs.restoring.begin(), cs.restoring.end());
+      geometry_.double_euclidean_flips = double_euclidean_flips_;
+    }
   }
 
 public:
@@ -561,6 +735,14 @@ private:
   std::vector<Index> flip_log_;             // flips (W's numbering), with record_flips
   bool flips_on_ = true, pattern_dirty_ = false;
   std::size_t flips_ = 0, evaluation_ = 0, euclidean_flips_ = 0;
+  // the symmetric double (Flow_settings::symmetric_double)
+  bool may_double_ = false, doubled_ = false;
+  Symmetric_double sd_;                     // the double's correspondence (its triangulation is W)
+  std::vector<Index> cls_;                  // per vertex of W (doubled): the input vertex it carries
+  std::vector<double> uW_, kc_;             // doubled: u per vertex of W; curvature per input vertex
+  std::vector<Index> disk_flips_;           // flips before doubling (replayed on the double)
+  std::vector<Index> double_log_;           // with record_flips: the flips in the double's numbering
+  std::size_t double_euclidean_flips_ = 0, resolutions_ = 0, stuck_ = 0;
   std::string flip_message_;
   Eval last_eval_ = Eval::OK;
   Flow_result* r_ = nullptr;

@@ -1,0 +1,693 @@
+// Copyright (c) 2026 Ricci_flow contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s): Ricci_flow developers
+
+// End-to-end tests of the subcommands `cap` and `deform` of the command-line program `ricci_flow`
+// (RICCI_FLOW_PROGRAM), examples/Ricci_flow/cap_commands.h:
+// - usage errors (exit 2) and --help (exit 0);
+// - `cap` on the bundled convex cap paraboloid_cap.off reproduces the input up to a rigid motion:
+//   every input edge length to 1e-9 (relative), boundary on z = 0, interior above, positions equal
+//   to the input's after the best rotation and translation in the plane (z is not moved), all
+//   faces facing up (a graph over the plane);
+// - nefertiti.off (not convex) is refused without --flow (exit 1, METRIC_NOT_CONVEX or
+//   BOUNDARY_NOT_STRICTLY_CONVEX, no OBJ) and embedded with --flow 0.2 (exit 0, max_defect small,
+//   boundary on z = 0, the OBJ a conformal change of the input metric on the edges that no flip
+//   touched: per face, u_i = w_ij + w_ik - w_jk with w = log(OBJ length / input length) agrees
+//   around the vertex);
+// - `deform --frames 5` on nefertiti: 5 OBJ files, every frame OK in DIR/REPORT.json, the schedule
+//   t_i = (i/4)^2, frame 0 flat (z = 0), the height of the top vertex non-decreasing in t.
+// The flow runs use EPS = 0.2 (--flow 0.2, --epsilon 0.2): with the default EPS = 0.05 the cap of
+// nefertiti does not converge yet (a limit of convex_cap_embedding, not of the commands).
+//
+// The program runs in a child process (fork + exec) in a fresh directory under /tmp.
+
+#include "ricci_flow_test.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#ifndef RICCI_FLOW_PROGRAM
+#error "RICCI_FLOW_PROGRAM must name the ricci_flow program"
+#endif
+#ifndef RICCI_FLOW_DATA_DIR
+#define RICCI_FLOW_DATA_DIR "examples/Ricci_flow/data"
+#endif
+
+typedef std::array<double, 3> P3;
+typedef std::array<std::size_t, 3> Tri;
+
+namespace {
+
+std::string tmp_root;
+std::string tmp(const std::string& name) { return tmp_root + "/" + name; }
+const std::string data_dir = RICCI_FLOW_DATA_DIR;
+
+bool exists(const std::string& path)
+{
+  struct stat st;
+  return stat(path.c_str(), &st) == 0;
+}
+
+std::string read_bytes(const std::string& path)
+{
+  std::ifstream f(path.c_str(), std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+// ------------------------------------------------------------------------------------------------
+// running the program (as test_cli.cpp)
+
+struct Run
+{
+  bool exited = false;
+  int code = -1;
+  bool timed_out = false;
+  std::string out, err;
+};
+
+std::string describe(const Run& r)
+{
+  return (r.exited ? "exit " + std::to_string(r.code) : std::string(r.timed_out ? "timed out" : "killed")) +
+         "; stderr: " + r.err.substr(0, 400);
+}
+
+Run run(const std::vector<std::string>& args, double limit = 120)
+{
+  Run r;
+  const std::string out_file = tmp("stdout.txt"), err_file = tmp("stderr.txt");
+  std::vector<std::string> all;
+  all.push_back(RICCI_FLOW_PROGRAM);
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for(std::string& a : all) argv.push_back(&a[0]);
+  argv.push_back(nullptr);
+  std::fflush(stdout);
+  std::fflush(stderr);
+  const auto start = std::chrono::steady_clock::now();
+  const pid_t pid = fork();
+  if(pid < 0) { r.err = "fork failed"; return r; }
+  if(pid == 0) {
+    const int fo = open(out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
+    const int fe = open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
+    if(fo < 0 || fe < 0 || dup2(fo, 1) < 0 || dup2(fe, 2) < 0 || chdir(tmp_root.c_str()) != 0) _exit(126);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  for(;;) {
+    const pid_t w = waitpid(pid, &status, WNOHANG);
+    if(w == pid) break;
+    if(w < 0) { r.err = "waitpid failed"; return r; }
+    if(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > limit) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      r.timed_out = true;
+      break;
+    }
+    usleep(1000);
+  }
+  if(!r.timed_out && WIFEXITED(status)) { r.exited = true; r.code = WEXITSTATUS(status); }
+  r.out = read_bytes(out_file);
+  r.err = read_bytes(err_file);
+  return r;
+}
+
+// ------------------------------------------------------------------------------------------------
+// a strict JSON parser (as test_cli.cpp, RFC 8259: no NaN, no Infinity, no trailing commas)
+
+struct Json
+{
+  enum Type { NUL, BOOL, NUMBER, STRING, ARRAY, OBJECT };
+  Type type = NUL;
+  bool boolean = false;
+  double number = 0;
+  bool integer = false;
+  std::string text;
+  std::vector<Json> items;
+  std::vector<std::pair<std::string, Json> > members;
+  const Json* get(const std::string& key) const
+  {
+    for(const auto& m : members) if(m.first == key) return &m.second;
+    return nullptr;
+  }
+};
+
+class Json_parser
+{
+public:
+  explicit Json_parser(const std::string& s) : s_(s) {}
+  bool parse(Json& out)
+  {
+    i_ = 0;
+    if(!value(out, 0)) return false;
+    ws();
+    return i_ == s_.size();
+  }
+
+private:
+  const std::string& s_;
+  std::size_t i_ = 0;
+  void ws() { while(i_ < s_.size() && (s_[i_] == ' ' || s_[i_] == '\t' || s_[i_] == '\n' || s_[i_] == '\r')) ++i_; }
+  bool literal(const char* w)
+  {
+    const std::size_t n = std::strlen(w);
+    if(s_.compare(i_, n, w) != 0) return false;
+    i_ += n;
+    return true;
+  }
+  bool value(Json& v, int depth)
+  {
+    if(depth > 64) return false;
+    ws();
+    if(i_ >= s_.size()) return false;
+    const char c = s_[i_];
+    if(c == '{') return object(v, depth);
+    if(c == '[') return array(v, depth);
+    if(c == '"') { v.type = Json::STRING; return string(v.text); }
+    if(c == 't') { v.type = Json::BOOL; v.boolean = true; return literal("true"); }
+    if(c == 'f') { v.type = Json::BOOL; v.boolean = false; return literal("false"); }
+    if(c == 'n') { v.type = Json::NUL; return literal("null"); }
+    return number(v);
+  }
+  bool object(Json& v, int depth)
+  {
+    v.type = Json::OBJECT;
+    ++i_;
+    ws();
+    if(i_ < s_.size() && s_[i_] == '}') { ++i_; return true; }
+    for(;;) {
+      ws();
+      std::string key;
+      if(i_ >= s_.size() || s_[i_] != '"' || !string(key)) return false;
+      ws();
+      if(i_ >= s_.size() || s_[i_] != ':') return false;
+      ++i_;
+      Json member;
+      if(!value(member, depth + 1)) return false;
+      v.members.emplace_back(key, member);
+      ws();
+      if(i_ >= s_.size()) return false;
+      if(s_[i_] == ',') { ++i_; continue; }
+      if(s_[i_] == '}') { ++i_; return true; }
+      return false;
+    }
+  }
+  bool array(Json& v, int depth)
+  {
+    v.type = Json::ARRAY;
+    ++i_;
+    ws();
+    if(i_ < s_.size() && s_[i_] == ']') { ++i_; return true; }
+    for(;;) {
+      Json item;
+      if(!value(item, depth + 1)) return false;
+      v.items.push_back(item);
+      ws();
+      if(i_ >= s_.size()) return false;
+      if(s_[i_] == ',') { ++i_; continue; }
+      if(s_[i_] == ']') { ++i_; return true; }
+      return false;
+    }
+  }
+  bool string(std::string& out)
+  {
+    ++i_;
+    out.clear();
+    while(i_ < s_.size()) {
+      const char c = s_[i_++];
+      if(c == '"') return true;
+      if(static_cast<unsigned char>(c) < 0x20) return false;
+      if(c != '\\') { out += c; continue; }
+      if(i_ >= s_.size()) return false;
+      const char e = s_[i_++];
+      switch(e) {
+        case '"': out += '"'; break;
+        case '\\': out += '\\'; break;
+        case '/': out += '/'; break;
+        case 'b': out += '\b'; break;
+        case 'f': out += '\f'; break;
+        case 'n': out += '\n'; break;
+        case 'r': out += '\r'; break;
+        case 't': out += '\t'; break;
+        case 'u': {
+          if(i_ + 4 > s_.size()) return false;
+          for(int k = 0; k < 4; ++k) if(!std::isxdigit(static_cast<unsigned char>(s_[i_++]))) return false;
+          out += '?';
+          break;
+        }
+        default: return false;
+      }
+    }
+    return false;
+  }
+  bool number(Json& v)
+  {
+    const std::size_t b = i_;
+    auto digit = [&]() { return i_ < s_.size() && s_[i_] >= '0' && s_[i_] <= '9'; };
+    if(i_ < s_.size() && s_[i_] == '-') ++i_;
+    if(!digit()) return false;
+    if(s_[i_] == '0') ++i_;
+    else while(digit()) ++i_;
+    bool integer = true;
+    if(i_ < s_.size() && s_[i_] == '.') {
+      ++i_;
+      integer = false;
+      if(!digit()) return false;
+      while(digit()) ++i_;
+    }
+    if(i_ < s_.size() && (s_[i_] == 'e' || s_[i_] == 'E')) {
+      ++i_;
+      integer = false;
+      if(i_ < s_.size() && (s_[i_] == '+' || s_[i_] == '-')) ++i_;
+      if(!digit()) return false;
+      while(digit()) ++i_;
+    }
+    v.type = Json::NUMBER;
+    v.integer = integer;
+    v.number = std::strtod(s_.substr(b, i_ - b).c_str(), nullptr);
+    return std::isfinite(v.number);
+  }
+};
+
+/// the report at `path`, parsed; checks the keys every cap/deform report has
+Json load_report(const std::string& path, const std::string& context, bool& ok)
+{
+  Json j;
+  ok = false;
+  RF_CHECK_MSG(exists(path), context + ": no report " + path);
+  if(!exists(path)) return j;
+  const std::string text = read_bytes(path);
+  Json_parser p(text);
+  const bool parsed = p.parse(j) && j.type == Json::OBJECT;
+  RF_CHECK_MSG(parsed, context + ": the report is not a valid JSON object");
+  if(!parsed) return Json();
+  ok = true;
+  const Json* sv = j.get("schema_version");
+  RF_CHECK_MSG(sv && sv->integer && sv->number == 1, context + ": schema_version");
+  for(const char* key : {"status", "message", "input", "command"}) {
+    const Json* v = j.get(key);
+    RF_CHECK_MSG(v && v->type == Json::STRING, context + ": " + key);
+  }
+  for(const char* key : {"iterations", "flips"}) {
+    const Json* v = j.get(key);
+    RF_CHECK_MSG(v && v->type == Json::NUMBER && v->integer && v->number >= 0, context + ": " + key);
+  }
+  const Json* md = j.get("max_defect");
+  RF_CHECK_MSG(md && (md->type == Json::NUL || (md->type == Json::NUMBER && md->number >= 0)), context + ": max_defect");
+  const Json* st = j.get("seconds_total");
+  RF_CHECK_MSG(st && st->type == Json::NUMBER && st->number >= 0, context + ": seconds_total");
+  return j;
+}
+
+std::string str_of(const Json& j, const std::string& key)
+{
+  const Json* v = j.get(key);
+  return (v && v->type == Json::STRING) ? v->text : std::string("<not a string>");
+}
+
+double num_of(const Json& j, const std::string& key)
+{
+  const Json* v = j.get(key);
+  return (v && v->type == Json::NUMBER) ? v->number : std::nan("");
+}
+
+// ------------------------------------------------------------------------------------------------
+// meshes
+
+struct Mesh
+{
+  bool parsed = false;
+  std::vector<P3> points;
+  std::vector<Tri> faces;
+};
+
+Mesh read_off(const std::string& path)
+{
+  Mesh m;
+  std::ifstream in(path.c_str());
+  std::string word;
+  std::size_t nv = 0, nf = 0, ne = 0;
+  if(!(in >> word) || word != "OFF" || !(in >> nv >> nf >> ne)) return m;
+  m.points.resize(nv);
+  for(P3& p : m.points) for(double& x : p) if(!(in >> x)) return m;
+  m.faces.resize(nf);
+  for(Tri& f : m.faces) {
+    std::size_t n = 0;
+    if(!(in >> n) || n != 3 || !(in >> f[0] >> f[1] >> f[2])) return m;
+  }
+  m.parsed = true;
+  return m;
+}
+
+/// `v x y z` and `f a b c` lines (1-based, no texture indices), `#` comments
+Mesh read_obj(const std::string& path)
+{
+  Mesh m;
+  std::ifstream in(path.c_str());
+  if(!in) return m;
+  std::string line;
+  while(std::getline(in, line)) {
+    std::istringstream ls(line);
+    std::string key;
+    if(!(ls >> key) || key[0] == '#') continue;
+    if(key == "v") {
+      P3 p;
+      if(!(ls >> p[0] >> p[1] >> p[2])) return m;
+      m.points.push_back(p);
+    } else if(key == "f") {
+      Tri t;
+      std::string w[3], extra;
+      if(!(ls >> w[0] >> w[1] >> w[2]) || (ls >> extra)) return m;
+      for(int k = 0; k < 3; ++k) {
+        if(w[k].find('/') != std::string::npos) return m;
+        const long v = std::strtol(w[k].c_str(), nullptr, 10);
+        if(v < 1 || std::size_t(v) > m.points.size()) return m;
+        t[std::size_t(k)] = std::size_t(v - 1);
+      }
+      m.faces.push_back(t);
+    } else
+      return m;
+  }
+  m.parsed = true;
+  return m;
+}
+
+double dist(const P3& a, const P3& b) { return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2])); }
+
+typedef std::pair<std::size_t, std::size_t> Edge;
+std::map<Edge, int> edge_faces(const std::vector<Tri>& faces)
+{
+  std::map<Edge, int> e;
+  for(const Tri& t : faces)
+    for(int k = 0; k < 3; ++k) {
+      const std::size_t a = t[std::size_t(k)], b = t[std::size_t((k + 1) % 3)];
+      ++e[Edge((std::min)(a, b), (std::max)(a, b))];
+    }
+  return e;
+}
+
+std::vector<char> boundary_vertices(const Mesh& m)
+{
+  std::vector<char> b(m.points.size(), 0);
+  for(const auto& e : edge_faces(m.faces)) if(e.second == 1) b[e.first.first] = b[e.first.second] = 1;
+  return b;
+}
+
+/// z component of the (unnormalised) normal of face t
+double normal_z(const Mesh& m, const Tri& t)
+{
+  const P3& a = m.points[t[0]];
+  const P3& b = m.points[t[1]];
+  const P3& c = m.points[t[2]];
+  return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+}
+
+/// the OBJ keeps the input's vertex count and faces in order
+bool same_connectivity(const Mesh& in, const Mesh& out, const std::string& context)
+{
+  RF_CHECK_MSG(out.parsed, context + ": OBJ not parsed");
+  RF_CHECK_MSG(out.points.size() == in.points.size(), context + ": vertex count");
+  RF_CHECK_MSG(out.faces == in.faces, context + ": the OBJ faces are not the input faces in order");
+  return out.parsed && out.points.size() == in.points.size() && out.faces == in.faces;
+}
+
+/// the OBJ is a cap: boundary vertices on z = 0 (to 1e-12 relative to the size), interior
+/// vertices above
+void check_cap_shape(const Mesh& in, const Mesh& out, const std::string& context, bool strictly_above = true)
+{
+  const std::vector<char> bd = boundary_vertices(in);
+  double scale = 0;
+  for(const P3& p : out.points) scale = (std::max)(scale, std::hypot(p[0], p[1]));
+  double max_bd_z = 0, min_int_z = 1e300;
+  for(std::size_t v = 0; v < out.points.size(); ++v) {
+    if(bd[v]) max_bd_z = (std::max)(max_bd_z, std::abs(out.points[v][2]));
+    else min_int_z = (std::min)(min_int_z, out.points[v][2]);
+  }
+  RF_CHECK_MSG(max_bd_z <= 1e-12 * (1 + scale), context + ": boundary off z = 0 by " + std::to_string(max_bd_z));
+  if(strictly_above) RF_CHECK_MSG(min_int_z > 0, context + ": an interior vertex at z = " + std::to_string(min_int_z));
+}
+
+/// per face, u_i = w_ij + w_ik - w_jk with w = log(OBJ length / input length); the median over the
+/// faces at i is u_i; returns the fraction of input edges with |w_ij - (u_i + u_j)/2| <= tol
+/// (exactly the conformal edges: a vertex scaling of the input metric, up to a global scale)
+double conformal_edge_fraction(const Mesh& in, const Mesh& out, double tol)
+{
+  std::map<Edge, double> w;
+  for(const auto& e : edge_faces(in.faces)) {
+    const std::size_t a = e.first.first, b = e.first.second;
+    w[e.first] = std::log(dist(out.points[a], out.points[b]) / dist(in.points[a], in.points[b]));
+  }
+  auto W = [&](std::size_t a, std::size_t b) { return w[Edge((std::min)(a, b), (std::max)(a, b))]; };
+  std::vector<std::vector<double> > est(in.points.size());
+  for(const Tri& t : in.faces)
+    for(int k = 0; k < 3; ++k) {
+      const std::size_t i = t[std::size_t(k)], j = t[std::size_t((k + 1) % 3)], l = t[std::size_t((k + 2) % 3)];
+      est[i].push_back(W(i, j) + W(i, l) - W(j, l));
+    }
+  std::vector<double> u(in.points.size(), 0.0);
+  for(std::size_t v = 0; v < u.size(); ++v)
+    if(!est[v].empty()) {
+      std::sort(est[v].begin(), est[v].end());
+      u[v] = est[v][est[v].size() / 2];
+    }
+  std::size_t good = 0;
+  for(const auto& e : w) good += std::abs(e.second - 0.5 * (u[e.first.first] + u[e.first.second])) <= tol;
+  return w.empty() ? 0.0 : double(good) / double(w.size());
+}
+
+// ------------------------------------------------------------------------------------------------
+// tests
+
+void test_usage()
+{
+  const std::string nef = data_dir + "/nefertiti.off";
+  struct Case { std::vector<std::string> args; int code; };
+  const std::vector<Case> cases = {
+    {{"cap"}, 2},
+    {{"cap", nef, nef}, 2},
+    {{"cap", nef, "--flow", "1.5"}, 2},
+    {{"cap", nef, "--flow=abc"}, 2},
+    {{"cap", nef, "--bogus"}, 2},
+    {{"cap", nef, "-o"}, 2},
+    {{"deform", nef, "--frames", "1"}, 2},
+    {{"deform", nef, "--frames", "x"}, 2},
+    {{"deform", nef, "--epsilon", "0"}, 2},
+    {{"deform", nef, "--flow", "0.1"}, 2},
+    {{"cap", "--help"}, 0},
+    {{"deform", "-h"}, 0},
+  };
+  for(const Case& c : cases) {
+    const Run r = run(c.args);
+    std::string joined;
+    for(const std::string& a : c.args) joined += a + " ";
+    RF_CHECK_MSG(r.exited && r.code == c.code, joined + ": " + describe(r));
+    if(c.code == 0) RF_CHECK_MSG(r.out.find("usage: ricci_flow " + c.args[0]) != std::string::npos, joined + ": help text");
+    if(c.code == 2) RF_CHECK_MSG(r.err.find("usage:") != std::string::npos, joined + ": short usage on stderr");
+  }
+}
+
+/// the paraboloid cap is a convex cap: `cap` rebuilds it up to a rigid motion
+void test_paraboloid()
+{
+  const std::string path = data_dir + "/paraboloid_cap.off";
+  const Mesh in = read_off(path);
+  RF_CHECK_MSG(in.parsed, "cannot read " + path);
+  if(!in.parsed) return;
+  const Run r = run({"cap", path, "-o", "para/cap.obj", "--quiet"});
+  RF_CHECK_MSG(r.exited && r.code == 0, "cap paraboloid: " + describe(r));
+  RF_CHECK_MSG(r.out.empty(), "--quiet: no 'wrote' lines");
+  bool ok = false;
+  const Json rep = load_report(tmp("para/cap_report.json"), "cap paraboloid", ok);
+  if(!ok) return;
+  RF_CHECK_MSG(str_of(rep, "status") == "OK", "status " + str_of(rep, "status"));
+  RF_CHECK_MSG(num_of(rep, "max_defect") <= 1e-10, "max_defect " + std::to_string(num_of(rep, "max_defect")));
+  RF_CHECK(num_of(rep, "vertices") == double(in.points.size()));
+  RF_CHECK(num_of(rep, "faces") == double(in.faces.size()));
+  const Mesh out = read_obj(tmp("para/cap.obj"));
+  if(!same_connectivity(in, out, "cap paraboloid")) return;
+  check_cap_shape(in, out, "cap paraboloid");
+
+  // every input edge keeps its length (the cap's triangulation is the input's)
+  double max_rel = 0;
+  for(const auto& e : edge_faces(in.faces)) {
+    const double l0 = dist(in.points[e.first.first], in.points[e.first.second]);
+    const double l1 = dist(out.points[e.first.first], out.points[e.first.second]);
+    max_rel = (std::max)(max_rel, std::abs(l1 - l0) / l0);
+  }
+  RF_CHECK_MSG(max_rel <= 1e-9, "cap paraboloid: max relative edge length error " + std::to_string(max_rel));
+  RF_CHECK_MSG(num_of(rep, "input_faces_not_in_cap") == 0, "cap paraboloid: input_faces_not_in_cap");
+
+  // positions: the best rotation and translation in the plane (z untouched: the boundary plane
+  // is z = 0 in both), a proper rotation (the cap faces up as the input does)
+  const std::size_t n = in.points.size();
+  double cp[2] = {0, 0}, cq[2] = {0, 0};
+  for(std::size_t i = 0; i < n; ++i) for(int k = 0; k < 2; ++k) { cp[k] += out.points[i][k] / double(n); cq[k] += in.points[i][k] / double(n); }
+  double sc = 0, ss = 0;
+  for(std::size_t i = 0; i < n; ++i) {
+    const double x = out.points[i][0] - cp[0], y = out.points[i][1] - cp[1];
+    const double u = in.points[i][0] - cq[0], v = in.points[i][1] - cq[1];
+    sc += x * u + y * v;
+    ss += x * v - y * u;
+  }
+  const double c = sc / std::hypot(sc, ss), s = ss / std::hypot(sc, ss);
+  double max_dev = 0, size = 0;
+  for(std::size_t i = 0; i < n; ++i) {
+    const double x = out.points[i][0] - cp[0], y = out.points[i][1] - cp[1];
+    const P3 q = {{c * x - s * y + cq[0], s * x + c * y + cq[1], out.points[i][2]}};
+    max_dev = (std::max)(max_dev, dist(q, in.points[i]));
+    size = (std::max)(size, dist(in.points[i], in.points[0]));
+  }
+  RF_CHECK_MSG(max_dev <= 1e-9 * size, "cap paraboloid: positions differ from the input's by " + std::to_string(max_dev));
+  std::size_t same_side = 0;
+  for(const Tri& t : in.faces) same_side += (normal_z(in, t) > 0) == (normal_z(out, t) > 0);
+  RF_CHECK_MSG(same_side == in.faces.size(), "cap paraboloid: orientation (a reflection?)");
+}
+
+void test_nefertiti_refused()
+{
+  const std::string path = data_dir + "/nefertiti.off";
+  const Run r = run({"cap", path, "-o", "nef/refused.obj"});
+  RF_CHECK_MSG(r.exited && r.code == 1, "cap nefertiti without --flow: " + describe(r));
+  bool ok = false;
+  const Json rep = load_report(tmp("nef/refused_report.json"), "cap nefertiti refused", ok);
+  if(!ok) return;
+  const std::string st = str_of(rep, "status");
+  RF_CHECK_MSG(st == "METRIC_NOT_CONVEX" || st == "BOUNDARY_NOT_STRICTLY_CONVEX", "status " + st);
+  RF_CHECK_MSG(r.err.find(st) != std::string::npos, "the status is printed on stderr");
+  RF_CHECK_MSG(!exists(tmp("nef/refused.obj")), "no OBJ for a refused input");
+  const Json* out = rep.get("output");
+  RF_CHECK(out && out->type == Json::NUL);
+}
+
+void test_nefertiti_flow(const std::string& eps)
+{
+  const std::string path = data_dir + "/nefertiti.off";
+  const std::string context = "cap nefertiti --flow " + eps;
+  const Mesh in = read_off(path);
+  if(!in.parsed) { RF_CHECK_MSG(in.parsed, "cannot read " + path); return; }
+  const std::string obj = "nef/flow_" + eps + ".obj";
+  const Run r = run({"cap", path, "--flow", eps, "-o", obj});
+  RF_CHECK_MSG(r.exited && r.code == 0, context + ": " + describe(r));
+  bool ok = false;
+  const Json rep = load_report(tmp("nef/flow_" + eps + "_report.json"), context, ok);
+  if(!ok) return;
+  RF_CHECK_MSG(str_of(rep, "status") == "OK", context + ": status " + str_of(rep, "status") + " " + str_of(rep, "message"));
+  if(str_of(rep, "status") != "OK") return;
+  RF_CHECK_MSG(num_of(rep, "max_defect") <= 1e-9, context + ": max_defect " + std::to_string(num_of(rep, "max_defect")));
+  RF_CHECK_MSG(num_of(rep, "flow_epsilon") == std::strtod(eps.c_str(), nullptr), context + ": flow_epsilon");
+  RF_CHECK_MSG(num_of(rep, "flow_max_curvature_error") <= 1e-9, context + ": flow_max_curvature_error");
+  const Mesh out = read_obj(tmp(obj));
+  if(!same_connectivity(in, out, context)) return;
+  check_cap_shape(in, out, context);
+  // the OBJ is a vertex scaling of the input metric on the edges that no flip (flow or cap) touched
+  const double fraction = conformal_edge_fraction(in, out, 1e-8);
+  RF_CHECK_MSG(fraction >= 0.6, context + ": only " + std::to_string(fraction) + " of the edges are conformal");
+  // the report's count of input edges that are not cap edges bounds the non-conformal ones from below
+  const double not_in_cap = num_of(rep, "input_edges_not_in_cap");
+  const double edges = double(edge_faces(in.faces).size());
+  RF_CHECK_MSG(not_in_cap >= 0 && not_in_cap <= (1 - fraction) * edges + 0.5,
+               context + ": input_edges_not_in_cap " + std::to_string(not_in_cap) + " but " +
+               std::to_string((1 - fraction) * edges) + " non-conformal edges");
+  std::printf("%s: %.3f of the edges conformal, %g input edges not cap edges, %g input faces not cap faces\n",
+              context.c_str(), fraction, not_in_cap, num_of(rep, "input_faces_not_in_cap"));
+}
+
+void test_deform(const std::string& eps)
+{
+  const std::string path = data_dir + "/nefertiti.off";
+  const std::string context = "deform nefertiti --epsilon " + eps;
+  const Mesh in = read_off(path);
+  if(!in.parsed) { RF_CHECK_MSG(in.parsed, "cannot read " + path); return; }
+  const std::string dir = "deform_" + eps;
+  const Run r = run({"deform", path, "--frames", "5", "--epsilon", eps, "-o", dir});
+  RF_CHECK_MSG(r.exited && r.code == 0, context + ": " + describe(r));
+  bool ok = false;
+  const Json rep = load_report(tmp(dir + "/REPORT.json"), context, ok);
+  if(!ok) return;
+  RF_CHECK_MSG(str_of(rep, "status") == "OK", context + ": status " + str_of(rep, "status") + " " + str_of(rep, "message"));
+  const Json* frames = rep.get("frame_reports");
+  RF_CHECK_MSG(frames && frames->type == Json::ARRAY && frames->items.size() == 5, context + ": 5 frame reports");
+  if(!frames || frames->type != Json::ARRAY) return;
+  for(std::size_t i = 0; i < frames->items.size(); ++i) {
+    const Json& f = frames->items[i];
+    const double x = double(i) / 4;
+    RF_CHECK_MSG(std::abs(num_of(f, "t") - x * x) <= 1e-15, context + ": t of frame " + std::to_string(i));
+    RF_CHECK_MSG(str_of(f, "status") == "OK", context + ": frame " + std::to_string(i) + " " + str_of(f, "status"));
+    const Json* it = f.get("iterations");
+    RF_CHECK_MSG(it && it->integer && it->number >= 0, context + ": frame iterations");
+    RF_CHECK_MSG(num_of(f, "max_defect") <= 1e-9, context + ": frame max_defect");
+  }
+  std::vector<Mesh> meshes;
+  for(std::size_t i = 0; i < 5; ++i) {
+    char name[64];
+    std::snprintf(name, sizeof(name), "/frame_%04zu.obj", i);
+    RF_CHECK_MSG(exists(tmp(dir + name)), context + ": missing " + name);
+    meshes.push_back(read_obj(tmp(dir + name)));
+    if(!same_connectivity(in, meshes.back(), context + name)) return;
+  }
+  RF_CHECK_MSG(!exists(tmp(dir + "/frame_0005.obj")), context + ": more than 5 frames");
+  double max_z0 = 0;
+  for(const P3& p : meshes[0].points) max_z0 = (std::max)(max_z0, std::abs(p[2]));
+  RF_CHECK_MSG(max_z0 == 0, context + ": frame 0 is not flat");
+  for(std::size_t i = 1; i < 5; ++i) check_cap_shape(in, meshes[i], context + " frame " + std::to_string(i));
+  // every frame is a conformal change of the input metric on the unflipped edges
+  for(std::size_t i = 0; i < 5; ++i) {
+    const double fraction = conformal_edge_fraction(in, meshes[i], 1e-8);
+    RF_CHECK_MSG(fraction >= 0.6, context + ": frame " + std::to_string(i) + ": only " + std::to_string(fraction) +
+                                  " of the edges are conformal");
+  }
+  // the top vertex of the last frame rises monotonically
+  std::size_t top = 0;
+  for(std::size_t v = 0; v < meshes[4].points.size(); ++v) if(meshes[4].points[v][2] > meshes[4].points[top][2]) top = v;
+  for(std::size_t i = 1; i < 5; ++i)
+    RF_CHECK_MSG(meshes[i].points[top][2] >= meshes[i - 1].points[top][2] - 1e-12,
+                 context + ": the height of vertex " + std::to_string(top) + " drops at frame " + std::to_string(i));
+  RF_CHECK_MSG(meshes[1].points[top][2] > 0, context + ": frame 1 is flat");
+}
+
+} // namespace
+
+int main()
+{
+  char templ[] = "/tmp/ricci_flow_test_cap_XXXXXX";
+  if(mkdtemp(templ) == nullptr) {
+    std::fprintf(stderr, "cannot create a temporary directory\n");
+    return 1;
+  }
+  tmp_root = templ;
+  std::printf("temporary directory %s\n", tmp_root.c_str());
+  test_usage();
+  test_paraboloid();
+  test_nefertiti_refused();
+  // (EPS = 0.05, the default, does not embed nefertiti yet: the flow converges, the cap's Newton
+  // stalls at max |kappa| 0.047 on nearly vertical edges; EPS >= 0.15 does)
+  test_nefertiti_flow("0.2");
+  test_deform("0.2");
+  if(ricci_flow_test::counters().failed == 0) {
+    const std::string cmd = "rm -rf '" + tmp_root + "'";
+    if(std::system(cmd.c_str()) != 0) std::printf("could not remove %s\n", tmp_root.c_str());
+  } else
+    std::printf("outputs kept in %s\n", tmp_root.c_str());
+  return ricci_flow_test::finish();
+}

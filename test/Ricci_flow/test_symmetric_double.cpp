@@ -1,0 +1,376 @@
+// Copyright (c) 2026 Ricci_flow contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s): Ricci_flow developers
+
+// Tests of the flow on the symmetric double (Flow_settings::symmetric_double):
+//  (a) Intrinsic_triangulation::assign() reproduces build()'s triangulation and rejects broken arrays;
+//  (b) the double of a disk: closed, Euler characteristic 2, an orientation-reversing involution
+//      fixing exactly the boundary vertices, mirror edges = the boundary, equal angle sums of the copies;
+//  (c) a planar disk with a vertex close to the middle of a boundary edge and a cone that pulls it
+//      over the edge: without the double the flow stops (TRIANGLE_INEQUALITY_VIOLATED), with it it
+//      converges, and the cut surface is checked (vertices, boundary, curvature recomputed from the
+//      cut lengths, Gauss-Bonnet, boundary lengths);
+//  (d) the corpus disks (free boundary, flips on), with and without the double: convergence, an
+//      injective layout of the cut surface, the same checks; the default (off) is unchanged.
+
+#include <CGAL/Ricci_flow/ricci_flow_parameterization.h>
+#include <CGAL/Ricci_flow/make_intrinsic_triangulation.h>
+#include <CGAL/Ricci_flow/IO/read_polygon_soup.h>
+#include <CGAL/Ricci_flow/internal/Symmetric_double.h>
+
+#include "ricci_flow_test.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace RF = CGAL::Ricci_flow;
+using RF::Status;
+typedef RF::Intrinsic_triangulation Itr;
+typedef Itr::Index Index;
+static const double PI = 3.14159265358979323846;
+
+// ---------------------------------------------------------------------------------------------
+// helpers
+
+typedef std::array<double, 2> P2;
+
+static Itr planar(const std::vector<P2>& pts, const std::vector<std::array<std::size_t, 3> >& tris)
+{
+  std::vector<double> l(3 * tris.size());
+  for(std::size_t f = 0; f < tris.size(); ++f)
+    for(int k = 0; k < 3; ++k) {
+      const P2& a = pts[tris[f][k]];
+      const P2& b = pts[tris[f][(k + 1) % 3]];
+      l[3 * f + k] = std::hypot(a[0] - b[0], a[1] - b[1]);
+    }
+  Itr t;
+  const Status s = t.build(pts.size(), tris, l);
+  RF_CHECK(s == Status::OK);
+  return t;
+}
+
+/// angle sums per vertex in long double from the lengths (law of cosines); false if a face is not a strict triangle
+static bool angle_sums(const Itr& t, const std::vector<double>& l, std::vector<long double>& sum)
+{
+  sum.assign(t.number_of_vertices(), 0.0L);
+  for(Index f = 0; f < Index(t.number_of_faces()); ++f) {
+    long double e[3];
+    for(int k = 0; k < 3; ++k) e[k] = l[t.edge(Itr::next(Itr::halfedge(f, k)))]; // opposite corner k
+    for(int k = 0; k < 3; ++k) {
+      const long double a = e[k], b = e[(k + 1) % 3], c = e[(k + 2) % 3];
+      if(!(a < b + c && b < a + c && c < a + b)) return false;
+      sum[t.origin(Itr::halfedge(f, k))] += std::acos(std::max(-1.0L, std::min(1.0L, (b * b + c * c - a * a) / (2 * b * c))));
+    }
+  }
+  return true;
+}
+
+/// the checks of a cut surface against its input: vertices, boundary, curvature, Gauss-Bonnet
+struct Cut_report { double max_k_err = 0, gauss_bonnet = 0, boundary_rel = 0; std::size_t boundary_changed = 0; bool ok = false; };
+
+static Cut_report check_cut(const Itr& in, const RF::Flow_target& target, const Itr& T, const std::vector<double>& l,
+                            const std::vector<Index>& input_edge, const std::string& tag)
+{
+  Cut_report rep;
+  bool ok = T.number_of_vertices() == in.number_of_vertices() && T.number_of_boundary_loops() == in.number_of_boundary_loops() &&
+            T.euler_characteristic() == in.euler_characteristic() && l.size() == T.number_of_edges() &&
+            input_edge.size() == T.number_of_edges();
+  RF_CHECK_MSG(ok, tag + ": cut surface has the input's vertices, boundary loops and Euler characteristic");
+  if(!ok) return rep;
+  for(Index v = 0; v < Index(T.number_of_vertices()); ++v)
+    ok = ok && T.input_vertex(v) == in.input_vertex(v) && T.is_boundary_vertex(v) == in.is_boundary_vertex(v);
+  RF_CHECK_MSG(ok, tag + ": vertex numbering and boundary vertices kept");
+  // boundary edges as vertex pairs, with lengths; input_edge valid and consistent
+  std::map<std::pair<Index, Index>, Index> in_b;
+  for(Index h = 0; h < Index(in.number_of_halfedges()); ++h)
+    if(in.is_boundary_halfedge(h)) in_b[{ in.origin(h), in.target(h) }] = in.edge(h);
+  std::size_t nb = 0;
+  bool edges_ok = true;
+  for(Index h = 0; h < Index(T.number_of_halfedges()); ++h) {
+    const Index e = T.edge(h), ie = input_edge[e];
+    if(ie != Itr::null()) { // never flipped: the same end points as the input edge
+      const Index g = in.edge_halfedge(ie);
+      const bool same = (T.origin(h) == in.origin(g) && T.target(h) == in.target(g)) || (T.origin(h) == in.target(g) && T.target(h) == in.origin(g));
+      edges_ok = edges_ok && same;
+    }
+    if(!T.is_boundary_halfedge(h)) continue;
+    ++nb;
+    auto it = in_b.find({ T.origin(h), T.target(h) });
+    if(it == in_b.end()) { edges_ok = false; continue; }
+    const double l0 = in.length(it->second), rel = std::abs(l[e] - l0) / l0;
+    if(ie == Itr::null()) ++rep.boundary_changed; else edges_ok = edges_ok && ie == it->second;
+    rep.boundary_rel = std::max(rep.boundary_rel, rel);
+  }
+  RF_CHECK_MSG(edges_ok && nb == in_b.size(), tag + ": boundary edges are the input's (same oriented vertex pairs), input_edge consistent");
+  std::vector<long double> s;
+  const bool tri = angle_sums(T, l, s);
+  RF_CHECK_MSG(tri, tag + ": every face of the cut surface is a strict triangle");
+  if(!tri) return rep;
+  long double total = 0;
+  for(Index v = 0; v < Index(T.number_of_vertices()); ++v) {
+    const long double k = (T.is_boundary_vertex(v) ? PI : 2 * PI) - s[v];
+    total += k;
+    if(target.kind[v] == RF::Flow_target::Kind::CURVATURE) rep.max_k_err = std::max(rep.max_k_err, double(std::fabs(k - target.value[v])));
+  }
+  rep.gauss_bonnet = double(std::fabs(total - 2 * PI * in.euler_characteristic()));
+  RF_CHECK_MSG(rep.max_k_err <= 1e-9, tag + ": curvature recomputed from the cut lengths meets the target, error " + std::to_string(rep.max_k_err));
+  RF_CHECK_MSG(rep.gauss_bonnet <= 1e-9, tag + ": Gauss-Bonnet");
+  rep.ok = true;
+  return rep;
+}
+
+// ---------------------------------------------------------------------------------------------
+// (a) assign
+
+static void test_assign()
+{
+  const std::vector<P2> pts = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 }, { 0.5, 0.4 } };
+  const Itr a = planar(pts, { { 0, 1, 4 }, { 1, 2, 4 }, { 2, 3, 4 }, { 3, 0, 4 } });
+  std::vector<Index> origin, twin, iv, ifc;
+  std::vector<double> hl;
+  for(Index h = 0; h < Index(a.number_of_halfedges()); ++h) { origin.push_back(a.origin(h)); twin.push_back(a.twin(h)); hl.push_back(a.length(a.edge(h))); }
+  for(Index v = 0; v < Index(a.number_of_vertices()); ++v) iv.push_back(a.input_vertex(v));
+  for(Index f = 0; f < Index(a.number_of_faces()); ++f) ifc.push_back(a.input_face(f));
+  Itr b;
+  RF_CHECK(b.assign(origin, twin, hl, iv, ifc, false) == Status::OK);
+  bool same = b.number_of_edges() == a.number_of_edges() && b.number_of_vertices() == a.number_of_vertices() && !b.has_flips();
+  for(Index h = 0; same && h < Index(a.number_of_halfedges()); ++h)
+    same = b.origin(h) == a.origin(h) && b.twin(h) == a.twin(h) && b.length(b.edge(h)) == a.length(a.edge(h)) &&
+           (b.twin(h) == Itr::null() || b.edge(b.twin(h)) == b.edge(h));
+  for(Index v = 0; same && v < Index(a.number_of_vertices()); ++v)
+    same = b.is_boundary_vertex(v) == a.is_boundary_vertex(v) && b.origin(b.vertex_halfedge(v)) == v &&
+           (!b.is_boundary_vertex(v) || b.is_boundary_halfedge(b.vertex_halfedge(v)));
+  RF_CHECK(same);
+  RF_CHECK(b.assign(origin, twin, hl, iv, ifc, true) == Status::OK && b.has_flips());
+  // broken arrays
+  std::vector<Index> t2 = twin;
+  Index inner = 0;
+  while(twin[inner] == Itr::null()) ++inner;
+  t2[inner] = Itr::null(); // no longer an involution
+  RF_CHECK(b.assign(origin, t2, hl, iv, ifc, false) == Status::INVALID_PARAMETER && b.number_of_faces() == 0);
+  std::vector<double> h2 = hl;
+  h2[inner] *= 1.5;
+  RF_CHECK(b.assign(origin, twin, h2, iv, ifc, false) == Status::INVALID_PARAMETER);
+  std::vector<Index> iv2 = iv;
+  iv2.push_back(99); // an unused vertex
+  RF_CHECK(b.assign(origin, twin, hl, iv2, ifc, false) == Status::INVALID_PARAMETER);
+  std::vector<Index> o2 = origin;
+  std::swap(o2[0], o2[1]); // twins no longer run backwards
+  RF_CHECK(b.assign(o2, twin, hl, iv, ifc, false) == Status::INVALID_PARAMETER);
+}
+
+// ---------------------------------------------------------------------------------------------
+// (b) the double
+
+/// a planar disk: a strip of rows of points, row r at height h_r, odd rows offset by half a step
+static void strip(int cols, int rows, std::vector<P2>& pts, std::vector<std::array<std::size_t, 3> >& tris)
+{
+  pts.clear(); tris.clear();
+  for(int r = 0; r < rows; ++r)
+    for(int c = 0; c <= cols; ++c) pts.push_back({ { c + (r % 2 ? 0.5 : 0.0) - (r % 2 && c == cols ? 0.5 : 0.0), 0.8 * r } });
+  auto id = [cols](int r, int c) { return std::size_t(r * (cols + 1) + c); };
+  for(int r = 0; r + 1 < rows; ++r)
+    for(int c = 0; c < cols; ++c) {
+      if(r % 2 == 0) { tris.push_back({ { id(r, c), id(r, c + 1), id(r + 1, c) } }); tris.push_back({ { id(r, c + 1), id(r + 1, c + 1), id(r + 1, c) } }); }
+      else { tris.push_back({ { id(r, c), id(r + 1, c + 1), id(r + 1, c) } }); tris.push_back({ { id(r, c), id(r, c + 1), id(r + 1, c + 1) } }); }
+    }
+}
+
+static void test_double()
+{
+  std::vector<P2> pts;
+  std::vector<std::array<std::size_t, 3> > tris;
+  strip(6, 5, pts, tris);
+  const Itr s = planar(pts, tris);
+  RF_CHECK(s.number_of_boundary_loops() == 1 && s.euler_characteristic() == 1);
+  RF::internal::Symmetric_double sd;
+  RF_CHECK(RF::internal::make_symmetric_double(s, sd) == Status::OK);
+  const Itr& D = sd.D;
+  std::size_t nb = 0;
+  for(Index v = 0; v < Index(s.number_of_vertices()); ++v) nb += s.is_boundary_vertex(v);
+  RF_CHECK(D.number_of_boundary_loops() == 0 && D.euler_characteristic() == 2);
+  RF_CHECK(D.number_of_vertices() == 2 * s.number_of_vertices() - nb && D.number_of_faces() == 2 * s.number_of_faces());
+  std::vector<Index> sigma;
+  RF_CHECK(RF::internal::find_halfedge_symmetry(D, sd.mirror_vertex, sigma));
+  std::size_t fixed_vertices = 0, mirror_edges = 0;
+  for(Index v = 0; v < Index(D.number_of_vertices()); ++v) fixed_vertices += sd.mirror_vertex[v] == v;
+  bool inv = sigma.size() == D.number_of_halfedges();
+  for(Index h = 0; inv && h < Index(D.number_of_halfedges()); ++h) {
+    inv = sigma[sigma[h]] == h && sigma[h] != h && sd.sigma_edge[D.edge(h)] == D.edge(sigma[h]);
+    mirror_edges += sigma[h] == D.twin(h);
+  }
+  RF_CHECK(inv && fixed_vertices == nb && mirror_edges == 2 * nb); // each mirror edge: two halfedges
+  std::vector<long double> sd_sum, s_sum;
+  RF_CHECK(angle_sums(D, D.lengths(), sd_sum) && angle_sums(s, s.lengths(), s_sum));
+  double dev = 0;
+  for(Index v = 0; v < Index(D.number_of_vertices()); ++v) {
+    const Index c = sd.vertex_class[v];
+    dev = std::max(dev, double(std::fabs(sd_sum[v] - (s.is_boundary_vertex(c) ? 2 : 1) * s_sum[c])));
+  }
+  RF_CHECK_MSG(dev <= 1e-13, "angle sums of the double: twice the surface's on the mirror, the surface's elsewhere");
+  // no boundary: refused
+  RF::internal::Symmetric_double sd2;
+  RF_CHECK(RF::internal::make_symmetric_double(D, sd2) == Status::INVALID_PARAMETER);
+}
+
+// ---------------------------------------------------------------------------------------------
+// (c) the needle: a vertex 2% of the edge length above the middle of a boundary edge
+
+/// `height`: of the vertex above the middle of the boundary edge (edge length 1); `at_input`: the
+/// angle opposite the edge is obtuse in the input (the flow doubles at once) or acute (the flow
+/// doubles when the cone has made it obtuse)
+static void test_needle(double height, double cone_value, bool at_input)
+{
+  std::vector<P2> pts;
+  std::vector<std::array<std::size_t, 3> > tris;
+  strip(8, 6, pts, tris);
+  // row 1, column 3 sits at (3.5, 0.8) above the bottom edge (3, 0)-(4, 0): lower it
+  const std::size_t k = 1 * 9 + 3;
+  pts[k][1] = height;
+  const Itr itr = planar(pts, tris);
+  const std::string tag = "needle (height " + std::to_string(height) + ")";
+  RF_CHECK_MSG((2 * std::atan(0.5 / height) > PI / 2) == at_input, tag); // the angle opposite the edge
+  std::vector<double> cone(itr.number_of_vertices(), 0.0);
+  cone[k] = cone_value;
+  const RF::Flow_target target = RF::make_free_boundary_target(itr, cone);
+  RF::Flow_settings st;
+  st.flips = true;
+  std::vector<double> u;
+  RF::Flow_geometry g0;
+  const RF::Flow_result off = RF::compute_ricci_flow(itr, target, u, st, RF::Flow_callbacks(), nullptr, &g0);
+  std::cout << tag << ", double off: " << status_name(off.status) << " (" << off.message << "), " << off.iterations << " steps, " << off.flips << " flips\n";
+  RF_CHECK_MSG(off.status == Status::TRIANGLE_INEQUALITY_VIOLATED, off.message);
+  RF_CHECK(!g0.symmetric_double);
+  st.symmetric_double = true;
+  st.record_flips = true;
+  u.clear();
+  RF::Flow_geometry g;
+  std::size_t events = 0;
+  RF::Flow_callbacks cb;
+  cb.on_flip = [&](const RF::Flip_event&) { ++events; };
+  const RF::Flow_result on = RF::compute_ricci_flow(itr, target, u, st, cb, nullptr, &g);
+  std::cout << tag << ", double on: " << status_name(on.status) << " (" << on.message << "), " << on.iterations << " steps, " << on.flips
+            << " flips, error " << on.max_curvature_error << ", restoring " << g.restoring_flips << ", stuck " << g.stuck_edges << "\n";
+  RF_CHECK_MSG(on.status == Status::OK && on.max_curvature_error <= 1e-10, on.message);
+  RF_CHECK(g.symmetric_double && g.restoring_flips >= 1 && events == on.flips && g.flip_sequence.empty());
+  // flips before the doubling are recorded on both copies, the others once
+  RF_CHECK(g.double_flip_sequence.size() >= on.flips && g.double_flip_sequence.size() <= 2 * on.flips &&
+           g.double_euclidean_flips <= g.double_flip_sequence.size());
+  RF_CHECK(at_input == (g.double_euclidean_flips > 0)); // the kite's Euclidean flip, or Ptolemy flips only
+  if(on.status != Status::OK) return;
+  bool scale_kept = true; // free boundary: u = 0 there
+  for(Index v = 0; v < Index(itr.number_of_vertices()); ++v) if(itr.is_boundary_vertex(v)) scale_kept = scale_kept && u[v] == 0.0;
+  RF_CHECK(scale_kept);
+  const Cut_report c = check_cut(itr, target, g.triangulation, g.lengths, g.input_edge, tag);
+  std::cout << tag << " cut: curvature error " << c.max_k_err << ", Gauss-Bonnet " << c.gauss_bonnet << ", boundary edges changed "
+            << c.boundary_changed << ", max relative boundary length change " << c.boundary_rel << "\n";
+  // the restored boundary edge is the geodesic between its end points in the final metric: shorter
+  // than the broken path i -> k -> j it replaces, and no longer the input length
+  RF_CHECK(c.boundary_changed >= 1 && c.boundary_rel > 1e-6);
+  // replaying the recorded flips on the double reproduces the final connectivity (before the cut)
+  RF::internal::Symmetric_double sd;
+  RF_CHECK(RF::internal::make_symmetric_double(itr, sd) == Status::OK);
+  bool replay = true;
+  for(Index e : g.double_flip_sequence) replay = replay && sd.D.flip_edge(e);
+  RF_CHECK(replay);
+  std::vector<Index> sigma;
+  RF_CHECK(RF::internal::find_halfedge_symmetry(sd.D, sd.mirror_vertex, sigma)); // the restored double is symmetric
+  // the gradient flow on the double reaches the same solution
+  RF::Flow_settings gs = st;
+  gs.method = RF::Flow_method::GRADIENT_FLOW;
+  gs.accuracy = 1e-9;
+  std::vector<double> ug;
+  RF::Flow_geometry gg;
+  const RF::Flow_result gr = RF::compute_ricci_flow(itr, target, ug, gs, RF::Flow_callbacks(), nullptr, &gg);
+  RF_CHECK_MSG(gr.status == Status::OK && gg.symmetric_double, gr.message);
+  double du = 0;
+  for(std::size_t v = 0; v < u.size() && v < ug.size(); ++v) du = std::max(du, std::abs(u[v] - ug[v]));
+  RF_CHECK_MSG(ug.size() == u.size() && du <= 1e-7, "gradient flow vs Newton on the double: " + std::to_string(du));
+  // a cyclic boundary keeps its boundary edges: symmetric_double changes nothing for the Riemann map
+  const RF::Flow_target cyc = RF::make_riemann_map_target(itr);
+  RF::Flow_settings cs;
+  cs.flips = true;
+  std::vector<double> u0, u1;
+  RF::Flow_geometry c0, c1;
+  const RF::Flow_result r0 = RF::compute_ricci_flow(itr, cyc, u0, cs, RF::Flow_callbacks(), nullptr, &c0);
+  cs.symmetric_double = true;
+  const RF::Flow_result r1 = RF::compute_ricci_flow(itr, cyc, u1, cs, RF::Flow_callbacks(), nullptr, &c1);
+  RF_CHECK(r0.status == r1.status && r0.iterations == r1.iterations && r0.flips == r1.flips && u0 == u1 && !c1.symmetric_double &&
+           c0.lengths == c1.lengths);
+}
+
+// ---------------------------------------------------------------------------------------------
+// (d) corpus
+
+static void test_corpus()
+{
+  const std::string dir = ricci_flow_test::shared_meshes();
+  const char* names[] = { "bff_face.obj", "bff_face_loop1.off.gz", "bff_hemisphere.obj", "cgal_lion-head.off", "cgal_mannequin-devil.off",
+                          "cgal_mushroom.off", "cgal_nefertiti.off", "igl_camelhead.off" };
+  for(const char* name : names) {
+    const std::string path = dir.empty() ? std::string() : dir + "/disk/" + name;
+    std::ifstream probe(path);
+    if(dir.empty() || !probe) { ricci_flow_test::skip(std::string(name) + " (shared corpus absent)"); continue; }
+    RF::Polygon_soup soup;
+    std::string detail;
+    const Status rs = RF::IO::read_polygon_soup(path, soup, &detail);
+    if(rs == Status::UNSUPPORTED_FILE_FORMAT) { ricci_flow_test::skip(std::string(name) + " (" + detail + ")"); continue; }
+    RF_CHECK_MSG(rs == Status::OK, detail);
+    Itr itr;
+    const RF::Input_report rep = RF::make_intrinsic_triangulation(soup, itr);
+    RF_CHECK_MSG(bool(rep), rep.message);
+    if(!rep) continue;
+    const RF::Flow_target target = RF::make_free_boundary_target(itr);
+    for(int on = 0; on < 2; ++on) {
+      RF::Flow_settings st;
+      st.flips = true;
+      st.symmetric_double = on != 0;
+      const std::string tag = std::string(name) + (on ? " double" : " plain");
+      const auto t0 = std::chrono::steady_clock::now();
+      const RF::Parameterization_result r = RF::ricci_flow_parameterization(itr, target, st);
+      const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      RF_CHECK_MSG(r.status == Status::OK, tag + ": " + r.message);
+      RF_CHECK_MSG(r.flow.max_curvature_error <= 1e-10, tag);
+      RF_CHECK_MSG(r.layout.injective, tag + ": injective layout");
+      std::printf("%-28s %-6s %-28s steps %3zu flips %6zu error %.1e time %.2f s", name, on ? "double" : "plain",
+                  status_name(r.status), r.flow.iterations, r.flow.flips, r.flow.max_curvature_error, secs);
+      if(r.status == Status::OK) {
+        const Cut_report c = check_cut(itr, target, r.triangulation, r.lengths, r.input_edge, tag);
+        std::printf(" | bnd changed %zu (max rel %.1e) input faces flipped %zu", c.boundary_changed, c.boundary_rel, r.input_faces_flipped);
+        if(!on) RF_CHECK(c.boundary_changed == 0 && c.boundary_rel == 0);
+      }
+      std::printf("\n");
+    }
+    // the flow's own report on the double
+    RF::Flow_settings st;
+    st.flips = true;
+    st.symmetric_double = true;
+    std::vector<double> u;
+    RF::Flow_geometry g;
+    const RF::Flow_result fr = RF::compute_ricci_flow(itr, target, u, st, RF::Flow_callbacks(), nullptr, &g);
+    std::printf("%-28s double: doubled %d, restoring %zu, stuck %zu, resolutions %zu\n", name, int(g.symmetric_double), g.restoring_flips,
+                g.stuck_edges, g.resolutions);
+    RF_CHECK(fr.status == Status::OK);
+  }
+}
+
+int main()
+{
+  test_assign();
+  test_double();
+  test_needle(0.02, -0.4, true);
+  test_needle(0.6, -4.5, false);
+  test_corpus();
+  return ricci_flow_test::finish();
+}
