@@ -22,6 +22,8 @@
 //
 // The program runs in a child process (fork + exec) in a fresh directory under /tmp.
 
+#include "json_test_parser.h"
+#include "program_runner.h"
 #include "ricci_flow_test.h"
 
 #include <algorithm>
@@ -78,217 +80,18 @@ std::string read_bytes(const std::string& path)
 // ------------------------------------------------------------------------------------------------
 // running the program (as test_cli.cpp)
 
-struct Run
-{
-  bool exited = false;
-  int code = -1;
-  bool timed_out = false;
-  std::string out, err;
-};
-
-std::string describe(const Run& r)
-{
-  return (r.exited ? "exit " + std::to_string(r.code) : std::string(r.timed_out ? "timed out" : "killed")) +
-         "; stderr: " + r.err.substr(0, 400);
-}
+// (Run, describe() and run_program() are in program_runner.h, shared with test_cli.cpp)
 
 Run run(const std::vector<std::string>& args, double limit = 120)
 {
-  Run r;
-  const std::string out_file = tmp("stdout.txt"), err_file = tmp("stderr.txt");
   std::vector<std::string> all;
   all.push_back(RICCI_FLOW_PROGRAM);
   all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for(std::string& a : all) argv.push_back(&a[0]);
-  argv.push_back(nullptr);
-  std::fflush(stdout);
-  std::fflush(stderr);
-  const auto start = std::chrono::steady_clock::now();
-  const pid_t pid = fork();
-  if(pid < 0) { r.err = "fork failed"; return r; }
-  if(pid == 0) {
-    const int fo = open(out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
-    const int fe = open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
-    if(fo < 0 || fe < 0 || dup2(fo, 1) < 0 || dup2(fe, 2) < 0 || chdir(tmp_root.c_str()) != 0) _exit(126);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  int status = 0;
-  for(;;) {
-    const pid_t w = waitpid(pid, &status, WNOHANG);
-    if(w == pid) break;
-    if(w < 0) { r.err = "waitpid failed"; return r; }
-    if(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > limit) {
-      kill(pid, SIGKILL);
-      waitpid(pid, &status, 0);
-      r.timed_out = true;
-      break;
-    }
-    usleep(1000);
-  }
-  if(!r.timed_out && WIFEXITED(status)) { r.exited = true; r.code = WEXITSTATUS(status); }
-  r.out = read_bytes(out_file);
-  r.err = read_bytes(err_file);
-  return r;
+  return run_program(all, tmp_root, tmp("stdout.txt"), tmp("stderr.txt"), limit);
 }
 
 // ------------------------------------------------------------------------------------------------
-// a strict JSON parser (as test_cli.cpp, RFC 8259: no NaN, no Infinity, no trailing commas)
-
-struct Json
-{
-  enum Type { NUL, BOOL, NUMBER, STRING, ARRAY, OBJECT };
-  Type type = NUL;
-  bool boolean = false;
-  double number = 0;
-  bool integer = false;
-  std::string text;
-  std::vector<Json> items;
-  std::vector<std::pair<std::string, Json> > members;
-  const Json* get(const std::string& key) const
-  {
-    for(const auto& m : members) if(m.first == key) return &m.second;
-    return nullptr;
-  }
-};
-
-class Json_parser
-{
-public:
-  explicit Json_parser(const std::string& s) : s_(s) {}
-  bool parse(Json& out)
-  {
-    i_ = 0;
-    if(!value(out, 0)) return false;
-    ws();
-    return i_ == s_.size();
-  }
-
-private:
-  const std::string& s_;
-  std::size_t i_ = 0;
-  void ws() { while(i_ < s_.size() && (s_[i_] == ' ' || s_[i_] == '\t' || s_[i_] == '\n' || s_[i_] == '\r')) ++i_; }
-  bool literal(const char* w)
-  {
-    const std::size_t n = std::strlen(w);
-    if(s_.compare(i_, n, w) != 0) return false;
-    i_ += n;
-    return true;
-  }
-  bool value(Json& v, int depth)
-  {
-    if(depth > 64) return false;
-    ws();
-    if(i_ >= s_.size()) return false;
-    const char c = s_[i_];
-    if(c == '{') return object(v, depth);
-    if(c == '[') return array(v, depth);
-    if(c == '"') { v.type = Json::STRING; return string(v.text); }
-    if(c == 't') { v.type = Json::BOOL; v.boolean = true; return literal("true"); }
-    if(c == 'f') { v.type = Json::BOOL; v.boolean = false; return literal("false"); }
-    if(c == 'n') { v.type = Json::NUL; return literal("null"); }
-    return number(v);
-  }
-  bool object(Json& v, int depth)
-  {
-    v.type = Json::OBJECT;
-    ++i_;
-    ws();
-    if(i_ < s_.size() && s_[i_] == '}') { ++i_; return true; }
-    for(;;) {
-      ws();
-      std::string key;
-      if(i_ >= s_.size() || s_[i_] != '"' || !string(key)) return false;
-      ws();
-      if(i_ >= s_.size() || s_[i_] != ':') return false;
-      ++i_;
-      Json member;
-      if(!value(member, depth + 1)) return false;
-      v.members.emplace_back(key, member);
-      ws();
-      if(i_ >= s_.size()) return false;
-      if(s_[i_] == ',') { ++i_; continue; }
-      if(s_[i_] == '}') { ++i_; return true; }
-      return false;
-    }
-  }
-  bool array(Json& v, int depth)
-  {
-    v.type = Json::ARRAY;
-    ++i_;
-    ws();
-    if(i_ < s_.size() && s_[i_] == ']') { ++i_; return true; }
-    for(;;) {
-      Json item;
-      if(!value(item, depth + 1)) return false;
-      v.items.push_back(item);
-      ws();
-      if(i_ >= s_.size()) return false;
-      if(s_[i_] == ',') { ++i_; continue; }
-      if(s_[i_] == ']') { ++i_; return true; }
-      return false;
-    }
-  }
-  bool string(std::string& out)
-  {
-    ++i_;
-    out.clear();
-    while(i_ < s_.size()) {
-      const char c = s_[i_++];
-      if(c == '"') return true;
-      if(static_cast<unsigned char>(c) < 0x20) return false;
-      if(c != '\\') { out += c; continue; }
-      if(i_ >= s_.size()) return false;
-      const char e = s_[i_++];
-      switch(e) {
-        case '"': out += '"'; break;
-        case '\\': out += '\\'; break;
-        case '/': out += '/'; break;
-        case 'b': out += '\b'; break;
-        case 'f': out += '\f'; break;
-        case 'n': out += '\n'; break;
-        case 'r': out += '\r'; break;
-        case 't': out += '\t'; break;
-        case 'u': {
-          if(i_ + 4 > s_.size()) return false;
-          for(int k = 0; k < 4; ++k) if(!std::isxdigit(static_cast<unsigned char>(s_[i_++]))) return false;
-          out += '?';
-          break;
-        }
-        default: return false;
-      }
-    }
-    return false;
-  }
-  bool number(Json& v)
-  {
-    const std::size_t b = i_;
-    auto digit = [&]() { return i_ < s_.size() && s_[i_] >= '0' && s_[i_] <= '9'; };
-    if(i_ < s_.size() && s_[i_] == '-') ++i_;
-    if(!digit()) return false;
-    if(s_[i_] == '0') ++i_;
-    else while(digit()) ++i_;
-    bool integer = true;
-    if(i_ < s_.size() && s_[i_] == '.') {
-      ++i_;
-      integer = false;
-      if(!digit()) return false;
-      while(digit()) ++i_;
-    }
-    if(i_ < s_.size() && (s_[i_] == 'e' || s_[i_] == 'E')) {
-      ++i_;
-      integer = false;
-      if(i_ < s_.size() && (s_[i_] == '+' || s_[i_] == '-')) ++i_;
-      if(!digit()) return false;
-      while(digit()) ++i_;
-    }
-    v.type = Json::NUMBER;
-    v.integer = integer;
-    v.number = std::strtod(s_.substr(b, i_ - b).c_str(), nullptr);
-    return std::isfinite(v.number);
-  }
-};
+// a strict JSON parser: json_test_parser.h (shared with test_cli.cpp)
 
 /// the report at `path`, parsed; checks the keys every cap/deform report has
 Json load_report(const std::string& path, const std::string& context, bool& ok)

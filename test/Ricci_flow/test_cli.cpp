@@ -15,6 +15,8 @@
 // The program runs in a child process (fork + exec) in a fresh directory under /tmp, with stdout
 // and stderr captured to files; a run that ends by a signal or exceeds its time limit fails.
 
+#include "json_test_parser.h"
+#include "program_runner.h"
 #include "ricci_flow_test.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -122,22 +124,6 @@ std::string num(double x)
 // ------------------------------------------------------------------------------------------------
 // running the program
 
-struct Run
-{
-  bool exited = false;     // ended by exit(), not by a signal, within the time limit
-  int code = -1;           // exit status if exited
-  int signal = 0;          // the signal if killed
-  bool timed_out = false;
-  double seconds = 0;
-  std::string out, err;
-};
-
-std::string describe(const Run& r)
-{
-  std::string s = r.exited ? "exit " + std::to_string(r.code) : (r.timed_out ? "timed out" : "signal " + std::to_string(r.signal));
-  return s + "; stderr: " + r.err.substr(0, 400);
-}
-
 /// runs RICCI_FLOW_PROGRAM with `args` in the directory `cwd`; killed after `limit` seconds.
 /// With `broken_stdout`, its stdout is a pipe that nobody reads (closed read end).
 /// The checks of the fixed triangulation (the OBJ's faces are a vertex scaling of the input
@@ -147,7 +133,6 @@ bool g_flips_off = true;
 
 Run run_in(const std::string& cwd, const std::vector<std::string>& args, double limit = 120, bool broken_stdout = false)
 {
-  Run r;
   const std::string out_file = tmp("stdout.txt"), err_file = tmp("stderr.txt");
   std::vector<std::string> all;
   all.push_back(RICCI_FLOW_PROGRAM);
@@ -156,46 +141,7 @@ Run run_in(const std::string& cwd, const std::vector<std::string>& args, double 
     all.push_back("--flips");
     all.push_back("off");
   }
-  std::vector<char*> argv;
-  for(std::string& a : all) argv.push_back(&a[0]);
-  argv.push_back(nullptr);
-  std::fflush(stdout);
-  std::fflush(stderr);
-  const auto start = std::chrono::steady_clock::now();
-  const pid_t pid = fork();
-  if(pid < 0) { r.err = "fork failed"; return r; }
-  if(pid == 0) {
-    const int fo = open(out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
-    const int fe = open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
-    if(fo < 0 || fe < 0 || dup2(fo, 1) < 0 || dup2(fe, 2) < 0 || chdir(cwd.c_str()) != 0) _exit(126);
-    if(broken_stdout) {
-      int fds[2];
-      if(pipe(fds) != 0 || close(fds[0]) != 0 || dup2(fds[1], 1) < 0) _exit(126);
-    }
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  int status = 0;
-  for(;;) {
-    const pid_t w = waitpid(pid, &status, WNOHANG);
-    if(w == pid) break;
-    if(w < 0) { r.err = "waitpid failed"; return r; }
-    if(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > limit) {
-      kill(pid, SIGKILL);
-      waitpid(pid, &status, 0);
-      r.timed_out = true;
-      break;
-    }
-    usleep(1000);
-  }
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if(!r.timed_out) {
-    if(WIFEXITED(status)) { r.exited = true; r.code = WEXITSTATUS(status); }
-    else if(WIFSIGNALED(status)) r.signal = WTERMSIG(status);
-  }
-  r.out = read_bytes(out_file);
-  r.err = read_bytes(err_file);
-  return r;
+  return run_program(all, cwd, out_file, err_file, limit, broken_stdout);
 }
 
 Run run(const std::vector<std::string>& args, double limit = 120, bool broken_stdout = false)
@@ -204,172 +150,7 @@ Run run(const std::vector<std::string>& args, double limit = 120, bool broken_st
 }
 
 // ------------------------------------------------------------------------------------------------
-// a strict JSON parser (RFC 8259 grammar: no NaN, no Infinity, no trailing commas)
-
-struct Json
-{
-  enum Type { NUL, BOOL, NUMBER, STRING, ARRAY, OBJECT };
-  Type type = NUL;
-  bool boolean = false;
-  double number = 0;
-  bool integer = false; // a number without fraction or exponent
-  std::string text;     // string value
-  std::vector<Json> items;
-  std::vector<std::pair<std::string, Json> > members;
-
-  const Json* get(const std::string& key) const
-  {
-    for(const auto& m : members) if(m.first == key) return &m.second;
-    return nullptr;
-  }
-};
-
-class Json_parser
-{
-public:
-  explicit Json_parser(const std::string& s) : s_(s) {}
-
-  bool parse(Json& out)
-  {
-    i_ = 0;
-    if(!value(out, 0)) return false;
-    ws();
-    return i_ == s_.size();
-  }
-
-private:
-  const std::string& s_;
-  std::size_t i_ = 0;
-
-  void ws() { while(i_ < s_.size() && (s_[i_] == ' ' || s_[i_] == '\t' || s_[i_] == '\n' || s_[i_] == '\r')) ++i_; }
-  bool literal(const char* w)
-  {
-    const std::size_t n = std::strlen(w);
-    if(s_.compare(i_, n, w) != 0) return false;
-    i_ += n;
-    return true;
-  }
-  bool value(Json& v, int depth)
-  {
-    if(depth > 64) return false;
-    ws();
-    if(i_ >= s_.size()) return false;
-    const char c = s_[i_];
-    if(c == '{') return object(v, depth);
-    if(c == '[') return array(v, depth);
-    if(c == '"') { v.type = Json::STRING; return string(v.text); }
-    if(c == 't') { v.type = Json::BOOL; v.boolean = true; return literal("true"); }
-    if(c == 'f') { v.type = Json::BOOL; v.boolean = false; return literal("false"); }
-    if(c == 'n') { v.type = Json::NUL; return literal("null"); }
-    return number(v);
-  }
-  bool object(Json& v, int depth)
-  {
-    v.type = Json::OBJECT;
-    ++i_;
-    ws();
-    if(i_ < s_.size() && s_[i_] == '}') { ++i_; return true; }
-    for(;;) {
-      ws();
-      std::string key;
-      if(i_ >= s_.size() || s_[i_] != '"' || !string(key)) return false;
-      ws();
-      if(i_ >= s_.size() || s_[i_] != ':') return false;
-      ++i_;
-      Json member;
-      if(!value(member, depth + 1)) return false;
-      v.members.emplace_back(key, member);
-      ws();
-      if(i_ >= s_.size()) return false;
-      if(s_[i_] == ',') { ++i_; continue; }
-      if(s_[i_] == '}') { ++i_; return true; }
-      return false;
-    }
-  }
-  bool array(Json& v, int depth)
-  {
-    v.type = Json::ARRAY;
-    ++i_;
-    ws();
-    if(i_ < s_.size() && s_[i_] == ']') { ++i_; return true; }
-    for(;;) {
-      Json item;
-      if(!value(item, depth + 1)) return false;
-      v.items.push_back(item);
-      ws();
-      if(i_ >= s_.size()) return false;
-      if(s_[i_] == ',') { ++i_; continue; }
-      if(s_[i_] == ']') { ++i_; return true; }
-      return false;
-    }
-  }
-  bool string(std::string& out)
-  {
-    ++i_; // opening quote
-    out.clear();
-    while(i_ < s_.size()) {
-      const char c = s_[i_++];
-      if(c == '"') return true;
-      if(static_cast<unsigned char>(c) < 0x20) return false; // control characters must be escaped
-      if(c != '\\') { out += c; continue; }
-      if(i_ >= s_.size()) return false;
-      const char e = s_[i_++];
-      switch(e) {
-        case '"': out += '"'; break;
-        case '\\': out += '\\'; break;
-        case '/': out += '/'; break;
-        case 'b': out += '\b'; break;
-        case 'f': out += '\f'; break;
-        case 'n': out += '\n'; break;
-        case 'r': out += '\r'; break;
-        case 't': out += '\t'; break;
-        case 'u': {
-          if(i_ + 4 > s_.size()) return false;
-          unsigned code = 0;
-          for(int k = 0; k < 4; ++k) {
-            const char h = s_[i_++];
-            code *= 16;
-            if(h >= '0' && h <= '9') code += unsigned(h - '0');
-            else if(h >= 'a' && h <= 'f') code += unsigned(h - 'a' + 10);
-            else if(h >= 'A' && h <= 'F') code += unsigned(h - 'A' + 10);
-            else return false;
-          }
-          out += code < 0x80 ? char(code) : '?';
-          break;
-        }
-        default: return false;
-      }
-    }
-    return false;
-  }
-  bool number(Json& v)
-  {
-    const std::size_t b = i_;
-    auto digit = [&]() { return i_ < s_.size() && s_[i_] >= '0' && s_[i_] <= '9'; };
-    if(i_ < s_.size() && s_[i_] == '-') ++i_;
-    if(!digit()) return false;
-    if(s_[i_] == '0') ++i_;
-    else while(digit()) ++i_;
-    bool integer = true;
-    if(i_ < s_.size() && s_[i_] == '.') {
-      ++i_;
-      integer = false;
-      if(!digit()) return false;
-      while(digit()) ++i_;
-    }
-    if(i_ < s_.size() && (s_[i_] == 'e' || s_[i_] == 'E')) {
-      ++i_;
-      integer = false;
-      if(i_ < s_.size() && (s_[i_] == '+' || s_[i_] == '-')) ++i_;
-      if(!digit()) return false;
-      while(digit()) ++i_;
-    }
-    v.type = Json::NUMBER;
-    v.integer = integer;
-    v.number = std::strtod(s_.substr(b, i_ - b).c_str(), nullptr);
-    return std::isfinite(v.number);
-  }
-};
+// a strict JSON parser (RFC 8259 grammar: no NaN, no Infinity, no trailing commas): json_test_parser.h
 
 /// true if `text`, outside string literals, contains a word other than true, false, null
 /// (for example nan, inf, NaN, Infinity)
@@ -402,7 +183,7 @@ const char* const all_status_names[] = {
   "NON_FINITE_COORDINATES", "NOT_MANIFOLD_EDGE", "NOT_MANIFOLD_VERTEX", "INCONSISTENT_ORIENTATION",
   "NOT_ORIENTABLE", "MULTIPLE_COMPONENTS", "UNREFERENCED_VERTICES", "ZERO_LENGTH_EDGE",
   "DEGENERATE_TRIANGLE", "WRONG_TOPOLOGY", "GAUSS_BONNET_VIOLATED", "TARGET_CURVATURE_OUT_OF_BOUNDS",
-  "INVALID_PARAMETER", "TRIANGLE_INEQUALITY_VIOLATED", "LINE_SEARCH_FAILED", "SOLVER_FAILED",
+  "INVALID_PARAMETER", "METRIC_NOT_CONVEX", "BOUNDARY_NOT_STRICTLY_CONVEX", "TRIANGLE_INEQUALITY_VIOLATED", "LINE_SEARCH_FAILED", "SOLVER_FAILED",
   "NOT_CONVERGED", "TIME_LIMIT_REACHED", "INTERRUPTED", "LAYOUT_NOT_INJECTIVE",
   "LAYOUT_BOUNDARY_NOT_SIMPLE", "FILE_NOT_READABLE", "FILE_PARSE_ERROR", "UNSUPPORTED_FILE_FORMAT",
   "FILE_NOT_WRITABLE"};
