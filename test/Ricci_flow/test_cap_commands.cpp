@@ -123,18 +123,6 @@ Json load_report(const std::string& path, const std::string& context, bool& ok)
   return j;
 }
 
-std::string str_of(const Json& j, const std::string& key)
-{
-  const Json* v = j.get(key);
-  return (v && v->type == Json::STRING) ? v->text : std::string("<not a string>");
-}
-
-double num_of(const Json& j, const std::string& key)
-{
-  const Json* v = j.get(key);
-  return (v && v->type == Json::NUMBER) ? v->number : std::nan("");
-}
-
 // ------------------------------------------------------------------------------------------------
 // meshes
 

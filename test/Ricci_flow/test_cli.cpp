@@ -238,18 +238,6 @@ Json load_report(const std::string& path, bool& ok, const std::string& context)
   return j;
 }
 
-std::string str_of(const Json& j, const std::string& key)
-{
-  const Json* v = j.get(key);
-  return (v && v->type == Json::STRING) ? v->text : std::string("<not a string>");
-}
-
-double num_of(const Json& j, const std::string& key)
-{
-  const Json* v = j.get(key);
-  return (v && v->type == Json::NUMBER) ? v->number : std::nan("");
-}
-
 bool is_null(const Json& j, const std::string& key)
 {
   const Json* v = j.get(key);

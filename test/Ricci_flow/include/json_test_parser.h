@@ -180,4 +180,18 @@ private:
   }
 };
 
+/// the string member `key` of `j`, or "<not a string>"
+inline std::string str_of(const Json& j, const std::string& key)
+{
+  const Json* v = j.get(key);
+  return (v && v->type == Json::STRING) ? v->text : std::string("<not a string>");
+}
+
+/// the number member `key` of `j`, or NaN
+inline double num_of(const Json& j, const std::string& key)
+{
+  const Json* v = j.get(key);
+  return (v && v->type == Json::NUMBER) ? v->number : std::nan("");
+}
+
 #endif // RICCI_FLOW_TEST_JSON_PARSER_H
