@@ -568,6 +568,29 @@ static void check_strips(const std::string& name, const Itr& t0, const RF::Commo
   RF_CHECK_MSG(worst_len < 1e-12, name + ": the spinor layout reproduces the Ptolemy length");
 }
 
+/// the triangulation of an n x n grid `pts`/`tris`, or (closed) its double: the first F faces the
+/// disk, the next F its mirror (orientation reversed), boundary vertices shared
+static Itr grid_triangulation(const std::vector<P2>& pts, const std::vector<std::array<std::size_t, 3> >& tris, int n, bool closed)
+{
+  std::vector<std::array<std::size_t, 3> > T = tris;
+  std::vector<P2> P = pts;
+  if(closed) {
+    std::vector<std::size_t> mirror(pts.size());
+    for(std::size_t v = 0; v < pts.size(); ++v) {
+      const int x = int(v) % n, y = int(v) / n;
+      const bool on_boundary = x == 0 || y == 0 || x == n - 1 || y == n - 1;
+      mirror[v] = on_boundary ? v : P.size();
+      if(!on_boundary) P.push_back(pts[v]);
+    }
+    for(const auto& f : tris) T.push_back({ mirror[f[0]], mirror[f[2]], mirror[f[1]] });
+  }
+  std::vector<double> lens;
+  for(const auto& f : T) for(int k = 0; k < 3; ++k) lens.push_back(dist(P[f[k]], P[f[(k + 1) % 3]]));
+  Itr t0;
+  RF_CHECK(t0.build(P.size(), T, lens) == Status::OK);
+  return t0;
+}
+
 static void test_ptolemy_general()
 {
   std::mt19937 rng(17);
@@ -575,24 +598,7 @@ static void test_ptolemy_general()
   std::vector<std::array<std::size_t, 3> > tris;
   grid(10, rng, 0.4, pts, tris);
   for(int closed = 0; closed < 2; ++closed) {
-    std::vector<std::array<std::size_t, 3> > T = tris;
-    std::size_t nv = pts.size();
-    std::vector<double> lens;
-    if(closed) { // the double: first F faces the disk, next F the mirror, boundary vertices shared
-      const int n = 10;
-      std::vector<std::size_t> mirror(pts.size());
-      for(std::size_t v = 0; v < pts.size(); ++v) {
-        const int x = int(v) % n, y = int(v) / n;
-        mirror[v] = (x == 0 || y == 0 || x == n - 1 || y == n - 1) ? v : nv++;
-      }
-      for(const auto& f : tris) T.push_back({ mirror[f[0]], mirror[f[2]], mirror[f[1]] });
-      std::vector<P2> P(nv);
-      for(std::size_t v = 0; v < pts.size(); ++v) { P[v] = pts[v]; P[mirror[v]] = pts[v]; }
-      for(const auto& f : T) for(int k = 0; k < 3; ++k) lens.push_back(dist(P[f[k]], P[f[(k + 1) % 3]]));
-    } else
-      for(const auto& f : T) for(int k = 0; k < 3; ++k) lens.push_back(dist(pts[f[k]], pts[f[(k + 1) % 3]]));
-    Itr t0;
-    RF_CHECK(t0.build(nv, T, lens) == Status::OK);
+    const Itr t0 = grid_triangulation(pts, tris, 10, closed != 0);
     const std::string name = closed ? "closed double" : "grid";
     RF_CHECK(t0.euler_characteristic() == (closed ? 2 : 1));
     Itr t = t0;
@@ -959,24 +965,7 @@ static void test_prefix_general()
   std::vector<std::array<std::size_t, 3> > tris;
   grid(10, rng, 0.3, pts, tris);
   for(int closed = 0; closed < 2; ++closed) {
-    std::vector<std::array<std::size_t, 3> > Tr = tris;
-    std::size_t nv = pts.size();
-    std::vector<double> lens;
-    if(closed) {
-      const int n = 10;
-      std::vector<std::size_t> mirror(pts.size());
-      for(std::size_t v = 0; v < pts.size(); ++v) {
-        const int x = int(v) % n, y = int(v) / n;
-        mirror[v] = (x == 0 || y == 0 || x == n - 1 || y == n - 1) ? v : nv++;
-      }
-      for(const auto& f : tris) Tr.push_back({ mirror[f[0]], mirror[f[2]], mirror[f[1]] });
-      std::vector<P2> P(nv);
-      for(std::size_t v = 0; v < pts.size(); ++v) { P[v] = pts[v]; P[mirror[v]] = pts[v]; }
-      for(const auto& f : Tr) for(int k = 0; k < 3; ++k) lens.push_back(dist(P[f[k]], P[f[(k + 1) % 3]]));
-    } else
-      for(const auto& f : Tr) for(int k = 0; k < 3; ++k) lens.push_back(dist(pts[f[k]], pts[f[(k + 1) % 3]]));
-    Itr t0;
-    RF_CHECK(t0.build(nv, Tr, lens) == Status::OK);
+    const Itr t0 = grid_triangulation(pts, tris, 10, closed != 0);
     const std::string name = closed ? "prefix closed double" : "prefix grid";
     Itr t = t0;
     std::vector<double> lam = t0.lengths();
