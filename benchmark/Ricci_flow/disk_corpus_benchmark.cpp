@@ -15,6 +15,8 @@
 //   ricci_flow_circle  CGAL::Ricci_flow::ricci_flow_parameterization(mesh, boundary_condition(CIRCLE)):
 //                      the discrete Riemann map onto the disk
 //   ricci_flow_free    the same call with the free boundary (boundary lengths kept)
+//   ricci_flow_circle_double  the Riemann map with edge_flips(true).symmetric_double(true): intrinsic
+//                      flips inside the flow, across the boundary through the symmetric double
 //   cgal_dcm_circle    CGAL Discrete_conformal_map_parameterizer_3 + Circular_border_arc_length_parameterizer_3
 //   cgal_lscm          CGAL LSCM_parameterizer_3 (its default border: two fixed vertices)
 //   cgal_mvc_circle    CGAL Mean_value_coordinates_parameterizer_3 + Circular_border_arc_length_parameterizer_3
@@ -73,7 +75,8 @@ namespace {
 const double nan_value = std::numeric_limits<double>::quiet_NaN();
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
-const char* const all_methods[] = {"ricci_flow_circle", "ricci_flow_free", "cgal_dcm_circle", "cgal_lscm", "cgal_mvc_circle"};
+const char* const all_methods[] = {"ricci_flow_circle", "ricci_flow_free", "cgal_dcm_circle", "cgal_lscm", "cgal_mvc_circle",
+                                   "ricci_flow_circle_double"};
 
 // ---------------------------------------------------------------------------------------------
 // Counting CGAL's solves: the parameterizers are templates on their solver traits, so a traits
@@ -269,12 +272,13 @@ Run_result run_method(const std::string& path, const std::string& method, std::s
   r.seconds_read = now() - t0;
   if(max_faces != 0 && r.faces > max_faces) { set_status(r, "SKIPPED"); r.skipped = 1; return r; }
 
-  if(method == "ricci_flow_circle" || method == "ricci_flow_free") {
-    const RF::Boundary_condition bc = method == "ricci_flow_circle" ? RF::Boundary_condition::CIRCLE : RF::Boundary_condition::FREE;
+  if(method == "ricci_flow_circle" || method == "ricci_flow_free" || method == "ricci_flow_circle_double") {
+    const RF::Boundary_condition bc = method == "ricci_flow_free" ? RF::Boundary_condition::FREE : RF::Boundary_condition::CIRCLE;
+    const bool doubled = method == "ricci_flow_circle_double"; // intrinsic flips, across the boundary too
     auto huv = m.add_property_map<HI, K::Point_2>("h:uv", K::Point_2(0, 0)).first;
     const double s0 = now();
     const RF::Parameterization_result pr = RF::ricci_flow_parameterization(
-      m, RF::parameters::boundary_condition(bc).accuracy(accuracy).halfedge_uv_map(huv));
+      m, RF::parameters::boundary_condition(bc).accuracy(accuracy).halfedge_uv_map(huv).edge_flips(doubled).symmetric_double(doubled));
     r.seconds_call = now() - s0;
     set_status(r, RF::status_name(pr.status));
     r.iterations = (long long)pr.flow.iterations;
@@ -423,7 +427,8 @@ void usage()
   std::cerr << "usage: disk_corpus_benchmark [MESH_OR_FOLDER ...] [-o OUT.csv] [--methods a,b,...] [--repeat N]\n"
                "                             [--max-faces N] [--accuracy EPS] [--timeout SECONDS]\n"
                "  default folder ../shared/meshes/disk, default output benchmark_disk.csv\n"
-               "  methods: ricci_flow_circle, ricci_flow_free, cgal_dcm_circle, cgal_lscm, cgal_mvc_circle (default: all)\n";
+               "  methods: ricci_flow_circle, ricci_flow_free, cgal_dcm_circle, cgal_lscm, cgal_mvc_circle,\n"
+               "           ricci_flow_circle_double (default: all)\n";
 }
 
 } // namespace

@@ -126,8 +126,11 @@ const char* const usage_text =
   "                         the report counts the input faces that fold (input_faces_flipped)\n"
   "  --boundary-flips on|off\n"
   "                         with --flips on: let flips cross the boundary, through the symmetric\n"
-  "                         double of the disk (default off; not with --boundary circle). Boundary\n"
-  "                         edges that a flip crossed get the length of the final metric\n"
+  "                         double of the disk (default off). Boundary edges that a flip crossed\n"
+  "                         get the length of the final metric; with --boundary circle the\n"
+  "                         boundary is measured through the edges that cross it. The report\n"
+  "                         gives doubled, restoring_flips (edges that crossed the boundary at\n"
+  "                         the end) and stuck_edges (non-Delaunay edges left by the symmetry)\n"
   "  --mollify EPS          intrinsic mollification of a degenerate input (zero-length edges,\n"
   "                         collinear triangles, which are refused otherwise): every edge length\n"
   "                         grows by the smallest delta that gives every triangle inequality a\n"
@@ -585,6 +588,8 @@ struct Run_state
   bool layout_done = false;
   RF::Layout_result layout;
   std::size_t input_faces_flipped = 0;
+  bool doubled = false;                // the flow ran on the symmetric double (--boundary-flips on)
+  std::size_t restoring_flips = 0, stuck_edges = 0;
   std::size_t cones = 0;
   std::string subdivision_path;        // set when --subdivision was written
   std::size_t subdivision_triangles = 0, subdivision_faces_flipped = 0;
@@ -628,6 +633,9 @@ std::string report_text(const Run_state& s)
   o.set("dynamic_flips", s.options.dynamic_flips);
   o.set("flips", s.flow.flips);
   o.set("boundary_flips", s.options.boundary_flips);
+  o.set("doubled", s.doubled);
+  o.set("restoring_flips", s.restoring_flips);
+  o.set("stuck_edges", s.stuck_edges);
   o.set("mollified_edges", s.flow.mollified_edges);
   o.set("mollification_delta", s.flow.mollification_delta);
   o.set("max_curvature_error", s.flow.max_curvature_error); // NaN (not computed) -> null
@@ -867,6 +875,9 @@ int run_disk(Run_state& s)
   // flow, cut, layout
   const RF::Parameterization_result pr = RF::ricci_flow_parameterization(itr, target, settings, callbacks);
   s.flow = pr.flow;
+  s.doubled = pr.symmetric_double;
+  s.restoring_flips = pr.restoring_flips;
+  s.stuck_edges = pr.stuck_edges;
   if(pr.flow.status == RF::Status::OK && pr.input_corner_uv.size() == itr.number_of_halfedges()) {
     s.layout_done = true;
     s.layout = pr.layout;

@@ -1785,6 +1785,33 @@ void test_flips(const Mesh& nef)
                    std::to_string(num_of(js, "subdivision_faces_flipped")) + " folded");
     }
     check_subdivision(nefertiti, "sub_nefertiti_bf", {"--boundary-flips", "on"}); // tiles surface and layout
+    const Json jb = load_report(tmp("flips/bf_report.json"), ok, "boundary flips");
+    if(ok) {
+      const Json* d = jb.get("doubled");
+      RF_CHECK_MSG(d && d->type == Json::BOOL && d->boolean && num_of(jb, "restoring_flips") >= 1 && jb.get("stuck_edges"),
+                   "--boundary-flips on: doubled, restoring_flips, stuck_edges reported");
+    }
+    // the Riemann map on the double: nefertiti's double keeps stuck edges, measured through their
+    // Delaunay metric; its subdivision is refused with a clear status
+    const Run c = run({"disk", nefertiti, "--boundary", "circle", "--boundary-flips", "on", "-o", tmp("flips/bfc.obj")});
+    RF_CHECK_MSG(c.exited && c.code == 0, "--boundary circle --boundary-flips on: " + describe(c));
+    const Json jc = load_report(tmp("flips/bfc_report.json"), ok, "Riemann map on the double");
+    if(ok) {
+      const Json* d = jc.get("doubled");
+      const Json* inj = jc.get("layout_injective");
+      RF_CHECK_MSG(str_of(jc, "status") == "OK" && num_of(jc, "max_curvature_error") <= 1e-10 && d && d->type == Json::BOOL && d->boolean &&
+                   num_of(jc, "restoring_flips") >= 1 && num_of(jc, "stuck_edges") >= 1 && num_of(jc, "iterations") <= 20 && inj &&
+                   inj->type == Json::BOOL && inj->boolean,
+                   "--boundary circle --boundary-flips on: OK on the double, kites and stuck edges reported, injective");
+    }
+    const Obj oc = read_obj(tmp("flips/bfc.obj"));
+    double rmax = 0;
+    for(const auto& t : oc.vt) rmax = std::max(rmax, std::hypot(t[0], t[1]));
+    RF_CHECK_MSG(oc.parsed && std::abs(rmax - 1) <= 1e-9, "--boundary circle --boundary-flips on: the layout fills the unit disk, max |uv| " + num(rmax));
+    const Run cs = run({"disk", nefertiti, "--boundary", "circle", "--boundary-flips", "on", "--subdivision", "-o", tmp("flips/bfcs.obj")});
+    RF_CHECK_MSG(cs.exited && cs.code == 1 && cs.err.find("INVALID_PARAMETER") != std::string::npos &&
+                 cs.err.find("stuck edges") != std::string::npos,
+                 "--boundary circle --boundary-flips on --subdivision with stuck edges: refused, " + describe(cs));
   }
   const Run bad = run({"disk", nefertiti, "--flips", "maybe"});
   RF_CHECK_MSG(bad.exited && bad.code == 2 && bad.err.find("--flips") != std::string::npos, "--flips maybe: a usage error");

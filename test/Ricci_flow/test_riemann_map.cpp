@@ -24,6 +24,7 @@
 
 #include <CGAL/Ricci_flow.h>
 #include <CGAL/Ricci_flow/IO/read_polygon_soup.h>
+#include <CGAL/Ricci_flow/internal/Symmetric_double.h>
 
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -270,19 +271,50 @@ struct Map_run
   double seconds = 0;
 };
 
-static Map_run run_map(const Itr& itr, const RF::Flow_target& target, bool flips = false)
+static Map_run run_map(const Itr& itr, const RF::Flow_target& target, bool flips = false, bool boundary_flips = false)
 {
   Map_run m;
   const auto t0 = std::chrono::steady_clock::now();
   RF::Flow_settings settings;
-  settings.flips = flips;
+  settings.flips = flips || boundary_flips;
+  settings.symmetric_double = boundary_flips;
   m.p = RF::ricci_flow_parameterization(itr, target, settings);
   m.seconds = seconds_since(t0);
-  if(m.p.corner_uv.size() == itr.number_of_halfedges() && m.p.layout.per_vertex) {
+  // per vertex of the result's triangulation (the input's vertices; its faces differ after flips)
+  const Itr& T = m.p.triangulation;
+  if(m.p.corner_uv.size() == T.number_of_halfedges() && m.p.layout.per_vertex && T.number_of_vertices() == itr.number_of_vertices()) {
     m.uv.assign(itr.number_of_vertices(), Cx(std::numeric_limits<double>::quiet_NaN(), 0));
-    for(Index c = 0; c < Index(itr.number_of_halfedges()); ++c) m.uv[itr.origin(c)] = Cx(m.p.corner_uv[c][0], m.p.corner_uv[c][1]);
+    for(Index c = 0; c < Index(T.number_of_halfedges()); ++c) m.uv[T.origin(c)] = Cx(m.p.corner_uv[c][0], m.p.corner_uv[c][1]);
   }
   return m;
+}
+
+/// a Riemann map computed with flips (its triangulation is not the input's; on the double, its
+/// boundary edges have the lengths of the final metric): the cyclic rule recomputed on the final
+/// triangulation and lengths, the unit circle, injectivity, at most 20 Newton steps
+static void check_flipped_riemann_map(const std::string& name, const Map_run& m)
+{
+  RF_CHECK_MSG(m.p.status == Status::OK, name + ": " + m.p.message);
+  if(m.p.status != Status::OK) return;
+  const Itr& T = m.p.triangulation;
+  RF_CHECK_MSG(m.p.flow.max_curvature_error <= 1e-10, name + ": flow error " + sci(m.p.flow.max_curvature_error));
+  RF_CHECK_MSG(m.p.flow.iterations <= 20, name + ": at most 20 Newton steps, took " + std::to_string(m.p.flow.iterations));
+  double radius = 0;
+  const double res = cyclic_residual(T, m.p.lengths, &radius);
+  RF_CHECK_MSG(res <= 1e-10 + 1e-11, name + ": recomputed |k - cyclic rule| on the final triangulation " + sci(res));
+  // (the cut of the double restores its boundary edges by Euclidean flips, whose rounding the
+  // recomputed residual sees: on needles a few 1e-11)
+  RF_CHECK_MSG(std::abs(res - m.p.flow.max_curvature_error) <= 5e-11,
+               name + ": the reported error " + sci(m.p.flow.max_curvature_error) + " is the recomputed one " + sci(res));
+  RF_CHECK_MSG(std::abs(radius - 1) <= 1e-9, name + ": the final boundary lengths are inscribed in the unit circle, R = " + std::to_string(radius));
+  double circle = 0;
+  for(Index h = 0; h < Index(T.number_of_halfedges()); ++h)
+    if(T.is_boundary_halfedge(h)) circle = (std::max)(circle, std::abs(std::hypot(m.p.corner_uv[h][0], m.p.corner_uv[h][1]) - 1));
+  RF_CHECK_MSG(circle <= 1e-9, name + ": boundary on the unit circle to " + sci(circle));
+  RF_CHECK_MSG(m.p.layout.injective && m.p.layout.flipped_faces == 0, name + ": the intrinsic layout is injective (exact)");
+  // (a layout accumulates the angle defects, up to 1e-10 each, along its spanning tree)
+  RF_CHECK_MSG(m.p.layout.max_relative_length_error <= 1e-8,
+               name + ": the layout has the final lengths, " + sci(m.p.layout.max_relative_length_error));
 }
 
 struct Map_stats { double circle = 0, lcr = 0, length = 0, residual = 0, center = 0, anchor = 0; std::size_t flipped = 0; };
@@ -552,9 +584,9 @@ static void test_exactness_with_needles()
   if(itr.number_of_faces() != d.tris.size()) return;
   const Index center = default_center(itr), anchor = default_anchor(itr);
   const std::vector<Cx> wi = by_intrinsic(itr, w);
-  for(int flips = 0; flips < 2; ++flips) {
-    const Map_run m = run_map(itr, RF::make_riemann_map_target(itr), flips == 1);
-    const std::string tag = flips ? "needles, flips on" : "needles";
+  for(int flips = 0; flips < 3; ++flips) {
+    const Map_run m = run_map(itr, RF::make_riemann_map_target(itr), flips >= 1, flips == 2);
+    const std::string tag = flips == 2 ? "needles, boundary flips on" : flips ? "needles, flips on" : "needles";
     if(m.uv.size() != itr.number_of_vertices()) {
       std::printf("  %s: %s\n", tag.c_str(), m.p.message.c_str());
       RF_CHECK_MSG(flips == 0 && m.p.status == Status::TRIANGLE_INEQUALITY_VIOLATED, tag + ": " + m.p.message);
@@ -565,9 +597,118 @@ static void test_exactness_with_needles()
     std::printf("  %s: %zu iterations, %zu flips, error %s; max cross-ratio rel error %s, max |uv - automorphism(w)| %s\n",
                 tag.c_str(), m.p.flow.iterations, m.p.flow.flips, sci(m.p.flow.max_curvature_error).c_str(), sci(cr).c_str(),
                 sci(pos).c_str());
+    RF_CHECK_MSG(m.p.flow.max_curvature_error <= 1e-10 && m.p.layout.injective, tag + ": converged, injective");
+    if(flips == 2) {
+      // boundary faces of the planar disk are obtuse at their apex: at the solution the double's
+      // Delaunay triangulation crosses the boundary, and its metric is not the planar one on the
+      // input's boundary faces (another discrete structure, exact in test 1c): the map agrees
+      // with the planar one to discretisation accuracy only
+      check_flipped_riemann_map(tag, m);
+      RF_CHECK_MSG(m.p.symmetric_double && pos <= 2e-2, tag + ": within discretisation accuracy of the planar map, " + sci(pos));
+      continue;
+    }
     RF_CHECK_MSG(cr <= 1e-8, tag + ": cross-ratios equal the planar ones to " + sci(cr));
     RF_CHECK_MSG(pos <= 1e-8, tag + ": the layout is the normalising automorphism, to " + sci(pos));
-    RF_CHECK_MSG(m.p.flow.max_curvature_error <= 1e-10 && m.p.layout.injective, tag + ": converged, injective");
+  }
+}
+
+/// the exactness oracle across the boundary: a planar disk (boundary on the unit circle) with
+/// points near the middle of boundary chords, so that boundary faces are obtuse at their apex
+/// (in the symmetric double the chord is not Delaunay: an edge kk' crosses it in the solution).
+/// The input metric is the planar one times exp(-u), u a bump inside |z| < 0.6 (not flat there)
+/// and 0 near the boundary, where the input's Euclidean flips of the double are then those of the
+/// planar disk. With boundary flips the Riemann map is the planar disk itself, exactly: the
+/// boundary rule has to measure the chords through the kites
+static void test_exactness_across_the_boundary()
+{
+  std::printf("1c. exactness across the boundary: obtuse boundary faces, the double's kites in the solution\n");
+  // the input must be Delaunay for its own metric (no Euclidean flip of the input inside, which
+  // would change its conformal class): the first seed whose jittered disk has no near-tie that
+  // the bump breaks
+  Planar_disk d;
+  Itr itr;
+  std::size_t obtuse = 0;
+  bool premises = false;
+  unsigned seed = 1;
+  for(; seed <= 20 && !premises; ++seed) {
+    d = make_irregular_disk(0.1, seed);
+    std::vector<Cx> ring;
+    for(const Cx& p : d.z) if(std::abs(std::abs(p) - 1) < 1e-12) ring.push_back(p);
+    std::sort(ring.begin(), ring.end(), [](const Cx& a, const Cx& b) { return std::arg(a) < std::arg(b); });
+    for(std::size_t k = 0; k < ring.size(); k += 2) {
+      const Cx a = ring[k], b = ring[(k + 1) % ring.size()];
+      const Cx mid = 0.5 * (a + b);
+      d.z.push_back(mid * (1 - 0.25 * 0.5 * std::abs(b - a) / std::abs(mid))); // apex angle 2 atan(4) = 152 degrees
+    }
+    d.tris = delaunay(d.z);
+    obtuse = 0;
+    for(const auto& t : d.tris)
+      for(int c = 0; c < 3; ++c) {
+        const Cx p = d.z[t[std::size_t(c)]], q = d.z[t[std::size_t((c + 1) % 3)]], r = d.z[t[std::size_t((c + 2) % 3)]];
+        if(std::abs(std::abs(q) - 1) < 1e-12 && std::abs(std::abs(r) - 1) < 1e-12 && std::abs(std::abs(p) - 1) > 1e-12 &&
+           std::real((q - p) * std::conj(r - p)) < 0) ++obtuse;
+      }
+    std::vector<double> u(d.z.size(), 0.0);
+    for(std::size_t i = 0; i < u.size(); ++i) {
+      const double r2 = std::norm(d.z[i]) / 0.36;
+      if(r2 < 1) u[i] = 0.3 * (1 - r2) * (1 - r2) * std::cos(2 * std::arg(d.z[i]) + 1);
+    }
+    itr = soup_to_itr(planar_soup(d.z, d.tris));
+    for(Index e = 0; e < Index(itr.number_of_edges()); ++e) {
+      const Index h = itr.edge_halfedge(e);
+      const std::size_t a = itr.input_vertex(itr.origin(h)), b = itr.input_vertex(itr.target(h));
+      itr.set_length(e, std::abs(d.z[a] - d.z[b]) * std::exp(-0.5 * (u[a] + u[b])));
+    }
+    bool delaunay_input = true, curved = false;
+    for(Index e = 0; e < Index(itr.number_of_edges()); ++e) delaunay_input = delaunay_input && RF::is_delaunay_edge(itr, itr.lengths(), e);
+    std::vector<long double> sum(itr.number_of_vertices(), 0.0L);
+    for(Index f = 0; f < Index(itr.number_of_faces()); ++f) {
+      double l[3], ang[3];
+      for(int c = 0; c < 3; ++c) l[c] = itr.length(itr.edge(Itr::next(3 * f + Index(c))));
+      if(triangle_angles(l[0], l[1], l[2], ang)) for(int c = 0; c < 3; ++c) sum[itr.origin(3 * f + Index(c))] += ang[c];
+    }
+    for(Index v = 0; v < Index(itr.number_of_vertices()); ++v)
+      curved = curved || (!itr.is_boundary_vertex(v) && std::abs(double(sum[v]) - 2 * PI) > 1e-3);
+    // the planar disk's double has a symmetric Delaunay triangulation (no stuck edges: no Delaunay
+    // cell that the boundary crosses through two of its sides), so that the solution's metric is
+    // the planar one on a symmetric triangulation
+    RF::internal::Symmetric_double sd;
+    const Itr flat = soup_to_itr(planar_soup(d.z, d.tris));
+    bool symmetric_delaunay = RF::internal::make_symmetric_double(flat, sd) == Status::OK;
+    if(symmetric_delaunay) {
+      std::vector<double> dl = sd.D.lengths();
+      const RF::internal::Symmetric_flip_result fr = RF::internal::flip_symmetric_to_delaunay(
+        sd.D, dl, sd.sigma_edge, RF::Flip_rule::EUCLIDEAN, [](Index) { return false; }, [](Index) {});
+      symmetric_delaunay = fr.flip.status == Status::OK && fr.stuck == 0 && fr.flip.flips > 0;
+    }
+    premises = obtuse >= 10 && delaunay_input && curved && symmetric_delaunay;
+  }
+  std::printf("  seed %u: %zu vertices, %zu obtuse boundary faces, the input is Delaunay for its metric and not flat inside, the planar"
+              " double has a symmetric Delaunay triangulation\n", seed - 1,
+              itr.number_of_vertices(), obtuse);
+  RF_CHECK_MSG(premises, "the oracle's premises: obtuse boundary faces, a Delaunay input, curved inside, a symmetric Delaunay double");
+  if(!premises) return;
+  const Index center = default_center(itr), anchor = default_anchor(itr);
+  const std::vector<Cx> wi = by_intrinsic(itr, d.z);
+  const Map_run m = run_map(itr, RF::make_riemann_map_target(itr), true, true);
+  check_flipped_riemann_map("across the boundary", m);
+  if(m.uv.size() != itr.number_of_vertices()) return;
+  const double pos = max_distance(m.uv, normalised(wi, center, anchor));
+  const double cr = max_cross_ratio_error(m.uv, wi, 0.2, 11);
+  std::printf("  %zu Newton steps, %zu flips, error %s, doubled %d, %zu edges cross the boundary at the end; max |uv - automorphism(z)| %s,"
+              " cross-ratios %s\n", m.p.flow.iterations, m.p.flow.flips, sci(m.p.flow.max_curvature_error).c_str(), int(m.p.symmetric_double),
+              m.p.restoring_flips, sci(pos).c_str(), sci(cr).c_str());
+  RF_CHECK_MSG(m.p.symmetric_double && m.p.restoring_flips >= obtuse / 2, "across the boundary: the solution has kites across the boundary, " +
+               std::to_string(m.p.restoring_flips));
+  RF_CHECK_MSG(m.p.flow.iterations >= 3, "across the boundary: the flow moved (the input is not flat)");
+  RF_CHECK_MSG(pos <= 1e-8, "across the boundary: the map is the planar disk up to its normalising automorphism, to " + sci(pos));
+  RF_CHECK_MSG(cr <= 1e-8, "across the boundary: cross-ratios of the planar disk to " + sci(cr));
+  // the same input with the boundary edges kept is a different discrete map (the double's
+  // Delaunay metric is not the one of the fixed boundary faces): the oracle tells them apart
+  const Map_run k = run_map(itr, RF::make_riemann_map_target(itr), true, false);
+  if(k.uv.size() == itr.number_of_vertices()) {
+    const double pk = max_distance(k.uv, normalised(wi, center, anchor));
+    std::printf("  boundary edges kept: max |uv - automorphism(z)| %s\n", sci(pk).c_str());
   }
 }
 
@@ -827,6 +968,24 @@ static void test_corpus()
                 m.p.flow.factorizations, sci(m.p.flow.max_curvature_error).c_str(), sci(s.circle).c_str(), sci(s.lcr).c_str(), m.seconds);
     RF_CHECK_MSG(m.p.flow.iterations <= 15, name + ": at most 15 Newton steps, took " + std::to_string(m.p.flow.iterations));
   }
+  // on the symmetric double (flips may cross the boundary): every corpus disk
+  std::printf("  on the symmetric double:\n  %-26s %7s %5s %7s %9s %6s %10s %7s\n", "mesh", "faces", "iter", "flips", "restoring", "stuck",
+              "error", "seconds");
+  for(const char* file : { "bff_face.obj", "bff_face_loop1.off.gz", "bff_hemisphere.obj", "cgal_lion-head.off", "cgal_mannequin-devil.off",
+                           "cgal_mushroom.off", "cgal_nefertiti.off", "igl_camelhead.off" }) {
+    const std::string path = shared + "/disk/" + file;
+    RF::Polygon_soup soup;
+    std::string detail;
+    const Status rs = RF::IO::read_polygon_soup(path, soup, &detail);
+    if(rs == Status::FILE_NOT_READABLE || rs == Status::UNSUPPORTED_FILE_FORMAT) { ricci_flow_test::skip(path + ": " + detail); continue; }
+    RF_CHECK_MSG(rs == Status::OK, path + ": " + detail);
+    if(rs != Status::OK) continue;
+    const Itr itr = soup_to_itr(soup);
+    const Map_run m = run_map(itr, RF::make_riemann_map_target(itr), true, true);
+    check_flipped_riemann_map(std::string("disk/") + file + " (double)", m);
+    std::printf("  %-26s %7zu %5zu %7zu %9zu %6zu %10s %7.3f\n", file, itr.number_of_faces(), m.p.flow.iterations, m.p.flow.flips,
+                m.p.restoring_flips, m.p.stuck_edges, sci(m.p.flow.max_curvature_error).c_str(), m.seconds);
+  }
 }
 
 // =============================================================================================
@@ -887,6 +1046,7 @@ int main()
   };
   section("exactness", test_exactness);
   section("exactness with needles", test_exactness_with_needles);
+  section("exactness across the boundary", test_exactness_across_the_boundary);
   section("identity", test_identity);
   section("convergence", test_convergence);
   section("mesh level", test_mesh_level);

@@ -312,17 +312,8 @@ static void test_needle(double height, double cone_value, bool at_input)
   double du = 0;
   for(std::size_t v = 0; v < u.size() && v < ug.size(); ++v) du = std::max(du, std::abs(u[v] - ug[v]));
   RF_CHECK_MSG(ug.size() == u.size() && du <= 1e-7, "gradient flow vs Newton on the double: " + std::to_string(du));
-  // a cyclic boundary keeps its boundary edges: symmetric_double changes nothing for the Riemann map
-  const RF::Flow_target cyc = RF::make_riemann_map_target(itr);
-  RF::Flow_settings cs;
-  cs.flips = true;
-  std::vector<double> u0, u1;
-  RF::Flow_geometry c0, c1;
-  const RF::Flow_result r0 = RF::compute_ricci_flow(itr, cyc, u0, cs, RF::Flow_callbacks(), nullptr, &c0);
-  cs.symmetric_double = true;
-  const RF::Flow_result r1 = RF::compute_ricci_flow(itr, cyc, u1, cs, RF::Flow_callbacks(), nullptr, &c1);
-  RF_CHECK(r0.status == r1.status && r0.iterations == r1.iterations && r0.flips == r1.flips && u0 == u1 && !c1.symmetric_double &&
-           c0.lengths == c1.lengths);
+  // (the Riemann map on the double is tested in test_riemann_map: the oracles and the corpus; its
+  // subdivision below, with the corpus disks)
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -676,6 +667,22 @@ static void test_subdivision_corpus()
                 pr.double_flip_sequence.size() - pr.double_euclidean_flips - pr.restoring_flips, pr.restoring_flips, r.polygons, r.triangles,
                 r.folded, r.boundary_crossings, r.t0_area, r.t_area, r.uv_area, cs.max_scale_factor_spread, cs.max_projective_map_error, secs);
     if(std::string(name) == "cgal_nefertiti.off") test_subdivision_same_without_boundary_flips(itr, RF::make_free_boundary_target(itr), name);
+    // the Riemann map on the double: its subdivision when the symmetric triangulation is Delaunay
+    // at the end, a clear refusal when stuck edges made the flow correct its metric
+    const RF::Parameterization_result rm = RF::ricci_flow_parameterization(itr, RF::make_riemann_map_target(itr), st);
+    RF_CHECK_MSG(rm.status == Status::OK && rm.symmetric_double, std::string(name) + ", Riemann map on the double: " + rm.message);
+    if(!rm) continue;
+    RF::Common_subdivision rs;
+    const Status ss = subdivision_of(itr, rm, rs, msg);
+    std::printf("%-26s Riemann map: %zu restoring flips, %zu stuck edges; subdivision %s\n", name, rm.restoring_flips, rm.stuck_edges,
+                ss == Status::OK ? "OK" : msg.c_str());
+    if(rm.stuck_edges == 0) {
+      RF_CHECK_MSG(ss == Status::OK, std::string(name) + ", Riemann map subdivision: " + msg);
+      if(ss == Status::OK) check_subdivision(std::string(name) + " Riemann map subdivision on the double", itr, rm, rs);
+    } else {
+      RF_CHECK_MSG(ss == Status::INVALID_PARAMETER && msg.find("stuck edges") != std::string::npos && rs.polygons.empty(),
+                   std::string(name) + ", Riemann map with stuck edges: the subdivision is refused, " + msg);
+    }
   }
 }
 

@@ -62,7 +62,15 @@ struct Flow_geometry
   std::vector<Index> double_face;
   std::size_t restoring_flips = 0;  ///< with `symmetric_double`: edges crossing the boundary, flipped back onto it
   /// with `symmetric_double`: non-Delaunay edges of the double at the final metric (mirror pairs
-  /// that no symmetric flip could resolve; 0 when the double's triangulation is Delaunay)
+  /// that no symmetric flip could resolve; 0 when the double's triangulation is Delaunay). A
+  /// Delaunay cell that the mirror crosses through two of its sides (an isosceles trapezoid
+  /// (x, p, p', x')) has no symmetric triangulation. A free boundary keeps the vertex-scaling
+  /// metric of the symmetric triangulation there. A cyclic boundary (the Riemann map, whose
+  /// Newton iteration would stall at the jumps of that metric) evaluates the double's Delaunay
+  /// metric, found by plain Ptolemy flips, and `lengths` and `double_lengths` are that metric on
+  /// the symmetric triangulation (Euclidean flips back): then `double_lengths` is no longer a
+  /// vertex scaling of `double_flip_sequence`, and `compute_common_subdivision_of_double()`
+  /// refuses it.
   std::size_t stuck_edges = 0;
   std::size_t resolutions = 0;      ///< with `symmetric_double`: self-symmetric edges flipped to free a mirror pair
 };

@@ -54,13 +54,16 @@ struct Flow_settings
   /// `false` (the default for now): the triangulation is fixed, and a metric leaving it is
   /// `Status::TRIANGLE_INEQUALITY_VIOLATED`.
   bool flips = false;
-  /// with `flips`, on a surface with boundary whose target is not a cyclic boundary (the Riemann
-  /// map keeps its boundary edges): `true` lets flips cross the boundary. The flow then runs on the
-  /// symmetric double (the surface and its mirror glued along the boundary), from the first time
-  /// a boundary edge ij of a face (i, j, k) is not Delaunay there (l_ik^2 + l_jk^2 < l_ij^2, the
-  /// angle at k obtuse), with flips in mirror pairs, and the result is cut back to the surface
-  /// (`Flow_geometry::symmetric_double`). A boundary triangle whose angle at k tends to pi then no
-  /// longer stops the flow. `false` (the default): boundary edges are never flipped.
+  /// with `flips`, on a surface with boundary: `true` lets flips cross the boundary. The flow then
+  /// runs on the symmetric double (the surface and its mirror glued along the boundary), from the
+  /// first time a boundary edge ij of a face (i, j, k) is not Delaunay there (l_ik^2 + l_jk^2 <
+  /// l_ij^2, the angle at k obtuse), with flips in mirror pairs, and the result is cut back to the
+  /// surface (`Flow_geometry::symmetric_double`). A boundary triangle whose angle at k tends to pi
+  /// then no longer stops the flow. With a cyclic boundary (the discrete Riemann map) the boundary
+  /// rule measures each boundary segment in the double's metric: the mirror edge, or the segment
+  /// through the kite of the one edge that crosses it; where the symmetry leaves stuck edges the
+  /// flow evaluates the double's Delaunay metric (see `Flow_geometry::stuck_edges`). `false`
+  /// (the default): boundary edges are never flipped.
   bool symmetric_double = false;
   /// keep the sequence of flips (`Flow_geometry::flip_sequence`), for the common subdivision
   bool record_flips = false;

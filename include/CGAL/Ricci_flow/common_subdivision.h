@@ -1069,7 +1069,11 @@ The result keeps the polygons of `t0`'s faces, in the numbering of `t0` and `t`:
 \return `Status::OK`; `Status::INVALID_PARAMETER` (and `*message` says why) if `t0` has no
 boundary, if the sizes do not match, if a flip is refused or the data do not describe a cut of
 the double (a restored edge that is not a kite diagonal across the mirror, a polygon of the
-surface's half on the mirror's side).
+surface's half on the mirror's side), or if `double_lengths` is not a vertex scaling of the
+replayed flips (the scale factors of a vertex differ by more than 1e-6 between its corners):
+this is the case of a discrete Riemann map whose double had stuck edges at the end, whose
+Delaunay metric is put on the symmetric triangulation by Euclidean flips after the Ptolemy ones
+(see `Flow_geometry::stuck_edges`).
 */
 inline Status compute_common_subdivision_of_double(const Intrinsic_triangulation& t0, const Intrinsic_triangulation& t,
                                                    const std::vector<Intrinsic_triangulation::Index>& double_flip_sequence,
@@ -1112,6 +1116,13 @@ inline Status compute_common_subdivision_of_double(const Intrinsic_triangulation
     std::string m;
     const Status s = compute_common_subdivision(D0, seq, double_lengths, cs, &m, double_euclidean_flips);
     if(s != Status::OK) { out = Common_subdivision(); if(message) *message = m + " (on the symmetric double)"; return s; }
+    // the final metric must be a vertex scaling of the replayed flips (it is not when a Riemann
+    // map's double kept stuck edges: its Delaunay metric needs Euclidean flips after the Ptolemy ones)
+    if(!(cs.max_scale_factor_spread <= 1e-6))
+      return fail("the final metric of the double is not a vertex scaling of its replayed flips (scale factors of a vertex differ by " +
+                  std::to_string(cs.max_scale_factor_spread) + "): a discrete Riemann map whose double has a Delaunay cell that the "
+                  "boundary crosses through two of its sides (stuck edges) has its Delaunay metric on a symmetric triangulation only "
+                  "after Euclidean flips, which this subdivision does not follow");
   }
   const Itr& TP = cs.t;
 

@@ -61,8 +61,11 @@ Gauss-Bonnet (Gu, Luo, Sun, Wu 2018; Springborn 2020). Boundary edges are not fl
 moves to the symmetric double of a surface with boundary (the surface and its mirror glued along
 the boundary) the first time a boundary edge is not Delaunay there, flips in mirror pairs, and
 cuts the result back to the surface (boundary edges that a flip crossed are restored by
-Euclidean flips, so their length is the true one of the final metric). Without it a boundary
-triangle can still degenerate (`TRIANGLE_INEQUALITY_VIOLATED`).
+Euclidean flips, so their length is the true one of the final metric). The discrete Riemann map
+(a cyclic boundary) measures its boundary segments in the double's metric (an edge, or the segment
+through the kite of the edge that crosses it), and solves its non-symmetric Newton system with
+GMRES. Without `symmetric_double` a boundary triangle can still degenerate
+(`TRIANGLE_INEQUALITY_VIOLATED`).
 
 Newton: the Hessian is the cotangent Laplacian of the current metric (exact for vertex scaling),
 assembled into a pattern analysed once; the line search accepts a step when the directional

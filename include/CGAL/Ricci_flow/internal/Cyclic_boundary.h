@@ -7,19 +7,25 @@
 #define CGAL_RICCI_FLOW_INTERNAL_CYCLIC_BOUNDARY_H
 
 // The boundary condition of the discrete Riemann map: the boundary vertices of a disk lie on a
-// circle. For the boundary edge lengths l_e the circle's radius R solves
-//   sum_e 2 beta_e = 2 pi,   beta_e = arcsin(l_e / 2R)   (half the central angle of edge e),
+// circle. For the boundary segment lengths l_e (the Euclidean distance along the boundary between
+// consecutive boundary vertices: the boundary edge, or on a flipped symmetric double the mirror
+// segment through its kite, see the flow) the circle's radius R solves
+//   sum_e 2 beta_e = 2 pi,   beta_e = arcsin(l_e / 2R)   (half the central angle of segment e),
 // and the curvature (turning angle) the boundary vertex v must reach is psi_v = beta_{e-} + beta_{e+}
-// (its two boundary edges). With lambda_e = log l_e and rho = log R,
+// (its two boundary segments). With lambda_e = log l_e and rho = log R,
 //   d beta_e = c_e (d lambda_e - d rho),   c_e = x_e / sqrt(1 - x_e^2),   x_e = l_e / 2R,
-// and the constraint gives d rho = sum_e c_e d lambda_e / sum_e c_e. Under vertex scaling
-// d lambda_e = (du_a + du_b)/2 for e = ab, so with b_e = 1_a + 1_b and C = sum_e c_e b_e
+// and the constraint gives d rho = sum_e c_e d lambda_e / sum_e c_e. With d lambda_e = g_e . du,
+// b_e = 1_a + 1_b (the segment's end vertices) and C = sum_e c_e b_e, G = sum_e c_e g_e,
+//   D psi = sum_e c_e b_e g_e^T - C G^T / sum_e c_e.
+// When every segment is an edge ab, vertex scaling gives g_e = b_e / 2, G = C / 2, and
 //   D psi = 1/2 sum_e c_e b_e b_e^T - 1/2 C C^T / sum_e c_e,
 // symmetric and positive semidefinite (a weighted covariance), with D psi . 1 = 0 (scale
 // invariance). The Newton matrix of the Riemann map is H - D psi: a sparse part
 // (H - 1/2 sum c_e b_e b_e^T, in the pattern of H) plus the rank-one term w w^T,
-// w = C / sqrt(2 sum c_e). Only the branch where the circle's centre is inside the polygon
-// (every x_e < 1 with the arcsin branch) is handled; the other is reported as invalid.
+// w = C / sqrt(2 sum c_e). A segment through a kite also depends on the kite's third vertex
+// class, and D psi is no longer symmetric (the flow then solves with GMRES). Only the branch
+// where the circle's centre is inside the polygon (every x_e < 1 with the arcsin branch) is
+// handled; the other is reported as invalid.
 
 #include <CGAL/Ricci_flow/Intrinsic_triangulation.h>
 
@@ -36,7 +42,8 @@ class Cyclic_boundary
 public:
   typedef Intrinsic_triangulation::Index Index;
 
-  /// the boundary loop of the disk `itr` (its first boundary loop)
+  /// the boundary loop of the disk `itr` (its first boundary loop); edge(j) is the boundary edge
+  /// of `itr` from vertex(j) to vertex(j+1)
   void init(const Intrinsic_triangulation& itr)
   {
     const std::vector<std::vector<Index> > loops = itr.boundary_loops();
@@ -49,15 +56,16 @@ public:
     x_.resize(m); c_.resize(m); beta_.resize(m); psi_.resize(m);
   }
 
-  /// solves for R at the edge lengths `lengths` (per intrinsic edge); false if the boundary
-  /// polygon has no circumscribed circle around it with its centre inside
+  /// solves for R at the boundary segment lengths `lengths` (`lengths[j]` from vertex(j) to
+  /// vertex(j+1)); false if the boundary polygon has no circumscribed circle around it with its
+  /// centre inside
   bool update(const std::vector<double>& lengths)
   {
     const std::size_t m = edge_.size();
-    if(m < 3) return false;
+    if(m < 3 || lengths.size() != m) return false;
     double lmax = 0, total = 0;
     for(std::size_t j = 0; j < m; ++j) {
-      const double l = lengths[edge_[j]];
+      const double l = lengths[j];
       if(!(l > 0) || !std::isfinite(l)) return false;
       lmax = (std::max)(lmax, l); total += l;
     }
@@ -65,7 +73,7 @@ public:
     // g(R) = sum arcsin(l_e / 2R) - pi is decreasing; g(lmax/2) >= 0 is needed (centre inside)
     auto g = [&](double R) {
       double s = 0;
-      for(std::size_t j = 0; j < m; ++j) s += std::asin((std::min)(1.0, lengths[edge_[j]] / (2 * R)));
+      for(std::size_t j = 0; j < m; ++j) s += std::asin((std::min)(1.0, lengths[j] / (2 * R)));
       return s - pi();
     };
     double lo = 0.5 * lmax, hi = 0.25 * total; // g(lo) >= 0 >= g(hi) (arcsin x <= pi x / 2)
@@ -78,7 +86,7 @@ public:
       if(gr == 0 || (hi - lo) <= 4e-16 * hi) break;
       double dg = 0; // dg/drho = - sum c_e
       for(std::size_t j = 0; j < m; ++j) {
-        const double x = (std::min)(1.0, lengths[edge_[j]] / (2 * R));
+        const double x = (std::min)(1.0, lengths[j] / (2 * R));
         dg -= x / std::sqrt((std::max)(1e-300, 1 - x * x));
       }
       double next = R * std::exp(-gr / dg);
@@ -89,7 +97,7 @@ public:
     R_ = R;
     sum_c_ = 0;
     for(std::size_t j = 0; j < m; ++j) {
-      const double x = lengths[edge_[j]] / (2 * R);
+      const double x = lengths[j] / (2 * R);
       if(!(x < 1)) return false; // the longest edge is (numerically) a diameter
       x_[j] = x;
       beta_[j] = std::asin(x);

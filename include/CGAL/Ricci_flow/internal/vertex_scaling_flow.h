@@ -14,13 +14,31 @@
 // lengths are the Penner coordinates at u = 0: Ptolemy flips commute with vertex scaling, so a
 // flipped edge's base length is its Ptolemy length at u times exp(-(u_k + u_l)/2). Boundary edges
 // are never flipped (the flips of a surface with boundary are those of its interior), unless
-// Flow_settings::symmetric_double is set: then a surface with boundary (not a cyclic boundary) is
-// replaced by its symmetric double (internal/Symmetric_double.h) the first time the Delaunay test
+// Flow_settings::symmetric_double is set: then a surface with boundary is replaced by its symmetric double (internal/Symmetric_double.h) the first time the Delaunay test
 // of the double asks for a flip across the boundary (a boundary edge ij of face (i, j, k) with
 // l_ik^2 + l_jk^2 < l_ij^2). The unknowns stay the input's vertices ("classes"): W's vertex v
 // carries u[cls(v)], the class curvature is half the sum of its copies' curvatures (a boundary
 // vertex has one copy, whose angle sum is twice the surface's), and the Hessian is half the
 // double's, gathered into the class rows (0.5 P^T H P). The result is cut back to the surface.
+//
+// The discrete Riemann map (a cyclic boundary, internal/Cyclic_boundary.h) needs the Euclidean
+// length of each boundary segment between consecutive boundary vertices i, j. On the double the
+// segment is the mirror edge ij, or it is crossed by exactly one self-symmetric edge kk', whose
+// faces (k, k', i) and (k', k, j) form a kite symmetric about the mirror (Symmetric_double.h):
+// kk' crosses the mirror at its midpoint, at a right angle, so the segment's length is
+//   s = p_i + p_j,   p_x = distance of x to kk' = 2 area(k, k', x) / l_kk' = sqrt(l_xk^2 - l_kk'^2 / 4)
+// (k may be a mirror vertex itself, k = k': kk' is then a loop around the segment's midpoint,
+// which happens when the surface has boundary faces without an interior vertex). Its gradient in
+// u follows from the chain rule through the lengths of the kite (vertex scaling: d l_e = l_e / 2
+// (du_a + du_b) for e = ab), e.g. for u_k = u_k', l_xk^2 ~ e^(u_x + u_k), l_kk'^2 ~ e^(2 u_k):
+//   dp_x/du_x = l_xk^2 / (2 p_x),   dp_x/du_k = p_x - l_xk^2 / (2 p_x).
+// A boundary edge of the input keeps its edge index through all flips (the self-symmetric edges
+// of the double are its boundary edges, and a self-symmetric edge only flips between the mirror
+// edge of a segment and the edge crossing the same segment), so segment j is found from the
+// index of its input boundary edge. With a kite the Newton matrix is not symmetric: GMRES with
+// the same preconditioner as MINRES solves it. Where the symmetric flips leave stuck edges, the
+// flow evaluates the Delaunay metric (delaunay_metric_at_stuck_edges()) and the gradients of the
+// kite lengths are carried through the Euclidean flips that put it on the symmetric triangulation.
 //
 // With a circle-packing scheme (Flow_settings::scheme, Conformal_scheme.h) the metric takes the
 // scheme's lengths and power-centre Hessian weights (internal/Circle_packing.h), built from W's
@@ -40,6 +58,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <complex>
+#include <utility>
 #include <memory>
 #include <string>
 #include <vector>
@@ -53,6 +73,7 @@ class Vertex_scaling_flow
 public:
   typedef Intrinsic_triangulation::Index Index;
   typedef Eigen::VectorXd Vector;
+  typedef std::vector<std::pair<Index, double> > Sparse_gradient; ///< (input vertex, coefficient)
 
   Vertex_scaling_flow(const Intrinsic_triangulation& itr, const Flow_target& target,
                       const Flow_settings& settings, const Flow_callbacks& callbacks)
@@ -75,7 +96,7 @@ public:
     ever_flipped_.assign(W_.number_of_edges(), 0);
     flips_on_ = settings_.flips;
     may_double_ = false;
-    if(flips_on_ && settings_.symmetric_double && !cyclic_)
+    if(flips_on_ && settings_.symmetric_double)
       for(Index v = 0; v < Index(nv) && !may_double_; ++v) may_double_ = W_.is_boundary_vertex(v);
     if(settings_.mollification > 0) mollify(r);
     if(settings_.scheme != Conformal_scheme::VERTEX_SCALING) {
@@ -178,6 +199,7 @@ private:
   Eval evaluate_metric(const std::vector<double>& u)
   {
     ++evaluation_;
+    restore_symmetric_connectivity();
     metric_->compute_lengths(vertex_u(u));
     if(flips_on_) {
       const std::size_t before = flips_;
@@ -197,6 +219,15 @@ private:
       }
       if(flips_ != before) { metric_->update_connectivity(); pattern_dirty_ = true; }
       if(fr.status != Status::OK) { flip_message_ = fr.message; return Eval::FLIPS_FAILED; }
+      if(doubled_ && cyclic_ && stuck_ > 0) delaunay_metric_at_stuck_edges();
+    }
+    if(cyclic_ && !boundary_segments(stuck_flips_.empty() ? metric_->lengths() : symmetric_lengths_)) return Eval::INVALID_FACE;
+    if(!stuck_flips_.empty()) {
+      // the angles, curvature and Hessian on the Delaunay triangulation (exact derivative)
+      for(Index e : stuck_flips_) W_.flip_edge(e);
+      metric_->mutable_lengths() = delaunay_lengths_;
+      metric_->update_connectivity();
+      pattern_dirty_ = true;
     }
     if(dynamic_flips_) {
       // experimental (inversive distance, virtual radius): Euclidean flips to the Delaunay
@@ -214,10 +245,136 @@ private:
     }
     if(!metric_->evaluate_angles()) return Eval::INVALID_FACE;
     if(doubled_) class_curvature();
-    if(cyclic_ && !cyc_.update(metric_->lengths())) return Eval::NO_CIRCLE;
+    if(cyclic_ && !cyc_.update(segment_length_)) return Eval::NO_CIRCLE;
     return Eval::OK;
   }
   bool evaluate(const std::vector<double>& u) { last_eval_ = evaluate_metric(u); return last_eval_ == Eval::OK; }
+
+  /// A symmetric double whose flips left stuck edges (Symmetric_double.h: a Delaunay cell that the
+  /// mirror crosses through two of its sides, e.g. an isosceles trapezoid (x, p, p', x'), has no
+  /// symmetric triangulation) is not at its Delaunay metric there: the Ptolemy lengths of a
+  /// non-Delaunay triangulation describe another PL metric, and which one depends on the path of
+  /// the flips (k(u) would jump). The Delaunay metric at u is unique: plain Ptolemy flips of W
+  /// reach it (`stuck_flips_`, lengths `delaunay_lengths_`), on which the angles, the curvature
+  /// and the Hessian are then computed (the Delaunay cotangent Laplacian is the derivative of
+  /// k). Euclidean flips, which keep the metric, undo them in reverse order to give the lengths of
+  /// the same metric on the symmetric connectivity (`symmetric_lengths_`, made bitwise
+  /// symmetric), from which the boundary segments are measured and the surface is cut. Each undo
+  /// is one Euclidean and two combinatorial flips: four flips of an edge leave the triangulation
+  /// as it was. W's base lengths are those of the symmetric connectivity, which W gets back at
+  /// the next evaluation. If an undo is not a valid flip, the flow keeps the symmetric lengths.
+  /// Only for a cyclic boundary (the Riemann map), whose Newton iteration stalls at the jumps; a
+  /// free boundary keeps the vertex-scaling metric of its symmetric triangulation (Delaunay except
+  /// at the stuck edges), which its common subdivision needs: the corrected metric is not a vertex
+  /// scaling of the replayed flips (`compute_common_subdivision_of_double()` refuses it).
+  void delaunay_metric_at_stuck_edges()
+  {
+    std::vector<double> l = metric_->lengths();
+    std::vector<Index> done;
+    const Flip_result fr = flip_to_delaunay_impl(W_, l, 0, Flip_rule::PTOLEMY, [&](Index e) { return near_tie(l, e); },
+                                                 [&](Index e) { done.push_back(e); });
+    if(done.empty()) return;
+    std::vector<double> d = l;
+    bool ok = fr.status == Status::OK;
+    std::size_t undone = 0;
+    // forward-mode derivative of the undone lengths in u (a cyclic boundary measures its segments
+    // on them): an edge not yet undone has its vertex-scaling gradient on the Delaunay
+    // connectivity, and an undo flip's length is a function of its quad's five lengths
+    if(cyclic_) { undone_.assign(W_.number_of_edges(), 0); undone_gradient_.resize(W_.number_of_edges()); }
+    Sparse_gradient gq[5];
+    for(auto it = done.rbegin(); ok && it != done.rend(); ++it, ++undone) {
+      const Index e = *it;
+      double q[5], dq[5];
+      if(cyclic_) {
+        typedef Intrinsic_triangulation Itr;
+        const Index h = W_.edge_halfedge(e), t = W_.twin(h);
+        const Index qe[5] = { W_.edge(Itr::prev(h)), W_.edge(Itr::next(h)), W_.edge(Itr::next(t)), W_.edge(Itr::prev(t)), e };
+        for(int k = 0; k < 5; ++k) {
+          q[k] = l[qe[k]];
+          if(undone_[qe[k]]) gq[k] = undone_gradient_[qe[k]];
+          else penner_gradient(l, qe[k], gq[k]);
+        }
+        euclidean_flip_partials(q, dq);
+      }
+      if(!flip_edge(W_, l, e, Flip_rule::EUCLIDEAN)) { ok = false; break; }
+      W_.flip_edge(e); W_.flip_edge(e);
+      if(cyclic_) {
+        Sparse_gradient& g = undone_gradient_[e];
+        g.clear();
+        for(int k = 0; k < 5; ++k) add_gradient(g, dq[k], gq[k]);
+        undone_[e] = 1;
+      }
+    }
+    if(!ok) {
+      for(std::size_t k = undone; k < done.size(); ++k) {
+        const Index e = done[done.size() - 1 - k];
+        W_.flip_edge(e); W_.flip_edge(e); W_.flip_edge(e);
+      }
+      return;
+    }
+    symmetric_lengths_.resize(l.size());
+    for(Index e = 0; e < Index(l.size()); ++e) symmetric_lengths_[e] = 0.5 * (l[e] + l[sd_.sigma_edge[e]]);
+    stuck_flips_.swap(done);
+    delaunay_lengths_.swap(d);
+  }
+
+  /// the partial derivatives of `euclidean_flip_length(q)` in its five arguments (complex step:
+  /// exact to rounding)
+  static void euclidean_flip_partials(const double q[5], double out[5])
+  {
+    typedef std::complex<double> C;
+    const double step = 1e-30;
+    for(int k = 0; k < 5; ++k) {
+      C c[5];
+      for(int i = 0; i < 5; ++i) c[i] = C(q[i], i == k ? step * q[i] : 0.0);
+      const C l_ik = c[0], l_jk = c[1], l_il = c[2], l_jl = c[3], l_ij = c[4];
+      const C xk = (l_ij * l_ij + l_ik * l_ik - l_jk * l_jk) / (2.0 * l_ij), yk = std::sqrt(l_ik * l_ik - xk * xk);
+      const C xl = (l_ij * l_ij + l_il * l_il - l_jl * l_jl) / (2.0 * l_ij), yl = std::sqrt(l_il * l_il - xl * xl);
+      const C d = std::sqrt((xk - xl) * (xk - xl) + (yk + yl) * (yk + yl));
+      out[k] = d.imag() / (step * q[k]);
+    }
+  }
+
+  /// W back on its symmetric connectivity, with its lengths (after `delaunay_metric_at_stuck_edges()`)
+  void restore_symmetric_connectivity()
+  {
+    if(stuck_flips_.empty()) return;
+    for(auto it = stuck_flips_.rbegin(); it != stuck_flips_.rend(); ++it) { W_.flip_edge(*it); W_.flip_edge(*it); W_.flip_edge(*it); }
+    stuck_flips_.clear();
+    metric_->mutable_lengths() = symmetric_lengths_;
+    metric_->update_connectivity();
+    pattern_dirty_ = true;
+  }
+
+  /// near-ties are left alone: a quad within 1e-12 of cocircular (in the lambda-length Delaunay
+  /// sum, which lies in [-4, 4]) contributes a cotangent weight of the same order either way, and
+  /// the rounded lengths of a flipped near-tie can make it non-Delaunay again (a flip cycle)
+  bool near_tie(const std::vector<double>& l, Index e) const
+  {
+    if(W_.is_boundary_edge(e)) return false;
+    double q[5];
+    quad_lengths(W_, l, e, q);
+    const double d = (q[0] * q[0] + q[1] * q[1] - q[4] * q[4]) / (q[0] * q[1]) +
+                     (q[2] * q[2] + q[3] * q[3] - q[4] * q[4]) / (q[2] * q[3]);
+    return d > -1e-12;
+  }
+
+  /// counts, records and reports the flip of W's edge e (done)
+  void note_flip(Index e, bool euclidean)
+  {
+    ever_flipped_[e] = 1;
+    ++flips_;
+    if(settings_.record_flips) (doubled_ ? double_log_ : flip_log_).push_back(e);
+    if(may_double_ && !doubled_) disk_flips_.push_back(e);
+    if(callbacks_.on_flip) {
+      const Index h = W_.edge_halfedge(e);
+      Flip_event ev;
+      ev.edge = e; ev.from = W_.input_vertex(W_.origin(h)); ev.to = W_.input_vertex(W_.target(h));
+      ev.evaluation = evaluation_;
+      ev.euclidean = euclidean;
+      callbacks_.on_flip(ev);
+    }
+  }
 
   /// flips W to the Delaunay triangulation of `l` (per edge of W, updated) with `rule`;
   /// `set_base(e)` after each flip updates W's base length of e
@@ -226,38 +383,17 @@ private:
   {
     auto on_flip = [&](Index e) {
       set_base(e);
-      ever_flipped_[e] = 1;
-      ++flips_;
-      if(settings_.record_flips) (doubled_ ? double_log_ : flip_log_).push_back(e);
-      if(may_double_ && !doubled_) disk_flips_.push_back(e);
-      if(callbacks_.on_flip) {
-        const Index h = W_.edge_halfedge(e);
-        Flip_event ev;
-        ev.edge = e; ev.from = W_.input_vertex(W_.origin(h)); ev.to = W_.input_vertex(W_.target(h));
-        ev.evaluation = evaluation_;
-        ev.euclidean = rule == Flip_rule::EUCLIDEAN;
-        callbacks_.on_flip(ev);
-      }
+      note_flip(e, rule == Flip_rule::EUCLIDEAN);
     };
-    // near-ties are left alone: a quad within 1e-12 of cocircular (in the lambda-length Delaunay
-    // sum, which lies in [-4, 4]) contributes a cotangent weight of the same order either way, and
-    // the rounded lengths of a flipped near-tie can make it non-Delaunay again (a flip cycle)
-    auto near_tie = [&](Index e) {
-      if(W_.is_boundary_edge(e)) return false;
-      double q[5];
-      quad_lengths(W_, l, e, q);
-      const double d = (q[0] * q[0] + q[1] * q[1] - q[4] * q[4]) / (q[0] * q[1]) +
-                       (q[2] * q[2] + q[3] * q[3] - q[4] * q[4]) / (q[2] * q[3]);
-      return d > -1e-12;
-    };
+    auto tie = [&](Index e) { return near_tie(l, e); };
     if(doubled_) {
-      const Symmetric_flip_result sr = flip_symmetric_to_delaunay(W_, l, sd_.sigma_edge, rule, near_tie, on_flip);
+      const Symmetric_flip_result sr = flip_symmetric_to_delaunay(W_, l, sd_.sigma_edge, rule, tie, on_flip);
       resolutions_ += sr.resolutions;
       stuck_ = sr.stuck;
       if(r_) r_->flips = flips_;
       return sr.flip;
     }
-    const Flip_result fr = flip_to_delaunay_impl(W_, l, 0, rule, near_tie, on_flip);
+    const Flip_result fr = flip_to_delaunay_impl(W_, l, 0, rule, tie, on_flip);
     if(r_) r_->flips = flips_;
     return fr;
   }
@@ -401,13 +537,108 @@ private:
   {
     const std::size_t m = cyc_.size();
     double total = 0;
-    for(std::size_t j = 0; j < m; ++j) total += metric_->lengths()[cyc_.edge(j)];
+    for(std::size_t j = 0; j < m; ++j) total += segment_length_[j];
     double s = 0;
     std::size_t next = 0;
     for(std::size_t j = 0; j < m && next < 3; ++j) {
       if(s >= total * double(next) / 3.0) { pin[cyc_.vertex(j)] = 1; ++next; }
-      s += metric_->lengths()[cyc_.edge(j)];
+      s += segment_length_[j];
     }
+  }
+
+  /// true if v (a vertex of W) is on the mirror of the double (always true on the surface)
+  bool on_mirror(Index v) const { return !doubled_ || sd_.mirror_vertex[v] == v; }
+
+  /// adds a * g to `out`
+  static void add_gradient(Sparse_gradient& out, double a, const Sparse_gradient& g)
+  {
+    for(const auto& t : g) {
+      bool found = false;
+      for(auto& o : out) if(o.first == t.first) { o.second += a * t.second; found = true; break; }
+      if(!found) out.emplace_back(t.first, a * t.second);
+    }
+  }
+  /// d l_e / du for the length l_e of W's edge e (symmetric connectivity): vertex scaling
+  /// (l_e / 2 at each end's class), or the gradient carried through the undo flips
+  void length_gradient(const std::vector<double>& l, Index e, Sparse_gradient& g) const
+  {
+    g.clear();
+    if(!stuck_flips_.empty() && undone_[e]) {
+      add_gradient(g, 0.5, undone_gradient_[e]);
+      const Index m = sd_.sigma_edge[e];
+      if(undone_[m]) add_gradient(g, 0.5, undone_gradient_[m]);
+      else { Sparse_gradient pm; penner_gradient(l, m, pm); add_gradient(g, 0.5, pm); }
+      return;
+    }
+    penner_gradient(l, e, g);
+  }
+  void penner_gradient(const std::vector<double>& l, Index e, Sparse_gradient& g) const
+  {
+    g.clear();
+    const Index h = W_.edge_halfedge(e);
+    const Index a = doubled_ ? cls_[W_.origin(h)] : W_.origin(h), b = doubled_ ? cls_[W_.target(h)] : W_.target(h);
+    if(a == b) g.emplace_back(a, l[e]);
+    else { g.emplace_back(a, 0.5 * l[e]); g.emplace_back(b, 0.5 * l[e]); }
+  }
+
+  /// the Euclidean length of each boundary segment of a cyclic boundary and its gradient in u
+  /// (see the file comment), from the lengths `l` of W's symmetric connectivity; false if a kite
+  /// is not as the symmetry demands
+  bool boundary_segments(const std::vector<double>& l)
+  {
+    typedef Intrinsic_triangulation Itr;
+    const std::size_t m = cyc_.size();
+    segment_length_.resize(m);
+    segment_.resize(m);
+    kites_ = 0;
+    Sparse_gradient ge;
+    for(std::size_t j = 0; j < m; ++j) {
+      Segment& g = segment_[j];
+      const Index e = doubled_ ? sd_.copy0[cyc_.edge(j)] : cyc_.edge(j);
+      const Index h = W_.edge_halfedge(e);
+      g.halfedge = h;
+      g.end[0] = cyc_.vertex(j); g.end[1] = cyc_.vertex((j + 1) % m);
+      g.gradient.clear();
+      auto are_ends = [&](Index a, Index b) { return (a == g.end[0] && b == g.end[1]) || (a == g.end[1] && b == g.end[0]); };
+      double s = 0;
+      // the mirror edge joins the segment's ends; any other self-symmetric edge crosses the
+      // segment: kk', or a loop at a mirror vertex x (the apex of a boundary face whose other
+      // sides are interior edges: k = k' = x)
+      if(!doubled_ || are_ends(W_.origin(h), W_.target(h))) {
+        g.kite = false;
+        s = l[e];
+        length_gradient(l, e, ge);
+        add_gradient(g.gradient, 1.0, ge);
+      } else {
+        // the edge kk' crossing the segment: its two faces have their third corner on the mirror;
+        // p = 2 area / b is the distance of the corner to kk' (its sides l1 = l2 by symmetry)
+        const Index sides[2] = { h, W_.twin(h) };
+        const double b = l[e];
+        Index x[2];
+        for(int k = 0; k < 2; ++k) {
+          const Index a = sides[k];
+          if(a == Itr::null()) return false;
+          x[k] = W_.origin(Itr::prev(a));
+          if(!on_mirror(x[k])) return false;
+          const Index e1 = W_.edge(Itr::next(a)), e2 = W_.edge(Itr::prev(a));
+          const double l1 = l[e1], l2 = l[e2];
+          const double A = 0.25 * four_area(b, l1, l2);
+          const double p = 2 * A / b;
+          if(!(p > 0) || !std::isfinite(p)) return false;
+          s += p;
+          // dp/dl1 = l1 (b^2 + l2^2 - l1^2) / (4 A b), dp/db = -p / b + (l1^2 + l2^2 - b^2) / (4 A)
+          length_gradient(l, e1, ge); add_gradient(g.gradient, l1 * (b * b + l2 * l2 - l1 * l1) / (4 * A * b), ge);
+          length_gradient(l, e2, ge); add_gradient(g.gradient, l2 * (b * b + l1 * l1 - l2 * l2) / (4 * A * b), ge);
+          length_gradient(l, e, ge); add_gradient(g.gradient, -p / b + (l1 * l1 + l2 * l2 - b * b) / (4 * A), ge);
+        }
+        if(!are_ends(cls_[x[0]], cls_[x[1]])) return false;
+        g.kite = true;
+        ++kites_;
+      }
+      for(auto& t : g.gradient) t.second /= s;
+      segment_length_[j] = s;
+    }
+    return true;
   }
 
   // ---- the linear operator and its preconditioner ----
@@ -425,18 +656,53 @@ private:
     w_.setZero(n_free_);
     if(!cyclic_) return;
     const std::size_t m = cyc_.size();
-    // (boundary edges are never flipped: their halfedge is edge_halfedge(), kept up to date by flips)
-    for(std::size_t j = 0; j < m; ++j) metric_->add_edge_term(A_, W_.edge_halfedge(cyc_.edge(j)), -0.5 * scale * cyc_.c(j));
-    const double f = std::sqrt(scale / (2 * cyc_.sum_c()));
+    // segments that are edges: -1/2 c b b^T in the pattern (their halfedges are up to date)
+    explicit_segments_ = stuck_flips_.empty() ? kites_ : m; // on the Delaunay connectivity no halfedge is the segment's
+    if(stuck_flips_.empty())
+      for(std::size_t j = 0; j < m; ++j)
+        if(!segment_[j].kite) metric_->add_edge_term(A_, segment_[j].halfedge, -0.5 * scale * cyc_.c(j));
+    if(explicit_segments_ == 0) {
+      const double f = std::sqrt(scale / (2 * cyc_.sum_c()));
+      for(std::size_t j = 0; j < m; ++j) {
+        const int i = free_index_[cyc_.vertex(j)];
+        if(i >= 0) w_[i] = f * cyc_.C(j);
+      }
+      return;
+    }
+    // with kites: -c b g^T per kite (applied in apply_operator) and the rank-one C G^T / sum c
+    // (w_ = scale C / sum c, wg_ = G)
+    wg_.setZero(n_free_);
+    kite_scale_ = scale;
     for(std::size_t j = 0; j < m; ++j) {
       const int i = free_index_[cyc_.vertex(j)];
-      if(i >= 0) w_[i] = f * cyc_.C(j);
+      if(i >= 0) w_[i] = scale * cyc_.C(j) / cyc_.sum_c();
+      for(const auto& t : segment_[j].gradient) {
+        const int c = free_index_[t.first];
+        if(c >= 0) wg_[c] += cyc_.c(j) * t.second;
+      }
     }
   }
   void apply_operator(const Vector& x, Vector& y) const
   {
     y = A_.selfadjointView<Eigen::Lower>() * x;
-    if(cyclic_) y += w_ * w_.dot(x);
+    if(!cyclic_) return;
+    if(explicit_segments_ == 0) { y += w_ * w_.dot(x); return; }
+    y += w_ * wg_.dot(x);
+    const bool all = !stuck_flips_.empty();
+    for(std::size_t j = 0; j < segment_.size(); ++j) {
+      const Segment& g = segment_[j];
+      if(!g.kite && !all) continue;
+      double gx = 0;
+      for(const auto& t : g.gradient) {
+        const int c = free_index_[t.first];
+        if(c >= 0) gx += t.second * x[c];
+      }
+      const double t = -kite_scale_ * cyc_.c(j) * gx;
+      for(int k = 0; k < 2; ++k) {
+        const int i = free_index_[g.end[k]];
+        if(i >= 0) y[i] += t;
+      }
+    }
   }
   /// factors the preconditioner at the current metric. Without a cyclic boundary: the operator
   /// itself (positive definite). For the Riemann map, whose operator J = A + w w^T is indefinite
@@ -500,6 +766,63 @@ private:
       z.swap(z_next);
       w_prev.swap(w); w.swap(w_next);
       gamma_prev = gamma; gamma = gamma_next;
+    }
+    return false;
+  }
+  /// right-preconditioned restarted GMRES (non-symmetric operator: a Riemann map with kites;
+  /// positive definite preconditioner M) on J x = b, to ||b - J x|| <= tol ||b||
+  bool gmres(Flow_result& r, const Vector& b, Vector& x, double tol, int max_it, int& its)
+  {
+    its = 0;
+    const Eigen::Index n = b.size();
+    const int restart = 30;
+    x.setZero(n);
+    const double bnorm = b.norm();
+    if(!(bnorm > 0)) return bnorm == 0;
+    const double target = tol * bnorm;
+    Vector res = b, q, z;
+    std::vector<Vector> V, Z; // Arnoldi basis and its preconditioned images
+    Eigen::MatrixXd Hm(restart + 1, restart);
+    Eigen::VectorXd cs(restart), sn(restart), gv(restart + 1);
+    double beta = bnorm;
+    while(its < max_it) {
+      V.assign(1, res / beta);
+      Z.clear();
+      Hm.setZero();
+      gv.setZero();
+      gv[0] = beta;
+      int k = 0;
+      for(; k < restart && its < max_it; ++k) {
+        ++its;
+        ++r.conjugate_gradient_iterations;
+        if(!precondition(r, V[std::size_t(k)], z)) return false;
+        Z.push_back(z);
+        apply_operator(z, q);
+        for(int i = 0; i <= k; ++i) { Hm(i, k) = q.dot(V[std::size_t(i)]); q -= Hm(i, k) * V[std::size_t(i)]; }
+        Hm(k + 1, k) = q.norm();
+        for(int i = 0; i < k; ++i) { // the earlier rotations
+          const double a = Hm(i, k), c = Hm(i + 1, k);
+          Hm(i, k) = cs[i] * a + sn[i] * c;
+          Hm(i + 1, k) = -sn[i] * a + cs[i] * c;
+        }
+        const double den = std::hypot(Hm(k, k), Hm(k + 1, k));
+        if(!(den > 0) || !std::isfinite(den)) return false;
+        cs[k] = Hm(k, k) / den; sn[k] = Hm(k + 1, k) / den;
+        const double hk1 = Hm(k + 1, k);
+        Hm(k, k) = den; Hm(k + 1, k) = 0;
+        gv[k + 1] = -sn[k] * gv[k];
+        gv[k] = cs[k] * gv[k];
+        if(!(std::abs(gv[k + 1]) > target) || !(hk1 > 0)) { ++k; break; }
+        V.push_back(q / hk1);
+      }
+      // x += Z y, H y = g (upper triangular k x k)
+      Eigen::VectorXd y = Hm.topLeftCorner(k, k).triangularView<Eigen::Upper>().solve(gv.head(k));
+      for(int i = 0; i < k; ++i) x += y[i] * Z[std::size_t(i)];
+      apply_operator(x, q);
+      res = b - q;
+      beta = res.norm();
+      if(!std::isfinite(beta)) return false;
+      if(!(beta > target)) return x.allFinite();
     }
     return false;
   }
@@ -599,7 +922,10 @@ private:
       // early steps drift along the near-kernel of the disk automorphisms)
       const double tol = cyclic_ ? (std::min)(1e-1, (std::max)(1e-13, err)) : (std::min)(1e-1, (std::max)(1e-14, 1e-2 * err));
       int its = 0;
-      auto inner = [&]() { return cyclic_ ? minres(r, b, d, tol, 2 * max_inner, its) : pcg(r, b, d, tol, max_inner, its); };
+      auto inner = [&]() {
+        if(!cyclic_) return pcg(r, b, d, tol, max_inner, its);
+        return explicit_segments_ == 0 ? minres(r, b, d, tol, 2 * max_inner, its) : gmres(r, b, d, tol, 2 * max_inner, its);
+      };
       if(!inner()) {
         if(fresh_) return finish(r, Status::SOLVER_FAILED, " (the Newton system could not be solved)", u);
         if(!factor_newton(r)) return finish(r, Status::SOLVER_FAILED, newton_shift_message(), u);
@@ -745,6 +1071,7 @@ private:
       else r.message += " [intrinsic face " + std::to_string(bad) + " after " + std::to_string(flips_) + " flips]";
     }
     r.flips = flips_;
+    restore_symmetric_connectivity();
     try {
       store_geometry(r);
     } catch(const std::bad_alloc&) {
@@ -859,6 +1186,25 @@ private:
   Flow_geometry geometry_;
   bool cyclic_ = false;
   Cyclic_boundary cyc_;
+  /// a boundary segment of a cyclic boundary: its length's log-gradient d lambda / du, on the
+  /// input vertices `vertex` (the segment's ends, and the kite's third vertex class)
+  struct Segment
+  {
+    bool kite = false;                    ///< crossed by an edge kk' (else the edge `halfedge`)
+    Index end[2] = { 0, 0 };              ///< the segment's end vertices (its rows in D psi)
+    Sparse_gradient gradient;             ///< d lambda / du, lambda = log of the segment's length
+    Index halfedge = 0;                   ///< the segment's edge, or the crossing edge
+  };
+  std::vector<Segment> segment_;
+  std::vector<double> segment_length_;    ///< per boundary position j: the length of segment j
+  std::size_t kites_ = 0;                 ///< segments crossed by an edge at the last evaluation
+  std::size_t explicit_segments_ = 0;     ///< segments applied outside the sparse pattern (kites, or all on T_d)
+  std::vector<Index> stuck_flips_;        ///< the plain flips from the symmetric to the Delaunay connectivity
+  std::vector<double> delaunay_lengths_, symmetric_lengths_; ///< the Delaunay metric on both connectivities
+  std::vector<char> undone_;              ///< per edge of W: its symmetric length comes from an undo flip
+  std::vector<Sparse_gradient> undone_gradient_; ///< per edge of W with `undone_`: d length / du
+  Vector wg_;                             ///< with kites: G = sum c_e g_e
+  double kite_scale_ = 1;                 ///< with kites: the operator's scale
   std::vector<int> free_index_;
   int n_free_ = 0;
   Index bad_face_ = Intrinsic_triangulation::null(); // last face found invalid by a trial step
