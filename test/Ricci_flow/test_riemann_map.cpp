@@ -267,6 +267,7 @@ static Index default_anchor(const Itr& itr)
 struct Map_run
 {
   RF::Parameterization_result p;
+  std::vector<double> errors; // max |k - goal| after each Newton step
   std::vector<Cx> uv; // per intrinsic vertex (empty if the layout is not per vertex)
   double seconds = 0;
 };
@@ -278,7 +279,9 @@ static Map_run run_map(const Itr& itr, const RF::Flow_target& target, bool flips
   RF::Flow_settings settings;
   settings.flips = flips || boundary_flips;
   settings.symmetric_double = boundary_flips;
-  m.p = RF::ricci_flow_parameterization(itr, target, settings);
+  RF::Flow_callbacks cb;
+  cb.on_iteration = [&m](const RF::Flow_state& st) { m.errors.push_back(st.max_curvature_error); return true; };
+  m.p = RF::ricci_flow_parameterization(itr, target, settings, cb);
   m.seconds = seconds_since(t0);
   // per vertex of the result's triangulation (the input's vertices; its faces differ after flips)
   const Itr& T = m.p.triangulation;
@@ -299,6 +302,14 @@ static void check_flipped_riemann_map(const std::string& name, const Map_run& m)
   const Itr& T = m.p.triangulation;
   RF_CHECK_MSG(m.p.flow.max_curvature_error <= 1e-10, name + ": flow error " + sci(m.p.flow.max_curvature_error));
   RF_CHECK_MSG(m.p.flow.iterations <= 20, name + ": at most 20 Newton steps, took " + std::to_string(m.p.flow.iterations));
+  // Newton's convergence is superlinear near the solution (an exact Jacobian, the kites' and
+  // the Delaunay metric's included): e_{k+1} <= e_k^1.5 once e_k <= 1e-3, above the accuracy
+  // (a Jacobian off by a few percent, as the kites' gradient was before it followed the
+  // Euclidean flips of stuck edges, gave a linear rate of 0.03 on nefertiti)
+  for(std::size_t k = 0; k + 1 < m.errors.size(); ++k)
+    if(m.errors[k] <= 1e-3 && m.errors[k + 1] >= 1e-10)
+      RF_CHECK_MSG(m.errors[k + 1] <= std::pow(m.errors[k], 1.5),
+                   name + ": superlinear Newton steps, " + sci(m.errors[k]) + " -> " + sci(m.errors[k + 1]));
   double radius = 0;
   const double res = cyclic_residual(T, m.p.lengths, &radius);
   RF_CHECK_MSG(res <= 1e-10 + 1e-11, name + ": recomputed |k - cyclic rule| on the final triangulation " + sci(res));
