@@ -6,10 +6,12 @@
 // vertices concyclic; one Newton system; normalised so that a chosen interior vertex goes to the
 // centre and a chosen boundary vertex to angle 0. Then the same mesh onto a rectangle with
 // corners at four boundary vertices (a polygon target), whose aspect ratio is the conformal
-// modulus of the quadrilateral.
+// modulus of the quadrilateral. Last, the Riemann map again with intrinsic Delaunay flips that may
+// cross the boundary (through the symmetric double of the disk): on data/nefertiti.off edges
+// cross the boundary in the solution, and the boundary rule measures the boundary through them.
 //
 // Usage: riemann_map [mesh.off]      (default: data/mushroom.off)
-// Output: riemann_map.obj and rectangle_map.obj in the current directory.
+// Output: riemann_map.obj, rectangle_map.obj and riemann_map_flips.obj in the current directory.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -115,5 +117,27 @@ int main(int argc, char* argv[])
             << "), conformal modulus " << w / h << std::endl;
   if(!write_obj(mesh, uv, "rectangle_map.obj", "conformal map onto a rectangle of " + filename)) return 1;
   std::cout << "wrote rectangle_map.obj" << std::endl;
+
+  // 3. The Riemann map with flips inside the flow, across the boundary too: the flow moves to the
+  //    symmetric double when a boundary face becomes obtuse at its apex, and cuts it back
+  const RF::Parameterization_result flipped =
+    RF::ricci_flow_parameterization(mesh, RF::parameters::boundary_condition(RF::Boundary_condition::CIRCLE)
+                                                         .edge_flips(true)
+                                                         .symmetric_double(true)
+                                                         .anchor_vertex(boundary.front())
+                                                         .vertex_uv_map(uv));
+  std::cout << "Riemann map with flips across the boundary: " << RF::status_name(flipped.status) << " (" << flipped.message << ")"
+            << std::endl;
+  if(!flipped) return 1;
+  worst = 0;
+  for(vertex_descriptor v : boundary) worst = (std::max)(worst, std::abs(std::hypot(get(uv, v).x(), get(uv, v).y()) - 1));
+  std::cout << "  Newton iterations: " << flipped.flow.iterations << ", flips: " << flipped.flow.flips << ", on the double: "
+            << (flipped.symmetric_double ? "yes" : "no") << ", edges crossing the boundary at the end: " << flipped.restoring_flips
+            << ", stuck edges: " << flipped.stuck_edges << std::endl;
+  std::cout << "  max |k - k_target|: " << flipped.flow.max_curvature_error << ", boundary on the unit circle to " << worst
+            << ", intrinsic layout injective: " << (flipped.layout.injective ? "yes" : "no") << ", input faces folded: "
+            << flipped.input_faces_flipped << std::endl;
+  if(!write_obj(mesh, uv, "riemann_map_flips.obj", "discrete Riemann map with flips across the boundary of " + filename)) return 1;
+  std::cout << "wrote riemann_map_flips.obj" << std::endl;
   return 0;
 }
