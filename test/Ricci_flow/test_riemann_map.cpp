@@ -963,15 +963,21 @@ static void test_corpus()
   const char* files[] = { "cgal_nefertiti.off", "cgal_mushroom.off", "bff_hemisphere.obj", "cgal_lion-head.off",
                           "bff_face.obj", "bff_face_loop1.off.gz" };
   std::printf("  %-22s %7s %5s %5s %10s %10s %10s %7s\n", "mesh", "faces", "iter", "fact", "error", "circle", "lcr", "seconds");
-  for(const char* file : files) {
+  // the disk `file` of the corpus as an intrinsic triangulation (false, reported, if unreadable)
+  auto load = [&](const char* file, Itr& itr) {
     const std::string path = shared + "/disk/" + file;
     RF::Polygon_soup soup;
     std::string detail;
     const Status rs = RF::IO::read_polygon_soup(path, soup, &detail);
-    if(rs == Status::FILE_NOT_READABLE || rs == Status::UNSUPPORTED_FILE_FORMAT) { ricci_flow_test::skip(path + ": " + detail); continue; }
+    if(rs == Status::FILE_NOT_READABLE || rs == Status::UNSUPPORTED_FILE_FORMAT) { ricci_flow_test::skip(path + ": " + detail); return false; }
     RF_CHECK_MSG(rs == Status::OK, path + ": " + detail);
-    if(rs != Status::OK) continue;
-    const Itr itr = soup_to_itr(soup);
+    if(rs != Status::OK) return false;
+    itr = soup_to_itr(soup);
+    return true;
+  };
+  for(const char* file : files) {
+    Itr itr;
+    if(!load(file, itr)) continue;
     const Map_run m = run_map(itr, RF::make_riemann_map_target(itr));
     const std::string name = std::string("disk/") + file;
     const Map_stats s = check_riemann_map(name, itr, m, default_center(itr), default_anchor(itr), 1e-9);
@@ -984,14 +990,8 @@ static void test_corpus()
               "error", "seconds");
   for(const char* file : { "bff_face.obj", "bff_face_loop1.off.gz", "bff_hemisphere.obj", "cgal_lion-head.off", "cgal_mannequin-devil.off",
                            "cgal_mushroom.off", "cgal_nefertiti.off", "igl_camelhead.off" }) {
-    const std::string path = shared + "/disk/" + file;
-    RF::Polygon_soup soup;
-    std::string detail;
-    const Status rs = RF::IO::read_polygon_soup(path, soup, &detail);
-    if(rs == Status::FILE_NOT_READABLE || rs == Status::UNSUPPORTED_FILE_FORMAT) { ricci_flow_test::skip(path + ": " + detail); continue; }
-    RF_CHECK_MSG(rs == Status::OK, path + ": " + detail);
-    if(rs != Status::OK) continue;
-    const Itr itr = soup_to_itr(soup);
+    Itr itr;
+    if(!load(file, itr)) continue;
     const Map_run m = run_map(itr, RF::make_riemann_map_target(itr), true, true);
     check_flipped_riemann_map(std::string("disk/") + file + " (double)", m);
     std::printf("  %-26s %7zu %5zu %7zu %9zu %6zu %10s %7.3f\n", file, itr.number_of_faces(), m.p.flow.iterations, m.p.flow.flips,

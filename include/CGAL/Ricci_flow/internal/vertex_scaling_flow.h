@@ -366,14 +366,18 @@ private:
     ++flips_;
     if(settings_.record_flips) (doubled_ ? double_log_ : flip_log_).push_back(e);
     if(may_double_ && !doubled_) disk_flips_.push_back(e);
-    if(callbacks_.on_flip) {
-      const Index h = W_.edge_halfedge(e);
-      Flip_event ev;
-      ev.edge = e; ev.from = W_.input_vertex(W_.origin(h)); ev.to = W_.input_vertex(W_.target(h));
-      ev.evaluation = evaluation_;
-      ev.euclidean = euclidean;
-      callbacks_.on_flip(ev);
-    }
+    report_flip(W_, e, euclidean);
+  }
+  /// the visitor's event for the flip of edge e of T (done)
+  void report_flip(const Intrinsic_triangulation& T, Index e, bool euclidean) const
+  {
+    if(!callbacks_.on_flip) return;
+    const Index h = T.edge_halfedge(e);
+    Flip_event ev;
+    ev.edge = e; ev.from = T.input_vertex(T.origin(h)); ev.to = T.input_vertex(T.target(h));
+    ev.evaluation = evaluation_;
+    ev.euclidean = euclidean;
+    callbacks_.on_flip(ev);
   }
 
   /// flips W to the Delaunay triangulation of `l` (per edge of W, updated) with `rule`;
@@ -1110,14 +1114,7 @@ private:
     const Status st = cut_symmetric_double(D, lengths, sd_, boundary_next, cs, message, [&](Index e) {
       ever[e] = 1;
       ++flips_;
-      if(callbacks_.on_flip) {
-        const Index h = D.edge_halfedge(e);
-        Flip_event ev;
-        ev.edge = e; ev.from = D.input_vertex(D.origin(h)); ev.to = D.input_vertex(D.target(h));
-        ev.evaluation = evaluation_;
-        ev.euclidean = true;
-        callbacks_.on_flip(ev);
-      }
+      report_flip(D, e, true);
     });
     r.flips = flips_;
     if(st != Status::OK) {
