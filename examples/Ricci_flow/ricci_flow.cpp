@@ -624,6 +624,7 @@ std::string report_text(const Run_state& s)
   o.set("clamped_edges", s.flow.clamped_edges);
   o.set("initial_length_deviation", s.flow.initial_length_deviation);
   o.set("shifted_steps", s.flow.shifted_steps);
+  o.set("warm_start", s.flow.warm_start);
   o.set("solver", s.options.solver);
   o.set("boundary", s.options.boundary);
   o.set("iterations", s.flow.iterations);

@@ -1803,6 +1803,8 @@ void test_flips(const Mesh& nef)
                    num_of(jc, "restoring_flips") >= 1 && num_of(jc, "stuck_edges") >= 1 && num_of(jc, "iterations") <= 20 && inj &&
                    inj->type == Json::BOOL && inj->boolean,
                    "--boundary circle --boundary-flips on: OK on the double, kites and stuck edges reported, injective");
+      const Json* ws = jc.get("warm_start");
+      RF_CHECK_MSG(ws && ws->type == Json::BOOL && !ws->boolean, "--boundary circle --boundary-flips on: warm_start reported (false: no restart)");
     }
     const Obj oc = read_obj(tmp("flips/bfc.obj"));
     double rmax = 0;

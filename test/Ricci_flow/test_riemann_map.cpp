@@ -280,6 +280,7 @@ static Map_run run_map(const Itr& itr, const RF::Flow_target& target, bool flips
   settings.flips = flips || boundary_flips;
   settings.symmetric_double = boundary_flips;
   RF::Flow_callbacks cb;
+  cb.on_start = [&m](const RF::Flow_state&) { m.errors.clear(); }; // a warm start restarts the Riemann map
   cb.on_iteration = [&m](const RF::Flow_state& st) { m.errors.push_back(st.max_curvature_error); return true; };
   m.p = RF::ricci_flow_parameterization(itr, target, settings, cb);
   m.seconds = seconds_since(t0);
@@ -303,13 +304,19 @@ static void check_flipped_riemann_map(const std::string& name, const Map_run& m)
   RF_CHECK_MSG(m.p.flow.max_curvature_error <= 1e-10, name + ": flow error " + sci(m.p.flow.max_curvature_error));
   RF_CHECK_MSG(m.p.flow.iterations <= 20, name + ": at most 20 Newton steps, took " + std::to_string(m.p.flow.iterations));
   // Newton's convergence is superlinear near the solution (an exact Jacobian, the kites' and
-  // the Delaunay metric's included): e_{k+1} <= e_k^1.5 once e_k <= 1e-3, above the accuracy
-  // (a Jacobian off by a few percent, as the kites' gradient was before it followed the
-  // Euclidean flips of stuck edges, gave a linear rate of 0.03 on nefertiti)
-  for(std::size_t k = 0; k + 1 < m.errors.size(); ++k)
-    if(m.errors[k] <= 1e-3 && m.errors[k + 1] >= 1e-10)
-      RF_CHECK_MSG(m.errors[k + 1] <= std::pow(m.errors[k], 1.5),
-                   name + ": superlinear Newton steps, " + sci(m.errors[k]) + " -> " + sci(m.errors[k + 1]));
+  // the Delaunay metric's included): once e_k <= 1e-3, and above the accuracy, each contraction
+  // ratio e_{k+1}/e_k is at most half the previous one (a Jacobian off by a few percent, as the
+  // kites' gradient was before it followed the Euclidean flips of stuck edges, gave a constant
+  // rate of 0.02 to 0.03 on nefertiti and the needles)
+  double previous = 0;
+  for(std::size_t k = 0; k + 1 < m.errors.size(); ++k) {
+    if(!(m.errors[k] <= 1e-3 && m.errors[k + 1] >= 1e-10)) continue;
+    const double ratio = m.errors[k + 1] / m.errors[k];
+    if(previous > 0)
+      RF_CHECK_MSG(ratio <= 0.5 * previous, name + ": superlinear Newton steps, contraction " + sci(previous) + " then " + sci(ratio) +
+                                                " (" + sci(m.errors[k]) + " -> " + sci(m.errors[k + 1]) + ")");
+    previous = ratio;
+  }
   double radius = 0;
   const double res = cyclic_residual(T, m.p.lengths, &radius);
   RF_CHECK_MSG(res <= 1e-10 + 1e-11, name + ": recomputed |k - cyclic rule| on the final triangulation " + sci(res));
@@ -1046,6 +1053,41 @@ static void test_first_order_rule()
 }
 
 // =============================================================================================
+// 7. elongated disks: the warm start from the map with equal boundary curvature
+
+static void test_warm_start()
+{
+  std::printf("7. elongated disks: Newton from u = 0 fails, the warm start converges\n");
+  // a zigzag strip without interior vertices (42 boundary vertices, 20 quads of 0.05 x 0.3)
+  RF::Polygon_soup zigzag;
+  for(int i = 0; i < 42; ++i) zigzag.points.push_back({{ 0.025 * i, i % 2 ? 0.3 : 0.0, 0.0 }});
+  for(std::size_t i = 0; i < 40; ++i)
+    zigzag.polygons.push_back(i % 2 == 0 ? std::vector<std::size_t>{ i, i + 2, i + 1 } : std::vector<std::size_t>{ i, i + 1, i + 2 });
+  // a rectangle 8 x 4 of rows of points (odd rows offset by half a step), 54 vertices
+  RF::Polygon_soup rect;
+  const int cols = 8, rows = 6;
+  for(int r = 0; r < rows; ++r)
+    for(int c = 0; c <= cols; ++c) rect.points.push_back({{ c + (r % 2 ? 0.5 : 0.0) - (r % 2 && c == cols ? 0.5 : 0.0), 0.8 * r, 0.0 }});
+  auto id = [cols](int r, int c) { return std::size_t(r * (cols + 1) + c); };
+  for(int r = 0; r + 1 < rows; ++r)
+    for(int c = 0; c < cols; ++c) {
+      if(r % 2 == 0) { rect.polygons.push_back({ id(r, c), id(r, c + 1), id(r + 1, c) }); rect.polygons.push_back({ id(r, c + 1), id(r + 1, c + 1), id(r + 1, c) }); }
+      else { rect.polygons.push_back({ id(r, c), id(r + 1, c + 1), id(r + 1, c) }); rect.polygons.push_back({ id(r, c), id(r, c + 1), id(r + 1, c + 1) }); }
+    }
+  struct Case { const char* name; const RF::Polygon_soup* soup; bool boundary_flips; };
+  const Case cases[] = { { "zigzag strip, interior flips", &zigzag, false }, { "zigzag strip, flips across the boundary", &zigzag, true },
+                         { "rectangle 8 x 4, flips across the boundary", &rect, true } };
+  for(const Case& c : cases) {
+    const Itr itr = soup_to_itr(*c.soup);
+    const Map_run m = run_map(itr, RF::make_riemann_map_target(itr), true, c.boundary_flips);
+    std::printf("  %-44s %s: warm start %d (%zu steps before), %zu Newton steps, error %s\n", c.name, RF::status_name(m.p.status),
+                int(m.p.flow.warm_start), m.p.flow.warm_start_iterations, m.p.flow.iterations, sci(m.p.flow.max_curvature_error).c_str());
+    RF_CHECK_MSG(m.p.flow.warm_start && m.p.flow.warm_start_iterations > 0, std::string(c.name) + ": Newton from u = 0 failed, the warm start ran");
+    check_flipped_riemann_map(c.name, m);
+  }
+}
+
+// =============================================================================================
 
 int main()
 {
@@ -1063,6 +1105,7 @@ int main()
   section("mesh level", test_mesh_level);
   section("corpus", test_corpus);
   section("first-order rule", test_first_order_rule);
+  section("warm start", test_warm_start);
   std::printf("total %.1f s\n", seconds_since(t0));
   return ricci_flow_test::finish();
 }

@@ -56,6 +56,12 @@ struct Flow_result
   /// inversive distance and virtual radius: Newton steps taken with a shifted matrix H + mu I
   /// because H was not positive definite (their energies need not be convex); 0 otherwise
   std::size_t shifted_steps = 0;
+  /// the discrete Riemann map (a cyclic boundary) failed from its start, and was restarted from
+  /// the map with equal boundary curvature (a convex problem; see `compute_ricci_flow()`); the
+  /// counts above are those of the restarted flow
+  bool warm_start = false;
+  /// with `warm_start`: the Newton steps of the failed first attempt and of the equal-curvature map
+  std::size_t warm_start_iterations = 0;
   explicit operator bool() const { return status == Status::OK; } ///< `status == Status::OK`
 };
 

@@ -74,6 +74,16 @@ energy, which drowns in round-off near convergence) and halves the step when a f
 a triangle inequality (exact test). The gradient flow takes linearly implicit steps
 (I + dt H) du = dt (k_target - k).
 
+<b>Warm start of the Riemann map.</b> Newton's method on the cyclic rule is not globally
+convergent: the problem is not convex in u away from its solution, and from u = 0 it fails on
+elongated disks (strips, rectangles). When it fails (`LINE_SEARCH_FAILED`,
+`TRIANGLE_INEQUALITY_VIOLATED`, `SOLVER_FAILED` or `NOT_CONVERGED`), the flow solves the map whose
+boundary vertices all have the curvature (2 pi minus the interior targets) / m, a convex problem,
+from the same start, and restarts the Riemann map from its solution
+(`Flow_result::warm_start`, `warm_start_iterations`). The visitor sees the iterations of both
+runs, `on_start()` again when the Riemann map restarts, and `on_finish()` once. If the
+equal-curvature map fails too, the first failure is returned.
+
 <b>Circle-packing schemes.</b> The Hessian is again a weighted Laplacian, d theta_i / d u_j =
 d_ij / l_ij per face with d_ij the signed distance from the power centre of the three vertex
 circles to the edge ij (exact for every scheme). One radius per vertex cannot reproduce an
@@ -152,11 +162,66 @@ inline Flow_result compute_ricci_flow(const Intrinsic_triangulation& itr, const 
   const Status ts = check_target(itr, target, 0.5 * settings.accuracy, &msg);
   if(ts != Status::OK) { r.status = ts; r.message = msg; return r; }
   try {
-    internal::Vertex_scaling_flow flow(itr, target, settings, callbacks);
+    // the Riemann map with Newton's method may restart (below): its visitor hears of the end once
+    const bool may_restart = target.has_cyclic_boundary() && settings.method == Flow_method::NEWTON;
+    Flow_callbacks first = callbacks;
+    if(may_restart) first.on_finish = nullptr;
+    const std::vector<double> u_start = u;
+    internal::Vertex_scaling_flow flow(itr, target, settings, first);
     r = flow.run(u);
     if(!flow.started()) return r;
-    if(final_lengths) *final_lengths = flow.geometry().lengths;
-    if(geometry) *geometry = std::move(flow.geometry());
+    const bool restart = may_restart && (r.status == Status::LINE_SEARCH_FAILED || r.status == Status::TRIANGLE_INEQUALITY_VIOLATED ||
+                                         r.status == Status::SOLVER_FAILED || r.status == Status::NOT_CONVERGED);
+    if(!restart) {
+      if(may_restart && callbacks.on_finish) callbacks.on_finish(r);
+      if(final_lengths) *final_lengths = flow.geometry().lengths;
+      if(geometry) *geometry = std::move(flow.geometry());
+      return r;
+    }
+    // Warm start: Newton's method on the cyclic rule is not globally convergent (the problem is
+    // not convex away from its solution), and fails from u = 0 on elongated disks (strips,
+    // rectangles). The map with equal boundary curvature (2 pi minus the interior targets, over
+    // the boundary vertices) is a convex problem, solved from the same start, and its solution is
+    // a start close to the Riemann map's; the Riemann map is restarted from there.
+    Flow_target equal = target;
+    double interior = 0;
+    std::size_t m = 0;
+    for(Intrinsic_triangulation::Index v = 0; v < Intrinsic_triangulation::Index(itr.number_of_vertices()); ++v) {
+      if(target.kind[v] == Flow_target::Kind::CYCLIC) ++m;
+      else if(target.kind[v] == Flow_target::Kind::CURVATURE) interior += target.value[v];
+    }
+    for(Intrinsic_triangulation::Index v = 0; v < Intrinsic_triangulation::Index(itr.number_of_vertices()); ++v)
+      if(target.kind[v] == Flow_target::Kind::CYCLIC) { equal.kind[v] = Flow_target::Kind::CURVATURE; equal.value[v] = (2 * 3.14159265358979323846 - interior) / double(m); }
+    Flow_settings later = settings;
+    Flow_callbacks quiet = first;
+    quiet.on_start = nullptr;
+    const std::size_t first_iterations = r.iterations;
+    later.max_seconds = settings.max_seconds - r.seconds;
+    std::vector<double> ue = u_start;
+    Flow_result re;
+    if(later.max_seconds > 0 && check_target(itr, equal, 0.5 * settings.accuracy) == Status::OK) {
+      internal::Vertex_scaling_flow eq(itr, equal, later, quiet);
+      re = eq.run(ue);
+    } else re.status = Status::TIME_LIMIT_REACHED;
+    if(re.status != Status::OK) { // the first failure stands
+      if(callbacks.on_finish) callbacks.on_finish(r);
+      if(final_lengths) *final_lengths = flow.geometry().lengths;
+      if(geometry) *geometry = std::move(flow.geometry());
+      return r;
+    }
+    later.max_seconds -= re.seconds;
+    Flow_callbacks last = quiet;
+    last.on_start = callbacks.on_start; // the visitor sees the Riemann map start again
+    last.on_finish = callbacks.on_finish;
+    const double before = r.seconds + re.seconds;
+    internal::Vertex_scaling_flow again(itr, target, later, last);
+    r = again.run(ue);
+    r.warm_start = true;
+    r.warm_start_iterations = first_iterations + re.iterations;
+    r.seconds += before;
+    u = ue;
+    if(final_lengths) *final_lengths = again.geometry().lengths;
+    if(geometry) *geometry = std::move(again.geometry());
   } catch(const std::bad_alloc&) {
     r = Flow_result();
     r.status = Status::OUT_OF_MEMORY;
