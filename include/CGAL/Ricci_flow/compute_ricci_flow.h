@@ -167,15 +167,19 @@ inline Flow_result compute_ricci_flow(const Intrinsic_triangulation& itr, const 
     Flow_callbacks first = callbacks;
     if(may_restart) first.on_finish = nullptr;
     const std::vector<double> u_start = u;
-    internal::Vertex_scaling_flow flow(itr, target, settings, first);
-    r = flow.run(u);
-    if(!flow.started()) return r;
+    Flow_geometry g1;
+    {
+      internal::Vertex_scaling_flow flow(itr, target, settings, first);
+      r = flow.run(u);
+      if(!flow.started()) return r;
+      g1 = std::move(flow.geometry());
+    } // (the first flow's memory is released before a restart)
     const bool restart = may_restart && (r.status == Status::LINE_SEARCH_FAILED || r.status == Status::TRIANGLE_INEQUALITY_VIOLATED ||
                                          r.status == Status::SOLVER_FAILED || r.status == Status::NOT_CONVERGED);
     if(!restart) {
       if(may_restart && callbacks.on_finish) callbacks.on_finish(r);
-      if(final_lengths) *final_lengths = flow.geometry().lengths;
-      if(geometry) *geometry = std::move(flow.geometry());
+      if(final_lengths) *final_lengths = g1.lengths;
+      if(geometry) *geometry = std::move(g1);
       return r;
     }
     // Warm start: Newton's method on the cyclic rule is not globally convergent (the problem is
@@ -205,20 +209,21 @@ inline Flow_result compute_ricci_flow(const Intrinsic_triangulation& itr, const 
     } else re.status = Status::TIME_LIMIT_REACHED;
     if(re.status != Status::OK) { // the first failure stands
       if(callbacks.on_finish) callbacks.on_finish(r);
-      if(final_lengths) *final_lengths = flow.geometry().lengths;
-      if(geometry) *geometry = std::move(flow.geometry());
+      if(final_lengths) *final_lengths = g1.lengths;
+      if(geometry) *geometry = std::move(g1);
       return r;
     }
+    g1 = Flow_geometry();
     later.max_seconds -= re.seconds;
     Flow_callbacks last = quiet;
     last.on_start = callbacks.on_start; // the visitor sees the Riemann map start again
-    last.on_finish = callbacks.on_finish;
     const double before = r.seconds + re.seconds;
     internal::Vertex_scaling_flow again(itr, target, later, last);
     r = again.run(ue);
     r.warm_start = true;
     r.warm_start_iterations = first_iterations + re.iterations;
     r.seconds += before;
+    if(callbacks.on_finish) callbacks.on_finish(r);
     u = ue;
     if(final_lengths) *final_lengths = again.geometry().lengths;
     if(geometry) *geometry = std::move(again.geometry());
