@@ -148,6 +148,13 @@ inline bool flip_edge(Intrinsic_triangulation& itr, std::vector<double>& lengths
 
 namespace internal {
 
+/// undoes the connectivity of the last flip of `e` (three more flips: four flips of an edge leave
+/// its quadrilateral, and every face, halfedge and edge index, as they were); lengths untouched
+inline void undo_flip(Intrinsic_triangulation& itr, Intrinsic_triangulation::Index e)
+{
+  itr.flip_edge(e); itr.flip_edge(e); itr.flip_edge(e);
+}
+
 /// `flip_to_delaunay()` with edges that are never flipped (`is_constrained(e)`, treated as
 /// Delaunay) and a callback `on_flip(e)` after each flip (the triangulation and `lengths` are
 /// already updated when it is called)

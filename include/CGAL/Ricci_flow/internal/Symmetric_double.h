@@ -211,7 +211,7 @@ Symmetric_flip_result flip_symmetric_to_delaunay(Intrinsic_triangulation& D, std
   auto pair = [&](Index e, Index m) {
     const double old = lengths[e];
     if(!flip_edge(D, lengths, e, rule)) return false;
-    if(!flip_edge(D, lengths, m, rule)) { D.flip_edge(e); D.flip_edge(e); D.flip_edge(e); lengths[e] = old; return false; }
+    if(!flip_edge(D, lengths, m, rule)) { undo_flip(D, e); lengths[e] = old; return false; }
     lengths[m] = lengths[e]; // equal in exact arithmetic; bitwise equal keeps the symmetry exact
     r.flip.flips += 2;
     on_flip(e); on_flip(m);

@@ -14,8 +14,9 @@
 // lengths are the Penner coordinates at u = 0: Ptolemy flips commute with vertex scaling, so a
 // flipped edge's base length is its Ptolemy length at u times exp(-(u_k + u_l)/2). Boundary edges
 // are never flipped (the flips of a surface with boundary are those of its interior), unless
-// Flow_settings::symmetric_double is set: then a surface with boundary is replaced by its symmetric double (internal/Symmetric_double.h) the first time the Delaunay test
-// of the double asks for a flip across the boundary (a boundary edge ij of face (i, j, k) with
+// Flow_settings::symmetric_double is set: then a surface with boundary is replaced by its
+// symmetric double (internal/Symmetric_double.h) the first time the Delaunay test of the double
+// asks for a flip across the boundary (a boundary edge ij of face (i, j, k) with
 // l_ik^2 + l_jk^2 < l_ij^2). The unknowns stay the input's vertices ("classes"): W's vertex v
 // carries u[cls(v)], the class curvature is half the sum of its copies' curvatures (a boundary
 // vertex has one copy, whose angle sum is twice the surface's), and the Hessian is half the
@@ -277,39 +278,33 @@ private:
     std::vector<double> d = l;
     bool ok = fr.status == Status::OK;
     std::size_t undone = 0;
-    // forward-mode derivative of the undone lengths in u (a cyclic boundary measures its segments
-    // on them): an edge not yet undone has its vertex-scaling gradient on the Delaunay
+    // forward-mode derivative of the undone lengths in u (the cyclic boundary measures its
+    // segments on them): an edge not yet undone has its vertex-scaling gradient on the Delaunay
     // connectivity, and an undo flip's length is a function of its quad's five lengths
-    if(cyclic_) { undone_.assign(W_.number_of_edges(), 0); undone_gradient_.resize(W_.number_of_edges()); }
+    undone_.assign(W_.number_of_edges(), 0);
+    undone_gradient_.resize(W_.number_of_edges());
     Sparse_gradient gq[5];
     for(auto it = done.rbegin(); ok && it != done.rend(); ++it, ++undone) {
+      typedef Intrinsic_triangulation Itr;
       const Index e = *it;
+      const Index h = W_.edge_halfedge(e), t = W_.twin(h);
+      const Index qe[5] = { W_.edge(Itr::prev(h)), W_.edge(Itr::next(h)), W_.edge(Itr::next(t)), W_.edge(Itr::prev(t)), e };
       double q[5], dq[5];
-      if(cyclic_) {
-        typedef Intrinsic_triangulation Itr;
-        const Index h = W_.edge_halfedge(e), t = W_.twin(h);
-        const Index qe[5] = { W_.edge(Itr::prev(h)), W_.edge(Itr::next(h)), W_.edge(Itr::next(t)), W_.edge(Itr::prev(t)), e };
-        for(int k = 0; k < 5; ++k) {
-          q[k] = l[qe[k]];
-          if(undone_[qe[k]]) gq[k] = undone_gradient_[qe[k]];
-          else penner_gradient(l, qe[k], gq[k]);
-        }
-        euclidean_flip_partials(q, dq);
+      for(int k = 0; k < 5; ++k) {
+        q[k] = l[qe[k]];
+        if(undone_[qe[k]]) gq[k] = undone_gradient_[qe[k]];
+        else penner_gradient(l, qe[k], gq[k]);
       }
+      euclidean_flip_partials(q, dq);
       if(!flip_edge(W_, l, e, Flip_rule::EUCLIDEAN)) { ok = false; break; }
-      W_.flip_edge(e); W_.flip_edge(e);
-      if(cyclic_) {
-        Sparse_gradient& g = undone_gradient_[e];
-        g.clear();
-        for(int k = 0; k < 5; ++k) add_gradient(g, dq[k], gq[k]);
-        undone_[e] = 1;
-      }
+      W_.flip_edge(e); W_.flip_edge(e); // with the Euclidean flip: the undo of the plain flip of e
+      Sparse_gradient& g = undone_gradient_[e];
+      g.clear();
+      for(int k = 0; k < 5; ++k) add_gradient(g, dq[k], gq[k]);
+      undone_[e] = 1;
     }
     if(!ok) {
-      for(std::size_t k = undone; k < done.size(); ++k) {
-        const Index e = done[done.size() - 1 - k];
-        W_.flip_edge(e); W_.flip_edge(e); W_.flip_edge(e);
-      }
+      for(std::size_t k = undone; k < done.size(); ++k) undo_flip(W_, done[done.size() - 1 - k]);
       return;
     }
     symmetric_lengths_.resize(l.size());
@@ -318,8 +313,9 @@ private:
     delaunay_lengths_.swap(d);
   }
 
-  /// the partial derivatives of `euclidean_flip_length(q)` in its five arguments (complex step:
-  /// exact to rounding)
+  /// the partial derivatives of `euclidean_flip_length(q)` in its five arguments, by a complex step
+  /// (exact to rounding) on the same layout of the quad written without its branches (Kahan's
+  /// ordering and the validity tests of `euclidean_flip_length()` are not analytic)
   static void euclidean_flip_partials(const double q[5], double out[5])
   {
     typedef std::complex<double> C;
@@ -339,7 +335,7 @@ private:
   void restore_symmetric_connectivity()
   {
     if(stuck_flips_.empty()) return;
-    for(auto it = stuck_flips_.rbegin(); it != stuck_flips_.rend(); ++it) { W_.flip_edge(*it); W_.flip_edge(*it); W_.flip_edge(*it); }
+    for(auto it = stuck_flips_.rbegin(); it != stuck_flips_.rend(); ++it) undo_flip(W_, *it);
     stuck_flips_.clear();
     metric_->mutable_lengths() = symmetric_lengths_;
     metric_->update_connectivity();
@@ -594,7 +590,6 @@ private:
     const std::size_t m = cyc_.size();
     segment_length_.resize(m);
     segment_.resize(m);
-    kites_ = 0;
     Sparse_gradient ge;
     for(std::size_t j = 0; j < m; ++j) {
       Segment& g = segment_[j];
@@ -637,13 +632,17 @@ private:
         }
         if(!are_ends(cls_[x[0]], cls_[x[1]])) return false;
         g.kite = true;
-        ++kites_;
       }
       for(auto& t : g.gradient) t.second /= s;
       segment_length_[j] = s;
     }
     return true;
   }
+
+  /// true if segment j's term -1/2 c b b^T is in the sparse pattern (an edge of the symmetric
+  /// connectivity); kites, and every segment while W is on the Delaunay connectivity, are applied
+  /// by apply_operator()
+  bool segment_in_pattern(std::size_t j) const { return !segment_[j].kite && stuck_flips_.empty(); }
 
   // ---- the linear operator and its preconditioner ----
   // The Newton matrix (shift 0, scale 1) and the gradient-flow matrix (shift 1, scale dt) are
@@ -661,10 +660,11 @@ private:
     if(!cyclic_) return;
     const std::size_t m = cyc_.size();
     // segments that are edges: -1/2 c b b^T in the pattern (their halfedges are up to date)
-    explicit_segments_ = stuck_flips_.empty() ? kites_ : m; // on the Delaunay connectivity no halfedge is the segment's
-    if(stuck_flips_.empty())
-      for(std::size_t j = 0; j < m; ++j)
-        if(!segment_[j].kite) metric_->add_edge_term(A_, segment_[j].halfedge, -0.5 * scale * cyc_.c(j));
+    explicit_segments_ = 0;
+    for(std::size_t j = 0; j < m; ++j) {
+      if(segment_in_pattern(j)) metric_->add_edge_term(A_, segment_[j].halfedge, -0.5 * scale * cyc_.c(j));
+      else ++explicit_segments_;
+    }
     if(explicit_segments_ == 0) {
       const double f = std::sqrt(scale / (2 * cyc_.sum_c()));
       for(std::size_t j = 0; j < m; ++j) {
@@ -692,10 +692,9 @@ private:
     if(!cyclic_) return;
     if(explicit_segments_ == 0) { y += w_ * w_.dot(x); return; }
     y += w_ * wg_.dot(x);
-    const bool all = !stuck_flips_.empty();
     for(std::size_t j = 0; j < segment_.size(); ++j) {
+      if(segment_in_pattern(j)) continue;
       const Segment& g = segment_[j];
-      if(!g.kite && !all) continue;
       double gx = 0;
       for(const auto& t : g.gradient) {
         const int c = free_index_[t.first];
@@ -1194,7 +1193,6 @@ private:
   };
   std::vector<Segment> segment_;
   std::vector<double> segment_length_;    ///< per boundary position j: the length of segment j
-  std::size_t kites_ = 0;                 ///< segments crossed by an edge at the last evaluation
   std::size_t explicit_segments_ = 0;     ///< segments applied outside the sparse pattern (kites, or all on T_d)
   std::vector<Index> stuck_flips_;        ///< the plain flips from the symmetric to the Delaunay connectivity
   std::vector<double> delaunay_lengths_, symmetric_lengths_; ///< the Delaunay metric on both connectivities
