@@ -625,6 +625,7 @@ std::string report_text(const Run_state& s)
   o.set("initial_length_deviation", s.flow.initial_length_deviation);
   o.set("shifted_steps", s.flow.shifted_steps);
   o.set("warm_start", s.flow.warm_start);
+  o.set("warm_start_rounds", s.flow.warm_start_rounds);
   o.set("solver", s.options.solver);
   o.set("boundary", s.options.boundary);
   o.set("iterations", s.flow.iterations);

@@ -16,7 +16,12 @@
 //     user centre and anchor, INVALID_PARAMETER and WRONG_TOPOLOGY, nothing written on failure);
 //  5. the disk corpus (../shared/meshes/disk, skipped when absent), one table line per mesh;
 //  6. the first-order boundary rule k_i ~ l_{i-1,i} + l_{i,i+1} is only an approximation: its
-//     layout is not concyclic, the Riemann map's is.
+//     layout is not concyclic, the Riemann map's is;
+//  7. elongated disks on which Newton from u = 0 fails and the warm start's fixed-point rounds
+//     converge;
+//  8. the limit: zigzag strips whose Riemann map (an ideal polygon, developed in 100-digit
+//     arithmetic from the input's length cross-ratios) puts a whole face within 1e-7 on the unit
+//     circle in every normalisation; the flow must fail on them with a clear status.
 // Every Riemann map is verified here independently of the flow: boundary on the unit circle,
 // every face positively oriented (exact), boundary winding once, the length cross-ratios of the
 // layout equal those of the input (discrete conformal equivalence), the cyclic curvature rule
@@ -36,6 +41,7 @@
 #include <CGAL/boost/graph/properties_Polyhedron_3.h>
 #include <CGAL/boost/graph/iterator.h>
 
+#include <boost/multiprecision/cpp_bin_float.hpp>
 #include <boost/property_map/property_map.hpp>
 
 #include "ricci_flow_test.h"
@@ -1058,11 +1064,15 @@ static void test_first_order_rule()
 static void test_warm_start()
 {
   std::printf("7. elongated disks: Newton from u = 0 fails, the warm start converges\n");
-  // a zigzag strip without interior vertices (42 boundary vertices, 20 quads of 0.05 x 0.3)
-  RF::Polygon_soup zigzag;
-  for(int i = 0; i < 42; ++i) zigzag.points.push_back({{ 0.025 * i, i % 2 ? 0.3 : 0.0, 0.0 }});
-  for(std::size_t i = 0; i < 40; ++i)
-    zigzag.polygons.push_back(i % 2 == 0 ? std::vector<std::size_t>{ i, i + 2, i + 1 } : std::vector<std::size_t>{ i, i + 1, i + 2 });
+  // zigzag strips without interior vertices (42 boundary vertices, 20 quads of 0.05 x height)
+  auto make_zigzag = [](double height) {
+    RF::Polygon_soup z;
+    for(int i = 0; i < 42; ++i) z.points.push_back({{ 0.025 * i, i % 2 ? height : 0.0, 0.0 }});
+    for(std::size_t i = 0; i < 40; ++i)
+      z.polygons.push_back(i % 2 == 0 ? std::vector<std::size_t>{ i, i + 2, i + 1 } : std::vector<std::size_t>{ i, i + 1, i + 2 });
+    return z;
+  };
+  const RF::Polygon_soup zigzag = make_zigzag(0.3), thin = make_zigzag(0.1);
   // a rectangle 8 x 4 of rows of points (odd rows offset by half a step), 54 vertices
   RF::Polygon_soup rect;
   const int cols = 8, rows = 6;
@@ -1075,15 +1085,175 @@ static void test_warm_start()
       else { rect.polygons.push_back({ id(r, c), id(r + 1, c + 1), id(r + 1, c) }); rect.polygons.push_back({ id(r, c), id(r, c + 1), id(r + 1, c + 1) }); }
     }
   struct Case { const char* name; const RF::Polygon_soup* soup; bool boundary_flips; };
-  const Case cases[] = { { "zigzag strip, interior flips", &zigzag, false }, { "zigzag strip, flips across the boundary", &zigzag, true },
-                         { "rectangle 8 x 4, flips across the boundary", &rect, true } };
+  // (the equal-curvature restart alone, the first round, failed on the 0.1 strip and on the
+  // rectangle with interior flips: its Newton diverged from there)
+  const Case cases[] = { { "zigzag strip 0.3, interior flips", &zigzag, false }, { "zigzag strip 0.3, flips across the boundary", &zigzag, true },
+                         { "zigzag strip 0.1, interior flips", &thin, false }, { "zigzag strip 0.1, flips across the boundary", &thin, true },
+                         { "rectangle 8 x 4, interior flips", &rect, false }, { "rectangle 8 x 4, flips across the boundary", &rect, true } };
   for(const Case& c : cases) {
     const Itr itr = soup_to_itr(*c.soup);
     const Map_run m = run_map(itr, RF::make_riemann_map_target(itr), true, c.boundary_flips);
-    std::printf("  %-44s %s: warm start %d (%zu steps before), %zu Newton steps, error %s\n", c.name, RF::status_name(m.p.status),
-                int(m.p.flow.warm_start), m.p.flow.warm_start_iterations, m.p.flow.iterations, sci(m.p.flow.max_curvature_error).c_str());
-    RF_CHECK_MSG(m.p.flow.warm_start && m.p.flow.warm_start_iterations > 0, std::string(c.name) + ": Newton from u = 0 failed, the warm start ran");
+    std::printf("  %-44s %s: warm start %d (%zu rounds, %zu steps before), %zu Newton steps, error %s\n", c.name, RF::status_name(m.p.status),
+                int(m.p.flow.warm_start), m.p.flow.warm_start_rounds, m.p.flow.warm_start_iterations, m.p.flow.iterations,
+                sci(m.p.flow.max_curvature_error).c_str());
+    RF_CHECK_MSG(m.p.flow.warm_start && m.p.flow.warm_start_iterations > 0 && m.p.flow.warm_start_rounds >= 1,
+                 std::string(c.name) + ": Newton from u = 0 failed, the warm start ran");
     check_flipped_riemann_map(c.name, m);
+  }
+}
+
+// =============================================================================================
+// 8. The limit: a Riemann map that double precision cannot hold. On a disk whose vertices all lie
+// on the boundary, the discrete Riemann map (fixed triangulation, or interior flips from an input
+// whose interior edges are Delaunay) is an ideal polygon: each interior edge ij, with opposite
+// vertices k and l, keeps its length cross-ratio l_ik l_jl / (l_il l_jk) (vertex scaling does not
+// change it), and for points on a circle that is the modulus of their complex cross-ratio. So the
+// map's boundary points are found, up to a Moebius map, by developing the faces on the real line,
+// without any flow. For two faces F and G, and sides ab of F and cd of G, |a - b| |c - d| =
+// cr |a - c| |b - d| <= 4 cr on the unit circle, whatever the normalisation: one of F and G has
+// all its sides below 2 sqrt(max cr). Such a face is a triangle inscribed in the unit circle with
+// sides s <= S, its height below S^2 / 2: once S^2 / 2 is far below the rounding of a coordinate
+// (1.1e-16 at |x| ~ 1), no layout in double precision can give it its orientation, and the flow
+// cannot give its angles either (its triangle inequality has a margin of order S^2). The flow
+// must then fail with a clear status, fast. Independent of the library: 100-digit arithmetic.
+
+typedef boost::multiprecision::cpp_bin_float_100 Big;
+
+struct Crowding
+{
+  bool all_on_boundary = false;   ///< no interior vertex
+  bool interior_delaunay = true;  ///< every interior edge is Delaunay (the flips keep the class)
+  double bound = std::numeric_limits<double>::infinity(); ///< some face has all sides <= bound on the unit circle
+};
+
+static Crowding riemann_map_crowding(const RF::Polygon_soup& soup)
+{
+  Crowding c;
+  const std::size_t n = soup.points.size(), nf = soup.polygons.size();
+  std::vector<std::array<Big, 3> > P(n);
+  for(std::size_t v = 0; v < n; ++v)
+    for(int k = 0; k < 3; ++k) P[v][k] = Big(soup.points[v][k]);
+  auto len = [&P](std::size_t a, std::size_t b) {
+    Big s = 0;
+    for(int k = 0; k < 3; ++k) { const Big d = P[a][k] - P[b][k]; s += d * d; }
+    return Big(sqrt(s));
+  };
+  std::map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t> > faces_of;
+  for(std::size_t f = 0; f < nf; ++f)
+    for(int k = 0; k < 3; ++k) {
+      const std::size_t a = soup.polygons[f][k], b = soup.polygons[f][(k + 1) % 3];
+      faces_of[std::make_pair((std::min)(a, b), (std::max)(a, b))].push_back(f);
+    }
+  std::vector<char> boundary(n, 0);
+  for(const auto& e : faces_of)
+    if(e.second.size() == 1) boundary[e.first.first] = boundary[e.first.second] = 1;
+  c.all_on_boundary = std::all_of(boundary.begin(), boundary.end(), [](char b) { return b != 0; });
+  if(!c.all_on_boundary) return c;
+  auto third = [&soup](std::size_t f, std::size_t a, std::size_t b) {
+    for(std::size_t v : soup.polygons[f]) if(v != a && v != b) return v;
+    return std::size_t(-1);
+  };
+  // develop on the real line: the first face at 0, 1, -1, then across interior edges (the dual
+  // graph of a disk without interior vertices is a tree: each face brings one new vertex)
+  std::vector<Big> x(n, Big(0));
+  std::vector<char> placed(n, 0), done(nf, 0);
+  const std::vector<std::size_t>& f0 = soup.polygons[0];
+  x[f0[0]] = 0; x[f0[1]] = 1; x[f0[2]] = -1;
+  placed[f0[0]] = placed[f0[1]] = placed[f0[2]] = 1;
+  std::deque<std::size_t> queue(1, 0);
+  done[0] = 1;
+  while(!queue.empty()) {
+    const std::size_t f = queue.front();
+    queue.pop_front();
+    for(int k = 0; k < 3; ++k) {
+      const std::size_t i = soup.polygons[f][k], j = soup.polygons[f][(k + 1) % 3];
+      const std::vector<std::size_t>& fs = faces_of[std::make_pair((std::min)(i, j), (std::max)(i, j))];
+      if(fs.size() != 2) continue;
+      const std::size_t g = fs[0] == f ? fs[1] : fs[0];
+      const std::size_t a = third(f, i, j), b = third(g, i, j);
+      // the Delaunay test in lambda-length form: 2 cos(alpha) + 2 cos(beta) >= 0
+      const Big lij = len(i, j), lia = len(i, a), lja = len(j, a), lib = len(i, b), ljb = len(j, b);
+      if((lia * lia + lja * lja - lij * lij) / (lia * lja) + (lib * lib + ljb * ljb - lij * lij) / (lib * ljb) < 0) c.interior_delaunay = false;
+      if(done[g]) continue;
+      done[g] = 1;
+      queue.push_back(g);
+      if(placed[b]) continue;
+      // (x_i - x_a)(x_j - x_b) / ((x_i - x_b)(x_j - x_a)) = -lcr: a and b lie on either side of ij
+      const Big r = -(lia * ljb) / (lib * lja), A = x[i] - x[a], B = x[j] - x[a];
+      x[b] = (r * B * x[i] - A * x[j]) / (r * B - A);
+      placed[b] = 1;
+    }
+  }
+  Big best = -1;
+  for(std::size_t f = 0; f < nf; ++f)
+    for(std::size_t g = f + 1; g < nf; ++g) {
+      const std::vector<std::size_t>& F = soup.polygons[f];
+      const std::vector<std::size_t>& G = soup.polygons[g];
+      bool disjoint = true;
+      for(std::size_t v : F) disjoint = disjoint && std::find(G.begin(), G.end(), v) == G.end();
+      if(!disjoint) continue;
+      Big worst = 0; // max over the side pairs of the cross-ratio modulus
+      for(int s = 0; s < 3; ++s)
+        for(int t = 0; t < 3; ++t) {
+          const std::size_t a = F[s], b = F[(s + 1) % 3], cc = G[t], d = G[(t + 1) % 3];
+          const Big cr = abs(x[a] - x[b]) * abs(x[cc] - x[d]) / (abs(x[a] - x[cc]) * abs(x[b] - x[d]));
+          worst = (std::max)(worst, cr);
+        }
+      if(best < 0 || worst < best) best = worst;
+    }
+  if(best >= 0) c.bound = static_cast<double>(Big(2 * sqrt(best)));
+  return c;
+}
+
+static void test_limit_of_double_precision()
+{
+  std::printf("8. the limit: Riemann maps that double precision cannot hold (the zigzag strips, the sliver strip)\n");
+  auto zigzag = [](double height) {
+    RF::Polygon_soup z;
+    for(int i = 0; i < 42; ++i) z.points.push_back({{ 0.025 * i, i % 2 ? height : 0.0, 0.0 }});
+    for(std::size_t i = 0; i < 40; ++i)
+      z.polygons.push_back(i % 2 == 0 ? std::vector<std::size_t>{ i, i + 2, i + 1 } : std::vector<std::size_t>{ i, i + 1, i + 2 });
+    return z;
+  };
+  // heights 0.3 and 0.1 converge (section 7); 0.03 and 1e-7 (robustness/synthetic_sliver_strip,
+  // which this rebuilds; the file itself below) cannot be held
+  const double heights[] = { 0.3, 0.1, 0.03, 1e-7 };
+  std::vector<std::pair<std::string, RF::Polygon_soup> > soups;
+  for(double h : heights) soups.push_back(std::make_pair("zigzag strip " + sci(h), zigzag(h)));
+  const std::string shared = ricci_flow_test::shared_meshes();
+  const std::string sliver = shared.empty() ? std::string() : shared + "/robustness/synthetic_sliver_strip.off";
+  if(!sliver.empty()) {
+    RF::Polygon_soup s;
+    std::string detail;
+    RF_CHECK_MSG(RF::IO::read_polygon_soup(sliver, s, &detail) == Status::OK, "read " + sliver + ": " + detail);
+    soups.push_back(std::make_pair(std::string("synthetic_sliver_strip.off"), s));
+  } else std::printf("  (skipped robustness/synthetic_sliver_strip.off: no shared meshes)\n");
+  for(const auto& named : soups) {
+    const Crowding c = riemann_map_crowding(named.second);
+    RF_CHECK_MSG(c.all_on_boundary && c.interior_delaunay, named.first + ": every vertex on the boundary, interior edges Delaunay");
+    const bool representable = !(c.bound < 1e-7); // S^2 / 2 below 5e-15: within 50 ulps of a coordinate
+    std::printf("  %-30s some face has all sides <= %s on the unit circle, in every normalisation%s\n", named.first.c_str(), sci(c.bound).c_str(),
+                representable ? "" : ": cannot be held");
+    const Itr itr = soup_to_itr(named.second);
+    struct Mode { const char* name; bool flips, boundary_flips; };
+    const Mode modes[] = { { "fixed triangulation", false, false }, { "interior flips", true, false }, { "flips across the boundary", true, true } };
+    for(const Mode& mode : modes) {
+      RF::Flow_settings settings;
+      settings.flips = mode.flips;
+      settings.symmetric_double = mode.boundary_flips;
+      settings.max_seconds = 10;
+      const RF::Parameterization_result p = RF::ricci_flow_parameterization(itr, RF::make_riemann_map_target(itr), settings);
+      const bool finite = std::all_of(p.u.begin(), p.u.end(), [](double v) { return std::isfinite(v); });
+      std::printf("    %-26s %s%s\n", mode.name, RF::status_name(p.status), p.status == Status::OK ? "" : (": " + p.message.substr(0, 90) + "...").c_str());
+      RF_CHECK_MSG(finite, named.first + ", " + mode.name + ": finite conformal factors");
+      RF_CHECK_MSG(p.status != Status::TIME_LIMIT_REACHED && p.status != Status::INTERNAL_ERROR, named.first + ", " + mode.name + ": " + p.message);
+      if(representable) continue;
+      // the map cannot be held: a clear failure, never a layout claimed injective
+      RF_CHECK_MSG(p.status != Status::OK && !p.message.empty(), named.first + ", " + mode.name + ": fails with a message");
+      RF_CHECK_MSG(!p.layout.injective, named.first + ", " + mode.name + ": no injective layout claimed");
+      if(mode.flips && !mode.boundary_flips)
+        RF_CHECK_MSG(p.message.find("crowded") != std::string::npos, named.first + ", " + mode.name + ": the message names the crowding");
+    }
   }
 }
 
@@ -1106,6 +1276,7 @@ int main()
   section("corpus", test_corpus);
   section("first-order rule", test_first_order_rule);
   section("warm start", test_warm_start);
+  section("limit of double precision", test_limit_of_double_precision);
   std::printf("total %.1f s\n", seconds_since(t0));
   return ricci_flow_test::finish();
 }

@@ -57,11 +57,14 @@ struct Flow_result
   /// because H was not positive definite (their energies need not be convex); 0 otherwise
   std::size_t shifted_steps = 0;
   /// the discrete Riemann map (a cyclic boundary) failed from its start, and was restarted from
-  /// the map with equal boundary curvature (a convex problem; see `compute_ricci_flow()`); the
-  /// counts above are those of the restarted flow
+  /// the solution of fixed-point rounds of convex maps with prescribed boundary curvature (see
+  /// `compute_ricci_flow()`); the counts above are those of the restarted flow
   bool warm_start = false;
-  /// with `warm_start`: the Newton steps of the failed first attempt and of the equal-curvature map
+  /// with `warm_start`: the Newton steps of the failed first attempt and of the warm start's rounds
   std::size_t warm_start_iterations = 0;
+  /// with `warm_start`: the fixed-point rounds (convex maps with prescribed boundary curvature)
+  /// solved before the Riemann map restarted; the first one has equal boundary curvature
+  std::size_t warm_start_rounds = 0;
   explicit operator bool() const { return status == Status::OK; } ///< `status == Status::OK`
 };
 

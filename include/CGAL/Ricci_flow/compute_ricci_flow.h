@@ -18,9 +18,14 @@
 #include <CGAL/Ricci_flow/Intrinsic_triangulation.h>
 #include <CGAL/Ricci_flow/make_intrinsic_triangulation.h>
 #include <CGAL/Ricci_flow/parameters.h>
+#include <CGAL/Ricci_flow/internal/Cyclic_boundary.h>
 #include <CGAL/Ricci_flow/internal/vertex_scaling_flow.h>
 
 #include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
+#include <string>
 #include <functional>
 #include <new>
 #include <type_traits>
@@ -77,12 +82,19 @@ a triangle inequality (exact test). The gradient flow takes linearly implicit st
 <b>Warm start of the Riemann map.</b> Newton's method on the cyclic rule is not globally
 convergent: the problem is not convex in u away from its solution, and from u = 0 it fails on
 elongated disks (strips, rectangles). When it fails (`LINE_SEARCH_FAILED`,
-`TRIANGLE_INEQUALITY_VIOLATED`, `SOLVER_FAILED` or `NOT_CONVERGED`), the flow solves the map whose
-boundary vertices all have the curvature (2 pi minus the interior targets) / m, a convex problem,
-from the same start, and restarts the Riemann map from its solution
-(`Flow_result::warm_start`, `warm_start_iterations`). The visitor sees the iterations of both
-runs, `on_start()` again when the Riemann map restarts, and `on_finish()` once. If the
-equal-curvature map fails too, the first failure is returned.
+`TRIANGLE_INEQUALITY_VIOLATED`, `SOLVER_FAILED` or `NOT_CONVERGED`), the flow runs fixed-point
+rounds from the same start: each round solves a convex problem, the boundary vertices with
+prescribed curvatures, first equal ones ((2 pi minus the interior targets) / m), then the values
+psi of the cyclic rule measured at the previous round's solution. Once psi moves by at most 1e-3
+from one round to the next (linear convergence: a factor 0.2 to 0.45 per round on the strips
+and rectangles of test_riemann_map), the Riemann map restarts from the last solution
+(`Flow_result::warm_start`, `warm_start_rounds`, `warm_start_iterations`). If that restart
+fails too, the rounds go on to a quarter of the accuracy and the Riemann map is measured at their
+solution. At most 200 rounds, and rounds that diverge stop. The visitor sees the iterations of
+every run, `on_start()` again when the Riemann map restarts, and `on_finish()` once. If the rounds
+fail, the first failure is returned, its message extended by what the rounds met (and, when the
+boundary segments spread by more than 1e6, a note that the map may crowd whole faces below the
+resolution of double precision: test_riemann_map, section 8, shows disks where it provably does).
 
 <b>Circle-packing schemes.</b> The Hessian is again a weighted Laplacian, d theta_i / d u_j =
 d_ij / l_ij per face with d_ij the signed distance from the power centre of the three vertex
@@ -184,10 +196,12 @@ inline Flow_result compute_ricci_flow(const Intrinsic_triangulation& itr, const 
     }
     // Warm start: Newton's method on the cyclic rule is not globally convergent (the problem is
     // not convex away from its solution), and fails from u = 0 on elongated disks (strips,
-    // rectangles). The map with equal boundary curvature (2 pi minus the interior targets, over
-    // the boundary vertices) is a convex problem, solved from the same start, and its solution is
-    // a start close to the Riemann map's; the Riemann map is restarted from there.
-    Flow_target equal = target;
+    // rectangles). Fixed-point rounds replace the cyclic rule by prescribed boundary curvatures,
+    // a convex problem: the first round prescribes equal curvature (2 pi minus the interior
+    // targets, over the boundary vertices), every later one the cyclic rule psi measured at the
+    // previous round's solution. Once psi moves by at most 1e-3 the Riemann map restarts from the
+    // last solution; if that fails, the rounds go on to the accuracy itself.
+    Flow_target fixed = target;
     double interior = 0;
     std::size_t m = 0;
     for(Intrinsic_triangulation::Index v = 0; v < Intrinsic_triangulation::Index(itr.number_of_vertices()); ++v) {
@@ -195,38 +209,119 @@ inline Flow_result compute_ricci_flow(const Intrinsic_triangulation& itr, const 
       else if(target.kind[v] == Flow_target::Kind::CURVATURE) interior += target.value[v];
     }
     for(Intrinsic_triangulation::Index v = 0; v < Intrinsic_triangulation::Index(itr.number_of_vertices()); ++v)
-      if(target.kind[v] == Flow_target::Kind::CYCLIC) { equal.kind[v] = Flow_target::Kind::CURVATURE; equal.value[v] = (2 * 3.14159265358979323846 - interior) / double(m); }
+      if(target.kind[v] == Flow_target::Kind::CYCLIC) { fixed.kind[v] = Flow_target::Kind::CURVATURE; fixed.value[v] = (2 * 3.14159265358979323846 - interior) / double(m); }
     Flow_settings later = settings;
     Flow_callbacks quiet = first;
     quiet.on_start = nullptr;
-    const std::size_t first_iterations = r.iterations;
     later.max_seconds = settings.max_seconds - r.seconds;
     std::vector<double> ue = u_start;
-    Flow_result re;
-    if(later.max_seconds > 0 && check_target(itr, equal, 0.5 * settings.accuracy) == Status::OK) {
-      internal::Vertex_scaling_flow eq(itr, equal, later, quiet);
-      re = eq.run(ue);
-    } else re.status = Status::TIME_LIMIT_REACHED;
-    if(re.status != Status::OK) { // the first failure stands
-      if(callbacks.on_finish) callbacks.on_finish(r);
+    std::size_t warm_iterations = r.iterations, rounds = 0;
+    double spent = r.seconds, gap = std::numeric_limits<double>::infinity(), best_gap = gap, crowding = 1;
+    std::string round_failure;
+    internal::Cyclic_boundary cyc;
+    // one round at `accuracy`: solves `fixed` from ue, measures psi there (gap = max |psi - fixed|)
+    // and prescribes it for the next round; false (round_failure says why) if the round failed
+    auto round = [&](double accuracy) -> bool {
+      if(!(later.max_seconds > 0)) { round_failure = "the time limit was reached"; return false; }
+      std::string why;
+      if(check_target(itr, fixed, 0.5 * accuracy, &why) != Status::OK) { round_failure = why; return false; }
+      Flow_settings st = later;
+      st.accuracy = accuracy;
+      Flow_result rr;
+      Flow_geometry g;
+      {
+        internal::Vertex_scaling_flow f(itr, fixed, st, quiet);
+        rr = f.run(ue);
+        g = std::move(f.geometry());
+      }
+      later.max_seconds -= rr.seconds;
+      spent += rr.seconds;
+      warm_iterations += rr.iterations;
+      ++rounds;
+      if(rr.status != Status::OK) { round_failure = rr.message; return false; }
+      cyc.init(g.triangulation);
+      std::vector<double> segment(cyc.size());
+      double shortest = std::numeric_limits<double>::infinity(), longest = 0;
+      for(std::size_t j = 0; j < cyc.size(); ++j) {
+        segment[j] = g.lengths[cyc.edge(j)];
+        shortest = (std::min)(shortest, segment[j]);
+        longest = (std::max)(longest, segment[j]);
+      }
+      crowding = shortest / longest;
+      if(cyc.size() != m || !cyc.update(segment)) { round_failure = "the boundary polygon has no circumscribed circle with its centre inside"; return false; }
+      gap = 0;
+      for(std::size_t j = 0; j < m; ++j) {
+        const Intrinsic_triangulation::Index v = cyc.vertex(j);
+        gap = (std::max)(gap, std::abs(cyc.psi(j) - fixed.value[v]));
+        fixed.value[v] = cyc.psi(j);
+      }
+      best_gap = (std::min)(best_gap, gap);
+      return true;
+    };
+    // rounds until psi moves by at most `until`; false if a round failed, the rounds diverge or
+    // their cap is reached
+    const std::size_t max_rounds = 200;
+    auto rounds_until = [&](double until, double accuracy) -> bool {
+      while(gap > until) {
+        if(rounds >= max_rounds) { round_failure = "the fixed-point rounds reached their cap"; return false; }
+        if(!round(accuracy)) return false;
+        if(rounds > 5 && gap > 4 * best_gap) { round_failure = "the fixed-point rounds diverge"; return false; }
+      }
+      return true;
+    };
+    auto fail = [&](Flow_result& rf) -> Flow_result { // the first failure stands, with what the warm start met
+      char buf[200];
+      if(best_gap < std::numeric_limits<double>::infinity())
+        std::snprintf(buf, sizeof buf, " (the warm start failed too, in round %zu, after max |psi - k| %.3g and a shortest/longest "
+                      "boundary segment of %.3g: ", rounds, gap, crowding);
+      else std::snprintf(buf, sizeof buf, " (the warm start failed too, in round %zu: ", rounds);
+      rf.message += buf + round_failure + ")";
+      if(crowding < 1e-6) // (the strips of test_riemann_map, section 8, that cannot be held: below 1e-7)
+        rf.message += " (the boundary is crowded: the Riemann map may put whole faces closer together on the circle than double "
+                      "precision resolves)";
+      rf.warm_start = true;
+      rf.warm_start_iterations = warm_iterations;
+      rf.warm_start_rounds = rounds;
+      rf.seconds = spent;
+      if(callbacks.on_finish) callbacks.on_finish(rf);
       if(final_lengths) *final_lengths = g1.lengths;
       if(geometry) *geometry = std::move(g1);
-      return r;
-    }
-    g1 = Flow_geometry();
-    later.max_seconds -= re.seconds;
+      return rf;
+    };
+    if(!rounds_until(1e-3, settings.accuracy)) return fail(r);
     Flow_callbacks last = quiet;
     last.on_start = callbacks.on_start; // the visitor sees the Riemann map start again
-    const double before = r.seconds + re.seconds;
-    internal::Vertex_scaling_flow again(itr, target, later, last);
-    r = again.run(ue);
+    auto cyclic = [&](std::unique_ptr<internal::Vertex_scaling_flow>& flow, std::vector<double>& uc) {
+      later.max_seconds = settings.max_seconds - spent;
+      flow.reset(new internal::Vertex_scaling_flow(itr, target, later, last));
+      Flow_result rc = flow->run(uc);
+      spent += rc.seconds;
+      rc.seconds = spent;
+      return rc;
+    };
+    std::unique_ptr<internal::Vertex_scaling_flow> again;
+    std::vector<double> uc = ue;
+    Flow_result rc = cyclic(again, uc);
+    if(rc.status == Status::LINE_SEARCH_FAILED || rc.status == Status::TRIANGLE_INEQUALITY_VIOLATED ||
+       rc.status == Status::SOLVER_FAILED || rc.status == Status::NOT_CONVERGED) {
+      // Newton failed close to the solution: the rounds go on to the accuracy, and the Riemann map
+      // is measured at their solution
+      again.reset();
+      later.max_seconds = settings.max_seconds - spent;
+      round_failure.clear();
+      if(!rounds_until(0.25 * settings.accuracy, 0.25 * settings.accuracy)) return fail(r);
+      uc = ue;
+      rc = cyclic(again, uc);
+    }
+    g1 = Flow_geometry();
+    r = rc;
     r.warm_start = true;
-    r.warm_start_iterations = first_iterations + re.iterations;
-    r.seconds += before;
+    r.warm_start_iterations = warm_iterations;
+    r.warm_start_rounds = rounds;
     if(callbacks.on_finish) callbacks.on_finish(r);
-    u = ue;
-    if(final_lengths) *final_lengths = again.geometry().lengths;
-    if(geometry) *geometry = std::move(again.geometry());
+    u = uc;
+    if(final_lengths) *final_lengths = again->geometry().lengths;
+    if(geometry) *geometry = std::move(again->geometry());
   } catch(const std::bad_alloc&) {
     r = Flow_result();
     r.status = Status::OUT_OF_MEMORY;
