@@ -1061,18 +1061,21 @@ static void test_first_order_rule()
 // =============================================================================================
 // 7. elongated disks: the warm start from the map with equal boundary curvature
 
+/// a zigzag strip without interior vertices: 42 boundary vertices, 20 quads of 0.05 x `height`
+/// (the odd vertices on the top side; `robustness/synthetic_sliver_strip` has height 1e-7)
+static RF::Polygon_soup zigzag_strip(double height)
+{
+  RF::Polygon_soup z;
+  for(int i = 0; i < 42; ++i) z.points.push_back({{ 0.025 * i, i % 2 ? height : 0.0, 0.0 }});
+  for(std::size_t i = 0; i < 40; ++i)
+    z.polygons.push_back(i % 2 == 0 ? std::vector<std::size_t>{ i, i + 2, i + 1 } : std::vector<std::size_t>{ i, i + 1, i + 2 });
+  return z;
+}
+
 static void test_warm_start()
 {
   std::printf("7. elongated disks: Newton from u = 0 fails, the warm start converges\n");
-  // zigzag strips without interior vertices (42 boundary vertices, 20 quads of 0.05 x height)
-  auto make_zigzag = [](double height) {
-    RF::Polygon_soup z;
-    for(int i = 0; i < 42; ++i) z.points.push_back({{ 0.025 * i, i % 2 ? height : 0.0, 0.0 }});
-    for(std::size_t i = 0; i < 40; ++i)
-      z.polygons.push_back(i % 2 == 0 ? std::vector<std::size_t>{ i, i + 2, i + 1 } : std::vector<std::size_t>{ i, i + 1, i + 2 });
-    return z;
-  };
-  const RF::Polygon_soup zigzag = make_zigzag(0.3), thin = make_zigzag(0.1);
+  const RF::Polygon_soup zigzag = zigzag_strip(0.3), thin = zigzag_strip(0.1);
   // a rectangle 8 x 4 of rows of points (odd rows offset by half a step), 54 vertices
   RF::Polygon_soup rect;
   const int cols = 8, rows = 6;
@@ -1208,18 +1211,11 @@ static Crowding riemann_map_crowding(const RF::Polygon_soup& soup)
 static void test_limit_of_double_precision()
 {
   std::printf("8. the limit: Riemann maps that double precision cannot hold (the zigzag strips, the sliver strip)\n");
-  auto zigzag = [](double height) {
-    RF::Polygon_soup z;
-    for(int i = 0; i < 42; ++i) z.points.push_back({{ 0.025 * i, i % 2 ? height : 0.0, 0.0 }});
-    for(std::size_t i = 0; i < 40; ++i)
-      z.polygons.push_back(i % 2 == 0 ? std::vector<std::size_t>{ i, i + 2, i + 1 } : std::vector<std::size_t>{ i, i + 1, i + 2 });
-    return z;
-  };
   // heights 0.3 and 0.1 converge (section 7); 0.03 and 1e-7 (robustness/synthetic_sliver_strip,
   // which this rebuilds; the file itself below) cannot be held
   const double heights[] = { 0.3, 0.1, 0.03, 1e-7 };
   std::vector<std::pair<std::string, RF::Polygon_soup> > soups;
-  for(double h : heights) soups.push_back(std::make_pair("zigzag strip " + sci(h), zigzag(h)));
+  for(double h : heights) soups.push_back(std::make_pair("zigzag strip " + sci(h), zigzag_strip(h)));
   const std::string shared = ricci_flow_test::shared_meshes();
   const std::string sliver = shared.empty() ? std::string() : shared + "/robustness/synthetic_sliver_strip.off";
   if(!sliver.empty()) {
