@@ -470,6 +470,26 @@ static std::set<std::pair<Index, Index> > delaunay_edges(const std::vector<P2>& 
   return s;
 }
 
+/// the same edges (as vertex pairs) with the same lengths (relative 1e-9), in any numbering
+static bool same_edges_and_lengths(const Itr& a, const std::vector<double>& la, const Itr& b, const std::vector<double>& lb)
+{
+  std::vector<std::tuple<Index, Index, double> > ea, eb;
+  for(Index e = 0; e < Index(a.number_of_edges()); ++e) {
+    const Index p = a.origin(a.edge_halfedge(e)), q = a.target(a.edge_halfedge(e));
+    ea.emplace_back(std::min(p, q), std::max(p, q), la[e]);
+  }
+  for(Index e = 0; e < Index(b.number_of_edges()); ++e) {
+    const Index p = b.origin(b.edge_halfedge(e)), q = b.target(b.edge_halfedge(e));
+    eb.emplace_back(std::min(p, q), std::max(p, q), lb[e]);
+  }
+  std::sort(ea.begin(), ea.end()); std::sort(eb.begin(), eb.end());
+  bool same = ea.size() == eb.size();
+  for(std::size_t m = 0; same && m < ea.size(); ++m)
+    same = std::get<0>(ea[m]) == std::get<0>(eb[m]) && std::get<1>(ea[m]) == std::get<1>(eb[m]) &&
+           std::fabs(std::get<2>(ea[m]) - std::get<2>(eb[m])) <= 1e-9 * std::get<2>(ea[m]);
+  return same;
+}
+
 static void planar_case(const std::string& name, const std::vector<P2>& pts, const std::vector<std::array<std::size_t, 3> >& tris)
 {
   std::vector<double> len;
@@ -519,21 +539,21 @@ static void planar_case(const std::string& name, const std::vector<P2>& pts, con
     std::uniform_int_distribution<Index> pick(0, Index(b.number_of_edges() - 1));
     for(int it = 0; it < 200; ++it) RF::flip_edge(b, lb, pick(rng), RF::Flip_rule::PTOLEMY);
     RF_CHECK(!RF::is_delaunay(b, lb));
+    // the seeded pass (internal, the flow's stuck edges): started from the non-Delaunay edges
+    // alone, it must end where the full pass ends
+    Itr c = b;
+    std::vector<double> lc = lb;
+    std::vector<Index> seed;
+    for(Index e = 0; e < Index(c.number_of_edges()); ++e)
+      if(!c.is_boundary_edge(e) && !RF::is_delaunay_edge(c, lc, e)) seed.push_back(e);
+    const RF::Flip_result rc = RF::internal::flip_to_delaunay_impl(c, lc, 0, RF::Flip_rule::PTOLEMY, [](Index) { return false; },
+                                                                   [](Index) {}, &seed);
+    RF_CHECK_MSG(rc.status == Status::OK && RF::is_delaunay(c, lc), name + ": the seeded Ptolemy pass reaches Delaunay: " + rc.message);
     const RF::Flip_result rb = RF::flip_to_delaunay(b, lb);
     RF_CHECK(rb.status == Status::OK);
-    std::vector<std::tuple<Index, Index, double> > ea, eb;
-    for(Index e = 0; e < Index(a.number_of_edges()); ++e) {
-      Index p = a.origin(a.edge_halfedge(e)), q = a.target(a.edge_halfedge(e));
-      ea.emplace_back(std::min(p, q), std::max(p, q), la[e]);
-      p = b.origin(b.edge_halfedge(e)); q = b.target(b.edge_halfedge(e));
-      eb.emplace_back(std::min(p, q), std::max(p, q), lb[e]);
-    }
-    std::sort(ea.begin(), ea.end()); std::sort(eb.begin(), eb.end());
-    bool same = true;
-    for(std::size_t m = 0; m < ea.size(); ++m)
-      same = same && std::get<0>(ea[m]) == std::get<0>(eb[m]) && std::get<1>(ea[m]) == std::get<1>(eb[m]) &&
-             std::fabs(std::get<2>(ea[m]) - std::get<2>(eb[m])) <= 1e-9 * std::get<2>(ea[m]);
-    RF_CHECK_MSG(same, name + ": Ptolemy flips to Delaunay end in the same triangulation and lengths from any start");
+    RF_CHECK_MSG(same_edges_and_lengths(b, lb, c, lc), name + ": the seeded pass ends in the full pass's triangulation and lengths (" +
+                                                       std::to_string(seed.size()) + " seeds, " + std::to_string(rc.flips) + " flips)");
+    RF_CHECK_MSG(same_edges_and_lengths(a, la, b, lb), name + ": Ptolemy flips to Delaunay end in the same triangulation and lengths from any start");
   }
   // already Delaunay (CGAL's triangulation): nothing to flip, with either rule
   {

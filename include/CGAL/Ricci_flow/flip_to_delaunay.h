@@ -158,10 +158,15 @@ inline void undo_flip(Intrinsic_triangulation& itr, Intrinsic_triangulation::Ind
 /// `flip_to_delaunay()` with edges that are never flipped (`is_constrained(e)`, treated as
 /// Delaunay) and a callback `on_flip(e)` after each flip (the triangulation and `lengths` are
 /// already updated when it is called)
+///
+/// With `seed`, the caller guarantees that every edge not in `seed` is Delaunay (or constrained):
+/// the first pass starts from `seed` alone, and the test after each pass covers only the edges
+/// that were queued (an edge's test changes only when a flip changes its quad, which queues it).
 template <class Constrained, class On_flip>
 Flip_result flip_to_delaunay_impl(Intrinsic_triangulation& itr, std::vector<double>& lengths,
                                   std::size_t max_flips_per_pass, Flip_rule rule,
-                                  const Constrained& is_constrained, On_flip&& on_flip)
+                                  const Constrained& is_constrained, On_flip&& on_flip,
+                                  const std::vector<Intrinsic_triangulation::Index>* seed = nullptr)
 {
   typedef Intrinsic_triangulation Itr;
   typedef Itr::Index Index;
@@ -182,12 +187,17 @@ Flip_result flip_to_delaunay_impl(Intrinsic_triangulation& itr, std::vector<doub
   const int max_passes = 16;
   auto delaunay = [&](Index e) { return is_constrained(e) || is_delaunay_edge(itr, lengths, e); };
 
-  std::vector<char> queued(ne, 0);
+  std::vector<char> queued(ne, 0), touched(seed ? ne : 0, 0);
+  std::vector<Index> seen; // with a seed: the edges queued so far
   std::deque<Index> queue;
   auto push = [&](Index e) {
-    if(!queued[e] && !itr.is_boundary_edge(e)) { queued[e] = 1; queue.push_back(e); }
+    if(queued[e] || itr.is_boundary_edge(e)) return;
+    queued[e] = 1;
+    queue.push_back(e);
+    if(seed && !touched[e]) { touched[e] = 1; seen.push_back(e); }
   };
-  for(Index e = 0; e < Index(ne); ++e) push(e);
+  if(seed) { for(Index e : *seed) if(e < Index(ne)) push(e); }
+  else for(Index e = 0; e < Index(ne); ++e) push(e);
 
   for(int pass = 0; pass < max_passes; ++pass) {
     std::size_t flips_in_pass = 0;
@@ -211,8 +221,9 @@ Flip_result flip_to_delaunay_impl(Intrinsic_triangulation& itr, std::vector<doub
       push(itr.edge(Itr::next(t))); push(itr.edge(Itr::prev(t)));
     }
     Index first_bad = Itr::null();
-    for(Index e = 0; e < Index(ne); ++e)
-      if(!delaunay(e)) { if(first_bad == Itr::null()) first_bad = e; push(e); }
+    auto retest = [&](Index e) { if(!delaunay(e)) { if(first_bad == Itr::null()) first_bad = e; push(e); } };
+    if(seed) { for(std::size_t k = 0, m = seen.size(); k < m; ++k) retest(seen[k]); }
+    else for(Index e = 0; e < Index(ne); ++e) retest(e);
     if(first_bad == Itr::null()) return r; // OK
     if(flips_in_pass == 0) {
       r.status = Status::NOT_CONVERGED;

@@ -159,6 +159,7 @@ struct Symmetric_flip_result
   Flip_result flip;              ///< status (OK: Delaunay except at `stuck` edges), message, flips
   std::size_t resolutions = 0;   ///< self-symmetric edges flipped to free a mirror pair
   std::size_t stuck = 0;         ///< non-Delaunay edges left at the end (in mirror pairs: 2 per pair)
+  std::vector<Intrinsic_triangulation::Index> stuck_edges; ///< those edges
 };
 
 /*
@@ -253,7 +254,12 @@ Symmetric_flip_result flip_symmetric_to_delaunay(Intrinsic_triangulation& D, std
     for(Index e = 0; e < Index(ne); ++e)
       if(bad(e)) { ++remaining; push(e); }
     if(remaining == 0) return r;
-    if(flips_in_pass == 0) { r.stuck = remaining; queue.clear(); return r; } // Delaunay except at stuck edges
+    if(flips_in_pass == 0) { // Delaunay except at stuck edges
+      r.stuck = remaining;
+      r.stuck_edges.assign(queue.begin(), queue.end());
+      queue.clear();
+      return r;
+    }
   }
   r.flip.status = Status::NOT_CONVERGED;
   r.flip.message = "flip cap reached: 16 passes (symmetric double)";

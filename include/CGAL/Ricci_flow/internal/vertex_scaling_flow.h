@@ -272,8 +272,10 @@ private:
   {
     std::vector<double> l = metric_->lengths();
     std::vector<Index> done;
+    // (the symmetric flips left W Delaunay, near-ties aside, except at the stuck edges: the plain
+    // flips start from them)
     const Flip_result fr = flip_to_delaunay_impl(W_, l, 0, Flip_rule::PTOLEMY, [&](Index e) { return near_tie(l, e); },
-                                                 [&](Index e) { done.push_back(e); });
+                                                 [&](Index e) { done.push_back(e); }, &stuck_edges_);
     if(done.empty()) return;
     std::vector<double> d = l;
     bool ok = fr.status == Status::OK;
@@ -390,6 +392,7 @@ private:
       const Symmetric_flip_result sr = flip_symmetric_to_delaunay(W_, l, sd_.sigma_edge, rule, tie, on_flip);
       resolutions_ += sr.resolutions;
       stuck_ = sr.stuck;
+      stuck_edges_ = sr.stuck_edges;
       if(r_) r_->flips = flips_;
       return sr.flip;
     }
@@ -484,6 +487,7 @@ private:
     // when it doubles (then euclidean_flips_ is still 0 here)
     double_euclidean_flips_ = settings_.record_flips ? 2 * euclidean_flips_ : 0;
     metric_.reset(new Vertex_scaling_metric(W_));
+    pattern_origins_.clear(); // (the new metric has no slots yet)
     doubled_ = true;
     pattern_dirty_ = true;
     return true;
@@ -499,13 +503,26 @@ private:
     } else {
       metric_->build_pattern(free_index_, n_free_, A_);
     }
+    pattern_origins_.resize(W_.number_of_halfedges());
+    for(Index h = 0; h < Index(pattern_origins_.size()); ++h) pattern_origins_[h] = W_.origin(h);
     pattern_dirty_ = false;
+  }
+  /// true if W has the connectivity the pattern was built on (a flow with stuck edges goes from
+  /// the symmetric to the Delaunay connectivity and back at every evaluation, mostly through the
+  /// same flips): the halfedges' origins fix every face, hence the matrix slots of every halfedge
+  bool pattern_is_current() const
+  {
+    if(pattern_origins_.size() != W_.number_of_halfedges()) return false;
+    for(Index h = 0; h < Index(pattern_origins_.size()); ++h)
+      if(pattern_origins_[h] != W_.origin(h)) return false;
+    return true;
   }
   /// after flips: the new pattern; the solver analyses it at its next factorization, and its old
   /// factor (same dimension) preconditions the new matrix until then
   void refresh_pattern()
   {
     if(!pattern_dirty_) return;
+    if(pattern_is_current()) { pattern_dirty_ = false; return; }
     build_pattern();
     solver_.pattern_changed();
   }
@@ -1176,6 +1193,8 @@ private:
   std::vector<Index> disk_flips_;           // flips before doubling (replayed on the double)
   std::vector<Index> double_log_;           // with record_flips: the flips in the double's numbering
   std::size_t double_euclidean_flips_ = 0, resolutions_ = 0, stuck_ = 0;
+  std::vector<Index> stuck_edges_;        // the edges of W that the last symmetric flips left stuck
+  std::vector<Index> pattern_origins_;    // W's halfedge origins when the pattern was built
   std::string flip_message_;
   Eval last_eval_ = Eval::OK;
   Flow_result* r_ = nullptr;
