@@ -575,15 +575,16 @@ int main(int argc, char** argv)
     by_mesh[w.mesh][w.method] = &w;
   }
   std::printf("\nseconds_call / cgal_dcm_circle seconds_call (same run; status in brackets when not OK)\n");
-  std::printf("%-26s %9s %12s %22s %22s\n", "mesh", "faces", "dcm_call_s", "ricci_flow_circle", "ricci_flow_free");
+  std::printf("%-26s %9s %12s %22s %22s %26s\n", "mesh", "faces", "dcm_call_s", "ricci_flow_circle", "ricci_flow_free",
+              "ricci_flow_circle_double");
   for(const std::string& mesh : order) {
     const auto& mm = by_mesh[mesh];
     auto dcm = mm.find("cgal_dcm_circle");
     if(dcm == mm.end() || std::string(dcm->second->r.status) != "OK") continue;
     const double base = dcm->second->r.seconds_call;
-    std::string cells[2];
-    const char* ours[2] = {"ricci_flow_circle", "ricci_flow_free"};
-    for(int k = 0; k < 2; ++k) {
+    std::string cells[3];
+    const char* ours[3] = {"ricci_flow_circle", "ricci_flow_free", "ricci_flow_circle_double"};
+    for(int k = 0; k < 3; ++k) {
       auto it = mm.find(ours[k]);
       if(it == mm.end()) { cells[k] = "-"; continue; }
       char b[96];
@@ -591,7 +592,8 @@ int main(int argc, char** argv)
       cells[k] = b;
       if(std::string(it->second->r.status) != "OK") cells[k] += std::string(" [") + it->second->r.status + "]";
     }
-    std::printf("%-26s %9zu %12.3f %22s %22s\n", mesh.c_str(), dcm->second->r.faces, base, cells[0].c_str(), cells[1].c_str());
+    std::printf("%-26s %9zu %12.3f %22s %22s %26s\n", mesh.c_str(), dcm->second->r.faces, base, cells[0].c_str(), cells[1].c_str(),
+                cells[2].c_str());
   }
   std::printf("\nwrote %s\n", out.c_str());
   return 0;
