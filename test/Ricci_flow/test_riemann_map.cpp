@@ -1103,6 +1103,23 @@ static void test_warm_start()
                  std::string(c.name) + ": Newton from u = 0 failed, the warm start ran");
     check_flipped_riemann_map(c.name, m);
   }
+  // the visitor can stop the warm start: the run ends INTERRUPTED (not with the first failure)
+  {
+    const Itr itr = soup_to_itr(rect);
+    RF::Flow_settings settings;
+    settings.flips = true;
+    std::size_t previous = 0;
+    bool stopped = false;
+    RF::Flow_callbacks cb;
+    cb.on_iteration = [&](const RF::Flow_state& st) { // a new run starts: the first round
+      if(st.iteration < previous) stopped = true;
+      previous = st.iteration;
+      return !stopped;
+    };
+    const RF::Parameterization_result p = RF::ricci_flow_parameterization(itr, RF::make_riemann_map_target(itr), settings, cb);
+    std::printf("  rectangle 8 x 4, stopped in the warm start: %s (%s...)\n", RF::status_name(p.status), p.message.substr(0, 70).c_str());
+    RF_CHECK_MSG(stopped && p.status == Status::INTERRUPTED && p.flow.warm_start, "the visitor stops the warm start: " + p.message);
+  }
 }
 
 // =============================================================================================

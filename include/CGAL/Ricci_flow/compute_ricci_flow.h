@@ -92,7 +92,8 @@ and rectangles of test_riemann_map), the Riemann map restarts from the last solu
 fails too, the rounds go on to a quarter of the accuracy and the Riemann map is measured at their
 solution. At most 200 rounds, and rounds that diverge stop. The visitor sees the iterations of
 every run, `on_start()` again when the Riemann map restarts, and `on_finish()` once. If the rounds
-fail, the first failure is returned, its message extended by what the rounds met (and, when the
+fail, the first failure is returned (`INTERRUPTED` or `TIME_LIMIT_REACHED` instead if the visitor
+or the time limit stopped them), its message extended by what the rounds met (and, when the
 boundary segments spread by more than 1e6, a note that the map may crowd whole faces below the
 resolution of double precision: test_riemann_map, section 8, shows disks where it provably does).
 
@@ -218,11 +219,12 @@ inline Flow_result compute_ricci_flow(const Intrinsic_triangulation& itr, const 
     std::size_t warm_iterations = r.iterations, rounds = 0;
     double spent = r.seconds, gap = std::numeric_limits<double>::infinity(), best_gap = gap, crowding = 1;
     std::string round_failure;
+    Status round_status = Status::OK; // the status of the last round that failed
     internal::Cyclic_boundary cyc;
     // one round at `accuracy`: solves `fixed` from ue, measures psi there (gap = max |psi - fixed|)
     // and prescribes it for the next round; false (round_failure says why) if the round failed
-    auto round = [&](double accuracy) -> bool {
-      if(!(later.max_seconds > 0)) { round_failure = "the time limit was reached"; return false; }
+    auto one_round = [&](double accuracy) -> bool {
+      if(!(later.max_seconds > 0)) { round_status = Status::TIME_LIMIT_REACHED; round_failure = "the time limit was reached"; return false; }
       std::string why;
       if(check_target(itr, fixed, 0.5 * accuracy, &why) != Status::OK) { round_failure = why; return false; }
       Flow_settings st = later;
@@ -238,7 +240,7 @@ inline Flow_result compute_ricci_flow(const Intrinsic_triangulation& itr, const 
       spent += rr.seconds;
       warm_iterations += rr.iterations;
       ++rounds;
-      if(rr.status != Status::OK) { round_failure = rr.message; return false; }
+      if(rr.status != Status::OK) { round_status = rr.status; round_failure = rr.message; return false; }
       cyc.init(g.triangulation);
       std::vector<double> segment(cyc.size());
       double shortest = std::numeric_limits<double>::infinity(), longest = 0;
@@ -264,12 +266,17 @@ inline Flow_result compute_ricci_flow(const Intrinsic_triangulation& itr, const 
     auto rounds_until = [&](double until, double accuracy) -> bool {
       while(gap > until) {
         if(rounds >= max_rounds) { round_failure = "the fixed-point rounds reached their cap"; return false; }
-        if(!round(accuracy)) return false;
+        if(!one_round(accuracy)) return false;
         if(rounds > 5 && gap > 4 * best_gap) { round_failure = "the fixed-point rounds diverge"; return false; }
       }
       return true;
     };
     auto fail = [&](Flow_result& rf) -> Flow_result { // the first failure stands, with what the warm start met
+      if(round_status == Status::INTERRUPTED || round_status == Status::TIME_LIMIT_REACHED) {
+        // unless the visitor or the time limit stopped the warm start
+        rf.message = std::string(status_message(round_status)) + " (in the warm start of the Riemann map, after: " + rf.message + ")";
+        rf.status = round_status;
+      }
       char buf[200];
       if(best_gap < std::numeric_limits<double>::infinity())
         std::snprintf(buf, sizeof buf, " (the warm start failed too, in round %zu, after max |psi - k| %.3g and a shortest/longest "
