@@ -9,9 +9,12 @@
 // modulus of the quadrilateral. Last, the Riemann map again with intrinsic Delaunay flips that may
 // cross the boundary (through the symmetric double of the disk): on data/nefertiti.off edges
 // cross the boundary in the solution, and the boundary rule measures the boundary through them.
+// Finally an elongated strip built here (20 quads of 0.05 x 0.1, no interior vertex), on which
+// Newton's method from u = 0 fails: the warm start's fixed-point rounds bring it close enough.
 //
 // Usage: riemann_map [mesh.off]      (default: data/mushroom.off)
-// Output: riemann_map.obj, rectangle_map.obj and riemann_map_flips.obj in the current directory.
+// Output: riemann_map.obj, rectangle_map.obj, riemann_map_flips.obj and riemann_map_strip.obj in
+// the current directory.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -139,5 +142,32 @@ int main(int argc, char* argv[])
             << flipped.input_faces_flipped << std::endl;
   if(!write_obj(mesh, uv, "riemann_map_flips.obj", "discrete Riemann map with flips across the boundary of " + filename)) return 1;
   std::cout << "wrote riemann_map_flips.obj" << std::endl;
+
+  // 4. An elongated disk: a zigzag strip of 42 boundary vertices. Newton's method on the cyclic
+  //    rule fails from u = 0; compute_ricci_flow() then solves convex maps with prescribed
+  //    boundary curvature (equal ones, then the cyclic rule at the previous solution) until they
+  //    settle, and restarts the Riemann map from there
+  Mesh strip;
+  std::vector<vertex_descriptor> sv;
+  for(int i = 0; i < 42; ++i) sv.push_back(strip.add_vertex(Point_3(0.025 * i, i % 2 ? 0.1 : 0.0, 0)));
+  for(std::size_t i = 0; i < 40; ++i) {
+    if(i % 2 == 0) strip.add_face(sv[i], sv[i + 2], sv[i + 1]);
+    else strip.add_face(sv[i], sv[i + 1], sv[i + 2]);
+  }
+  Mesh::Property_map<vertex_descriptor, Point_2> suv =
+    strip.add_property_map<vertex_descriptor, Point_2>("v:uv", Point_2(0, 0)).first;
+  const RF::Parameterization_result elongated =
+    RF::ricci_flow_parameterization(strip, RF::parameters::boundary_condition(RF::Boundary_condition::CIRCLE)
+                                                          .edge_flips(true)
+                                                          .vertex_uv_map(suv));
+  std::cout << "Riemann map of a zigzag strip: " << RF::status_name(elongated.status) << " (" << elongated.message << ")"
+            << std::endl;
+  if(!elongated) return 1;
+  std::cout << "  warm start: " << (elongated.flow.warm_start ? "yes" : "no") << ", " << elongated.flow.warm_start_rounds
+            << " rounds (" << elongated.flow.warm_start_iterations << " Newton steps), then " << elongated.flow.iterations
+            << " Newton steps to max |k - k_target| " << elongated.flow.max_curvature_error << "; injective: "
+            << (elongated.layout.injective ? "yes" : "no") << std::endl;
+  if(!write_obj(strip, suv, "riemann_map_strip.obj", "discrete Riemann map of a zigzag strip")) return 1;
+  std::cout << "wrote riemann_map_strip.obj" << std::endl;
   return 0;
 }
