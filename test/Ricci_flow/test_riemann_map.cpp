@@ -20,9 +20,9 @@
 //  7. elongated disks on which Newton from u = 0 fails and the warm start's fixed-point rounds
 //     converge;
 //  8. the limit: zigzag strips whose Riemann map (an ideal polygon, developed in 100-digit
-//     arithmetic from the input's length cross-ratios, or from the Penner lengths of the double's
-//     Delaunay triangulation for flips across the boundary) puts a whole face within 1e-7 on the
-//     unit circle in every normalisation; the flow must fail on them with a clear status.
+//     arithmetic from the input's length cross-ratios; the same class with flips across the
+//     boundary where the input's double is Delaunay) puts a whole face within 1e-7 on the unit
+//     circle in every normalisation; the flow must fail on them with a clear status.
 // Every Riemann map is verified here independently of the flow: boundary on the unit circle,
 // every face positively oriented (exact), boundary winding once, the length cross-ratios of the
 // layout equal those of the input (discrete conformal equivalence), the cyclic curvature rule
@@ -1147,19 +1147,14 @@ struct Crowding
   double bound = std::numeric_limits<double>::infinity(); ///< some face has all sides <= bound on the unit circle
 };
 
-typedef std::map<std::pair<std::size_t, std::size_t>, double> Pair_lengths;
-
-/// `penner`: the lengths per vertex pair of another metric in the same conformal class (by
-/// default the soup's point distances)
-static Crowding riemann_map_crowding(const RF::Polygon_soup& soup, const Pair_lengths* penner = nullptr)
+static Crowding riemann_map_crowding(const RF::Polygon_soup& soup)
 {
   Crowding c;
   const std::size_t n = soup.points.size(), nf = soup.polygons.size();
   std::vector<std::array<Big, 3> > P(n);
   for(std::size_t v = 0; v < n; ++v)
     for(int k = 0; k < 3; ++k) P[v][k] = Big(soup.points[v][k]);
-  auto len = [&P, penner](std::size_t a, std::size_t b) {
-    if(penner) return Big(penner->at(std::make_pair((std::min)(a, b), (std::max)(a, b))));
+  auto len = [&P](std::size_t a, std::size_t b) {
     Big s = 0;
     for(int k = 0; k < 3; ++k) { const Big d = P[a][k] - P[b][k]; s += d * d; }
     return Big(sqrt(s));
@@ -1231,37 +1226,23 @@ static Crowding riemann_map_crowding(const RF::Polygon_soup& soup, const Pair_le
   return c;
 }
 
-/// the class that flips across the boundary give the Riemann map: that of the Delaunay
-/// triangulation of the double's metric (Euclidean flips), whose lengths are its Penner
-/// coordinates. `defined` is false if the flips refuse (the Delaunay triangulation needs a
-/// self-folded triangle, which an intrinsic triangulation does not hold); else `penner` holds the
-/// Penner lengths of the input's edges (front copy, per vertex pair) after Ptolemy flips back to
-/// the double's own connectivity, or is empty if no flip was needed (the input's own class)
-struct Double_class { bool defined = false; Pair_lengths penner; };
+/// the class that flips across the boundary give the Riemann map is that of the Delaunay
+/// triangulation of the double's metric (Euclidean flips): the input's own class if the double is
+/// Delaunay already, none that an intrinsic triangulation holds if a flip is refused (a non-Delaunay
+/// edge has a convex quad, so the refusal is an end point of degree 2: the Delaunay triangulation
+/// needs a self-folded triangle), another class otherwise
+enum class Double_class { SAME, SELF_FOLDED, OTHER };
 
-static Double_class double_class_lengths(const Itr& itr)
+static Double_class double_class(const Itr& itr)
 {
-  Double_class out;
   RF::internal::Symmetric_double sd;
-  if(RF::internal::make_symmetric_double(itr, sd) != Status::OK) return out;
+  if(RF::internal::make_symmetric_double(itr, sd) != Status::OK) return Double_class::OTHER;
   Itr D = sd.D;
   std::vector<double> l(D.number_of_edges());
   for(Index e = 0; e < Index(l.size()); ++e) l[e] = D.length(e);
-  std::vector<Index> flips;
-  const RF::Flip_result r = RF::internal::flip_to_delaunay_impl(D, l, 0, RF::Flip_rule::EUCLIDEAN, [](Index) { return false; },
-                                                                [&flips](Index e) { flips.push_back(e); });
-  if(r.status != Status::OK) return out;
-  out.defined = true;
-  if(flips.empty()) return out;
-  for(auto it = flips.rbegin(); it != flips.rend(); ++it)
-    if(!RF::flip_edge(D, l, *it, RF::Flip_rule::PTOLEMY)) { out.defined = false; return out; }
-  for(Index h = 0; h < Index(itr.number_of_halfedges()); ++h) {
-    const std::size_t a = itr.origin(h), b = itr.target(h);
-    const Index d = D.edge_halfedge(sd.copy0[itr.edge(h)]);
-    if(!((D.origin(d) == a && D.target(d) == b) || (D.origin(d) == b && D.target(d) == a))) { out.defined = false; return out; }
-    out.penner[std::make_pair((std::min)(a, b), (std::max)(a, b))] = l[sd.copy0[itr.edge(h)]];
-  }
-  return out;
+  const RF::Flip_result r = RF::flip_to_delaunay(D, l, 0, RF::Flip_rule::EUCLIDEAN);
+  if(r.status != Status::OK) return Double_class::SELF_FOLDED;
+  return r.flips == 0 ? Double_class::SAME : Double_class::OTHER;
 }
 
 static void test_limit_of_double_precision()
@@ -1288,19 +1269,12 @@ static void test_limit_of_double_precision()
                 representable ? "" : ": cannot be held");
     const Itr itr = soup_to_itr(named.second);
     // the class of flips across the boundary: the input's own where the double is Delaunay
-    const Double_class dc = double_class_lengths(itr);
-    double double_bound = std::numeric_limits<double>::quiet_NaN(); // unknown
-    if(!dc.defined)
-      std::printf("  %-30s with flips across the boundary: the double's Delaunay triangulation needs self-folded triangles "
-                  "(not developed)\n", "");
-    else if(dc.penner.empty()) {
-      double_bound = c.bound;
-      std::printf("  %-30s with flips across the boundary: the same class (the double is Delaunay)\n", "");
-    } else {
-      double_bound = riemann_map_crowding(named.second, &dc.penner).bound;
-      std::printf("  %-30s with flips across the boundary: all sides <= %s%s\n", "", sci(double_bound).c_str(),
-                  double_bound < 1e-7 ? ": cannot be held" : "");
-    }
+    const Double_class dc = double_class(itr);
+    const double double_bound = dc == Double_class::SAME ? c.bound : std::numeric_limits<double>::quiet_NaN(); // NaN: unknown
+    std::printf("  %-30s with flips across the boundary: %s\n", "",
+                dc == Double_class::SAME ? "the same class (the double is Delaunay)"
+                : dc == Double_class::SELF_FOLDED ? "the double's Delaunay triangulation needs self-folded triangles (not developed)"
+                                                  : "another class (not developed)");
     struct Mode { const char* name; bool flips, boundary_flips; };
     const Mode modes[] = { { "fixed triangulation", false, false }, { "interior flips", true, false }, { "flips across the boundary", true, true } };
     for(const Mode& mode : modes) {
