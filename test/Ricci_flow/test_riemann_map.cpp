@@ -1260,7 +1260,7 @@ static void test_limit_of_double_precision()
     std::string detail;
     RF_CHECK_MSG(RF::IO::read_polygon_soup(sliver, s, &detail) == Status::OK, "read " + sliver + ": " + detail);
     soups.push_back(std::make_pair(std::string("synthetic_sliver_strip.off"), s));
-  } else std::printf("  (skipped robustness/synthetic_sliver_strip.off: no shared meshes)\n");
+  } else ricci_flow_test::skip("robustness/synthetic_sliver_strip.off (no shared meshes)");
   for(const auto& named : soups) {
     const Crowding c = riemann_map_crowding(named.second);
     RF_CHECK_MSG(c.all_on_boundary && c.interior_delaunay, named.first + ": every vertex on the boundary, interior edges Delaunay");
