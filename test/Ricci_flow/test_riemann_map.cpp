@@ -704,7 +704,7 @@ static void test_exactness_across_the_boundary()
       std::vector<double> dl = sd.D.lengths();
       const RF::internal::Symmetric_flip_result fr = RF::internal::flip_symmetric_to_delaunay(
         sd.D, dl, sd.sigma_edge, RF::Flip_rule::EUCLIDEAN, [](Index) { return false; }, [](Index) {});
-      symmetric_delaunay = fr.flip.status == Status::OK && fr.stuck == 0 && fr.flip.flips > 0;
+      symmetric_delaunay = fr.flip.status == Status::OK && fr.stuck_edges.empty() && fr.flip.flips > 0;
     }
     premises = obtuse >= 10 && delaunay_input && curved && symmetric_delaunay;
   }

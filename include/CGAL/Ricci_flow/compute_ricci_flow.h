@@ -187,8 +187,12 @@ inline Flow_result compute_ricci_flow(const Intrinsic_triangulation& itr, const 
       if(!flow.started()) return r;
       g1 = std::move(flow.geometry());
     } // (the first flow's memory is released before a restart)
-    const bool restart = may_restart && (r.status == Status::LINE_SEARCH_FAILED || r.status == Status::TRIANGLE_INEQUALITY_VIOLATED ||
-                                         r.status == Status::SOLVER_FAILED || r.status == Status::NOT_CONVERGED);
+    // the failures of Newton's method that the warm start answers
+    auto newton_failed = [](Status s) {
+      return s == Status::LINE_SEARCH_FAILED || s == Status::TRIANGLE_INEQUALITY_VIOLATED || s == Status::SOLVER_FAILED ||
+             s == Status::NOT_CONVERGED;
+    };
+    const bool restart = may_restart && newton_failed(r.status);
     if(!restart) {
       if(may_restart && callbacks.on_finish) callbacks.on_finish(r);
       if(final_lengths) *final_lengths = g1.lengths;
@@ -210,11 +214,10 @@ inline Flow_result compute_ricci_flow(const Intrinsic_triangulation& itr, const 
       else if(target.kind[v] == Flow_target::Kind::CURVATURE) interior += target.value[v];
     }
     for(Intrinsic_triangulation::Index v = 0; v < Intrinsic_triangulation::Index(itr.number_of_vertices()); ++v)
-      if(target.kind[v] == Flow_target::Kind::CYCLIC) { fixed.kind[v] = Flow_target::Kind::CURVATURE; fixed.value[v] = (2 * 3.14159265358979323846 - interior) / double(m); }
-    Flow_settings later = settings;
+      if(target.kind[v] == Flow_target::Kind::CYCLIC) { fixed.kind[v] = Flow_target::Kind::CURVATURE; fixed.value[v] = (2 * internal::pi - interior) / double(m); }
+    Flow_settings later = settings; // (its max_seconds: what `spent` leaves of the time limit)
     Flow_callbacks quiet = first;
     quiet.on_start = nullptr;
-    later.max_seconds = settings.max_seconds - r.seconds;
     std::vector<double> ue = u_start;
     std::size_t warm_iterations = r.iterations, rounds = 0;
     double spent = r.seconds, gap = std::numeric_limits<double>::infinity(), best_gap = gap, crowding = 1;
@@ -224,6 +227,7 @@ inline Flow_result compute_ricci_flow(const Intrinsic_triangulation& itr, const 
     // one round at `accuracy`: solves `fixed` from ue, measures psi there (gap = max |psi - fixed|)
     // and prescribes it for the next round; false (round_failure says why) if the round failed
     auto one_round = [&](double accuracy) -> bool {
+      later.max_seconds = settings.max_seconds - spent;
       if(!(later.max_seconds > 0)) { round_status = Status::TIME_LIMIT_REACHED; round_failure = "the time limit was reached"; return false; }
       std::string why;
       if(check_target(itr, fixed, 0.5 * accuracy, &why) != Status::OK) { round_failure = why; return false; }
@@ -236,7 +240,6 @@ inline Flow_result compute_ricci_flow(const Intrinsic_triangulation& itr, const 
         rr = f.run(ue);
         g = std::move(f.geometry());
       }
-      later.max_seconds -= rr.seconds;
       spent += rr.seconds;
       warm_iterations += rr.iterations;
       ++rounds;
@@ -309,12 +312,10 @@ inline Flow_result compute_ricci_flow(const Intrinsic_triangulation& itr, const 
     std::unique_ptr<internal::Vertex_scaling_flow> again;
     std::vector<double> uc = ue;
     Flow_result rc = cyclic(again, uc);
-    if(rc.status == Status::LINE_SEARCH_FAILED || rc.status == Status::TRIANGLE_INEQUALITY_VIOLATED ||
-       rc.status == Status::SOLVER_FAILED || rc.status == Status::NOT_CONVERGED) {
+    if(newton_failed(rc.status)) {
       // Newton failed close to the solution: the rounds go on to the accuracy, and the Riemann map
       // is measured at their solution
       again.reset();
-      later.max_seconds = settings.max_seconds - spent;
       round_failure.clear();
       if(!rounds_until(0.25 * settings.accuracy, 0.25 * settings.accuracy)) return fail(r);
       uc = ue;

@@ -156,10 +156,10 @@ inline bool find_halfedge_symmetry(const Intrinsic_triangulation& D, const std::
 /// what `flip_symmetric_to_delaunay()` did
 struct Symmetric_flip_result
 {
-  Flip_result flip;              ///< status (OK: Delaunay except at `stuck` edges), message, flips
+  Flip_result flip;              ///< status (OK: Delaunay except at `stuck_edges`), message, flips
   std::size_t resolutions = 0;   ///< self-symmetric edges flipped to free a mirror pair
-  std::size_t stuck = 0;         ///< non-Delaunay edges left at the end (in mirror pairs: 2 per pair)
-  std::vector<Intrinsic_triangulation::Index> stuck_edges; ///< those edges
+  /// the non-Delaunay edges left at the end (in mirror pairs: 2 per pair)
+  std::vector<Intrinsic_triangulation::Index> stuck_edges;
 };
 
 /*
@@ -255,8 +255,7 @@ Symmetric_flip_result flip_symmetric_to_delaunay(Intrinsic_triangulation& D, std
       if(bad(e)) { ++remaining; push(e); }
     if(remaining == 0) return r;
     if(flips_in_pass == 0) { // Delaunay except at stuck edges
-      r.stuck = remaining;
-      r.stuck_edges.assign(queue.begin(), queue.end());
+      r.stuck_edges.assign(queue.begin(), queue.end()); // the `remaining` edges
       queue.clear();
       return r;
     }

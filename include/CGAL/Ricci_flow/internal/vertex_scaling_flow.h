@@ -220,7 +220,7 @@ private:
       }
       if(flips_ != before) { metric_->update_connectivity(); pattern_dirty_ = true; }
       if(fr.status != Status::OK) { flip_message_ = fr.message; return Eval::FLIPS_FAILED; }
-      if(doubled_ && cyclic_ && stuck_ > 0) delaunay_metric_at_stuck_edges();
+      if(doubled_ && cyclic_ && !stuck_edges_.empty()) delaunay_metric_at_stuck_edges();
     }
     if(cyclic_ && !boundary_segments(stuck_flips_.empty() ? metric_->lengths() : symmetric_lengths_)) return Eval::INVALID_FACE;
     if(!stuck_flips_.empty()) {
@@ -391,7 +391,6 @@ private:
     if(doubled_) {
       const Symmetric_flip_result sr = flip_symmetric_to_delaunay(W_, l, sd_.sigma_edge, rule, tie, on_flip);
       resolutions_ += sr.resolutions;
-      stuck_ = sr.stuck;
       stuck_edges_ = sr.stuck_edges;
       if(r_) r_->flips = flips_;
       return sr.flip;
@@ -1153,7 +1152,7 @@ private:
     geometry_.double_lengths = metric_->lengths(); // before the restoring flips
     geometry_.double_edge = std::move(cs.double_edge);
     geometry_.double_face = std::move(cs.double_face);
-    geometry_.stuck_edges = stuck_;
+    geometry_.stuck_edges = stuck_edges_.size();
     geometry_.resolutions = resolutions_;
     if(settings_.record_flips) {
       geometry_.double_flip_sequence = double_log_;
@@ -1192,7 +1191,7 @@ private:
   std::vector<double> uW_, kc_;             // doubled: u per vertex of W; curvature per input vertex
   std::vector<Index> disk_flips_;           // flips before doubling (replayed on the double)
   std::vector<Index> double_log_;           // with record_flips: the flips in the double's numbering
-  std::size_t double_euclidean_flips_ = 0, resolutions_ = 0, stuck_ = 0;
+  std::size_t double_euclidean_flips_ = 0, resolutions_ = 0;
   std::vector<Index> stuck_edges_;        // the edges of W that the last symmetric flips left stuck
   std::vector<Index> pattern_origins_;    // W's halfedge origins when the pattern was built
   std::string flip_message_;
