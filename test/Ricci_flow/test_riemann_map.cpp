@@ -1144,6 +1144,8 @@ struct Crowding
 {
   bool all_on_boundary = false;   ///< no interior vertex
   bool interior_delaunay = true;  ///< every interior edge is Delaunay (the flips keep the class)
+  bool boundary_order = false;    ///< the developed points lie on the line in the order of the boundary loop (an ideal polygon)
+  std::vector<Big> x;             ///< the developed points, per vertex (a Moebius image of the map's boundary points)
   double bound = std::numeric_limits<double>::infinity(); ///< some face has all sides <= bound on the unit circle
 };
 
@@ -1205,6 +1207,17 @@ static Crowding riemann_map_crowding(const RF::Polygon_soup& soup)
       placed[b] = 1;
     }
   }
+  // an ideal polygon: its points along the real line follow the boundary loop (consecutive
+  // points, the first and last included, are the ends of a boundary edge)
+  std::vector<std::size_t> order(n);
+  for(std::size_t v = 0; v < n; ++v) order[v] = v;
+  std::sort(order.begin(), order.end(), [&x](std::size_t a, std::size_t b) { return x[a] < x[b]; });
+  c.boundary_order = std::all_of(placed.begin(), placed.end(), [](char p) { return p != 0; });
+  for(std::size_t k = 0; c.boundary_order && k < n; ++k) {
+    const std::size_t a = order[k], b = order[(k + 1) % n];
+    const auto it = faces_of.find(std::make_pair((std::min)(a, b), (std::max)(a, b)));
+    c.boundary_order = it != faces_of.end() && it->second.size() == 1;
+  }
   Big best = -1;
   for(std::size_t f = 0; f < nf; ++f)
     for(std::size_t g = f + 1; g < nf; ++g) {
@@ -1223,6 +1236,7 @@ static Crowding riemann_map_crowding(const RF::Polygon_soup& soup)
       if(best < 0 || worst < best) best = worst;
     }
   if(best >= 0) c.bound = static_cast<double>(Big(2 * sqrt(best)));
+  c.x.swap(x);
   return c;
 }
 
@@ -1264,6 +1278,7 @@ static void test_limit_of_double_precision()
   for(const auto& named : soups) {
     const Crowding c = riemann_map_crowding(named.second);
     RF_CHECK_MSG(c.all_on_boundary && c.interior_delaunay, named.first + ": every vertex on the boundary, interior edges Delaunay");
+    RF_CHECK_MSG(c.boundary_order, named.first + ": the development is an ideal polygon (its points in the boundary's order)");
     const bool representable = !(c.bound < 1e-7); // S^2 / 2 below 5e-15: within 50 ulps of a coordinate
     std::printf("  %-30s some face has all sides <= %s on the unit circle, in every normalisation%s\n", named.first.c_str(), sci(c.bound).c_str(),
                 representable ? "" : ": cannot be held");
@@ -1287,6 +1302,24 @@ static void test_limit_of_double_precision()
       std::printf("    %-26s %s%s\n", mode.name, RF::status_name(p.status), p.status == Status::OK ? "" : (": " + p.message.substr(0, 90) + "...").c_str());
       RF_CHECK_MSG(finite, named.first + ", " + mode.name + ": finite conformal factors");
       RF_CHECK_MSG(p.status != Status::TIME_LIMIT_REACHED && p.status != Status::INTERNAL_ERROR, named.first + ", " + mode.name + ": " + p.message);
+      if(representable && !mode.boundary_flips && p.status == Status::OK && p.layout.per_vertex) {
+        // the flow's map and the development agree: the cross-ratios of boundary points
+        // (0, a, a + 1, b) in the layout are those on the line
+        std::vector<Cx> z(itr.number_of_vertices());
+        for(Index h = 0; h < Index(p.triangulation.number_of_halfedges()); ++h)
+          z[p.triangulation.origin(h)] = Cx(p.corner_uv[h][0], p.corner_uv[h][1]);
+        const std::size_t n = z.size();
+        double worst = 0;
+        for(std::size_t a = 1; a + 2 < n; ++a)
+          for(std::size_t b = a + 2; b < n; ++b) {
+            const double layout = std::abs((z[0] - z[a]) * (z[a + 1] - z[b]) / ((z[0] - z[a + 1]) * (z[a] - z[b])));
+            const Big& X0 = c.x[0]; const Big& Xa = c.x[a]; const Big& Xa1 = c.x[a + 1]; const Big& Xb = c.x[b];
+            const double line = static_cast<double>(Big(abs((X0 - Xa) * (Xa1 - Xb) / ((X0 - Xa1) * (Xa - Xb)))));
+            worst = (std::max)(worst, std::abs(layout - line) / line);
+          }
+        std::printf("    %-26s cross-ratios of the layout vs the development: max rel. difference %s\n", "", sci(worst).c_str());
+        RF_CHECK_MSG(worst <= 1e-9, named.first + ", " + mode.name + ": the flow's map is the developed ideal polygon, " + sci(worst));
+      }
       if(mode.boundary_flips ? !(double_bound < 1e-7) : representable) continue; // (NaN: not known to be out of reach)
       // the map cannot be held: a clear failure, never a layout claimed injective
       RF_CHECK_MSG(p.status != Status::OK && !p.message.empty(), named.first + ", " + mode.name + ": fails with a message");
