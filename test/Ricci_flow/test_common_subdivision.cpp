@@ -958,6 +958,118 @@ static void test_prefix_planar_moebius()
   RF_CHECK(off > 1e-4);
 }
 
+static void test_suffix_planar_moebius()
+{
+  // T0 a jittered planar grid that is not Delaunay; the final metric on T_D = T0 is its Moebius
+  // image (a vertex scaling by |M'|, no Ptolemy flip), then Euclidean flips of that metric (the
+  // suffix) to the Delaunay triangulation of the image points, one more flip made of three flips
+  // of one edge (an undo) and two flips of another (a relabelling). The map of a face of T0 is the
+  // hyperbolic isometry of its circumdisk that is M on the circle, then the identity of the image
+  // plane: a point of a face of T0 maps to the intersection of the images of two chords of its
+  // circumcircle through it, wherever the suffix's straight edges cut the polygons
+  std::mt19937 rng(31);
+  std::vector<P2> pts;
+  std::vector<std::array<std::size_t, 3> > tris;
+  grid(9, rng, 0.3, pts, tris);
+  const Itr t0 = build(pts.size(), tris, pts);
+  std::vector<P2> mp(pts.size());
+  for(std::size_t i = 0; i < pts.size(); ++i) mp[i] = p2(mobius(cx(pts[i])));
+  std::vector<double> fl(t0.number_of_edges());
+  for(Index e = 0; e < Index(t0.number_of_edges()); ++e) {
+    const Index h = t0.edge_halfedge(e);
+    fl[e] = dist(mp[t0.origin(h)], mp[t0.target(h)]);
+  }
+  Itr t = t0;
+  std::vector<double> l = fl;
+  std::vector<Index> seq;
+  delaunay_flips_rule(t, l, seq, RF::Flip_rule::EUCLIDEAN);
+  RF_CHECK(RF::is_delaunay(t, l) && seq.size() > 10);
+  // a flip made of three flips (an edge whose quad is convex, not the last one), a relabelling
+  auto convex_quad = [&](Index e) {
+    if(t.is_boundary_edge(e)) return false;
+    const Index h = t.edge_halfedge(e), w = t.twin(h);
+    const P2 &i = mp[t.origin(h)], &j = mp[t.target(h)], &k = mp[t.apex(h)], &m = mp[t.apex(w)];
+    return orient(k, m, i) * orient(k, m, j) < 0 && orient(i, j, k) * orient(i, j, m) < 0;
+  };
+  Index x = Itr::null(), y = Itr::null();
+  for(Index e = 0; e < Index(t.number_of_edges()) && (x == Itr::null() || y == Itr::null()); ++e) {
+    if(!convex_quad(e) || e == seq.back()) continue;
+    if(x == Itr::null()) x = e; else if(t.edge_halfedge(e) != Itr::null() && !t.is_boundary_edge(e)) y = e;
+  }
+  RF_CHECK(x != Itr::null() && y != Itr::null());
+  if(x == Itr::null() || y == Itr::null()) return;
+  for(int r = 0; r < 3; ++r) { RF_CHECK(t.flip_edge(x)); seq.push_back(x); }
+  for(int r = 0; r < 2; ++r) { RF_CHECK(t.flip_edge(y)); seq.push_back(y); }
+  RF::Common_subdivision cs;
+  std::string msg;
+  const Status st = RF::compute_common_subdivision(t0, seq, fl, cs, &msg, 0, seq.size());
+  RF_CHECK_MSG(st == Status::OK, "suffix planar Moebius: " + msg);
+  if(st != Status::OK) return;
+  const Itr& T = cs.t;
+  // T is the flipped triangulation, with the straight lengths of the image points
+  bool same = T.number_of_faces() == t.number_of_faces() && cs.lengths.size() == T.number_of_edges();
+  double e_len = 0;
+  for(Index h = 0; same && h < Index(T.number_of_halfedges()); ++h) same = T.origin(h) == t.origin(h);
+  for(Index e = 0; same && e < Index(T.number_of_edges()); ++e) {
+    const Index h = T.edge_halfedge(e);
+    e_len = (std::max)(e_len, std::fabs(cs.lengths[e] / dist(mp[T.origin(h)], mp[T.target(h)]) - 1));
+  }
+  RF_CHECK_MSG(same && e_len < 1e-12 && cs.euclidean_suffix == seq.size(), "suffix planar Moebius: T and its straight lengths, " + std::to_string(e_len));
+  // the kinds of vertices: T0 x T crossings, T0 edges bent on removed T_D edges, T edges crossing removed T_D edges
+  std::size_t both = 0, bends = 0, t_bends = 0;
+  for(const auto& v : cs.vertices) {
+    if(v.t0_vertex != Itr::null()) continue;
+    if(v.t0_edge != Itr::null() && v.t_edge != Itr::null()) ++both;
+    else if(v.t0_edge != Itr::null()) ++bends;
+    else if(v.t_edge != Itr::null()) ++t_bends;
+  }
+  // the oracle, vertex by vertex, and the public UV helper
+  std::vector<std::array<double, 2> > corner_uv(3 * T.number_of_faces());
+  for(Index h = 0; h < Index(corner_uv.size()); ++h) corner_uv[h] = mp[T.origin(h)];
+  const std::vector<std::array<double, 2> > uv = RF::subdivision_vertex_uv(cs, corner_uv);
+  double e_uv = 0, e_t = 0, off = 0;
+  for(Index v = 0; v < Index(cs.vertices.size()); ++v) {
+    const RF::Common_subdivision::Vertex& z = cs.vertices[v];
+    const Index g = z.t0_face, f = z.t_face;
+    const P2 X = at({ { pts[t0.origin(3 * g)], pts[t0.origin(3 * g + 1)], pts[t0.origin(3 * g + 2)] } }, z.t0_barycentric);
+    const P2 Yt = at({ { mp[T.origin(3 * f)], mp[T.origin(3 * f + 1)], mp[T.origin(3 * f + 2)] } }, z.t_barycentric);
+    double R;
+    const P2 o = circumcentre(pts[t0.origin(3 * g)], pts[t0.origin(3 * g + 1)], pts[t0.origin(3 * g + 2)], R);
+    P2 p1, q1, p2_, q2;
+    line_circle(X, { 1.0, 0.3 }, o, R, p1, q1);
+    line_circle(X, { -0.2, 1.0 }, o, R, p2_, q2);
+    const P2 Y = line_intersection(p2(mobius(cx(p1))), p2(mobius(cx(q1))), p2(mobius(cx(p2_))), p2(mobius(cx(q2))));
+    e_t = (std::max)(e_t, dist(Yt, Y));
+    e_uv = (std::max)(e_uv, dist(uv[v], Y));
+    if(z.t0_vertex == Itr::null()) off = (std::max)(off, dist(Y, p2(mobius(cx(X)))));
+  }
+  std::cout << "suffix planar Moebius: " << seq.size() << " Euclidean flips of the final metric, " << cs.vertices.size() << " vertices ("
+            << both << " T0 x T, " << bends << " T0 x T_D, " << t_bends << " T x T_D), " << cs.polygons.size() << " polygons; max error "
+            << e_t << " (T coordinates), " << e_uv << " (uv), map deviation across sides " << cs.max_suffix_map_error << "\n";
+  // (T_D = T0: the T0 edges are T_D's, so no T0 edge bends and every crossing of a T edge is one with a T0 edge;
+  // the bends are exercised by the Riemann map on the double, test_symmetric_double)
+  RF_CHECK_MSG(both > 20 && bends == 0 && t_bends == 0, "suffix planar Moebius: the suffix's crossings");
+  RF_CHECK_MSG(e_t < 1e-11 && e_uv < 1e-11, "suffix planar Moebius: every vertex at the image of its input point, error " + std::to_string(e_t));
+  RF_CHECK_MSG(cs.max_suffix_map_error < 1e-12, "suffix planar Moebius: both sides of a cut give the same input point");
+  RF_CHECK(off > 1e-4); // (the oracle is not the Moebius map itself)
+  check_invariants("suffix planar Moebius", t0, cs, cs.lengths, true, false);
+  // refusals: a suffix longer than the sequence, a non-convex quad, a boundary edge
+  RF::Common_subdivision bad;
+  RF_CHECK(RF::compute_common_subdivision(t0, seq, fl, bad, &msg, 1, seq.size()) == Status::INVALID_PARAMETER && bad.polygons.empty());
+  Index nonconvex = Itr::null(), boundary = Itr::null();
+  for(Index e = 0; e < Index(t.number_of_edges()); ++e) {
+    if(t.is_boundary_edge(e)) { if(boundary == Itr::null()) boundary = e; }
+    else if(!convex_quad(e) && nonconvex == Itr::null()) nonconvex = e;
+  }
+  for(Index e : { nonconvex, boundary }) {
+    if(e == Itr::null()) continue;
+    std::vector<Index> s2 = seq;
+    s2.push_back(e);
+    const Status sb = RF::compute_common_subdivision(t0, s2, fl, bad, &msg, 0, s2.size());
+    RF_CHECK_MSG(sb == Status::INVALID_PARAMETER && bad.polygons.empty() && !msg.empty(), "suffix: refused flip of edge " + std::to_string(e) + ": " + msg);
+  }
+}
+
 static void test_prefix_general()
 {
   std::mt19937 rng(31);
@@ -1080,6 +1192,7 @@ int main()
   test_corpus();
   test_prefix_cyclic();
   test_prefix_planar_moebius();
+  test_suffix_planar_moebius();
   test_prefix_general();
   test_prefix_flow();
   std::cout << "time " << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n";

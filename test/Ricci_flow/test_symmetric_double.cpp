@@ -489,7 +489,8 @@ static RF::Status subdivision_of(const Itr& itr, const RF::Parameterization_resu
 {
   return pr.symmetric_double
            ? RF::compute_common_subdivision_of_double(itr, pr.triangulation, pr.double_flip_sequence, pr.double_euclidean_flips, pr.restoring_flips,
-                                                       pr.double_lengths, pr.double_edge, pr.double_face, cs, &msg)
+                                                       pr.double_lengths, pr.double_edge, pr.double_face, cs, &msg, pr.double_euclidean_suffix,
+                                                       pr.double_delaunay_lengths)
            : RF::compute_common_subdivision(itr, pr.flip_sequence, pr.lengths, cs, &msg, pr.euclidean_flips);
 }
 
@@ -631,6 +632,34 @@ static void test_subdivision_same()
 }
 
 /// corpus disks parameterized on the double: the subdivision's checks
+/// the subdivision of a Riemann map whose double kept stuck edges (its Delaunay metric put on the
+/// symmetric triangulation by the Euclidean suffix): the suffix's diagnostics, and the refusal
+/// of the same data without the suffix
+static void check_stuck_subdivision(const std::string& name, const Itr& itr, const RF::Parameterization_result& rm,
+                                    const RF::Common_subdivision& rs)
+{
+  std::size_t bends = 0, t_bends = 0;
+  for(const auto& v : rs.vertices) {
+    if(v.t0_vertex != Itr::null()) continue;
+    if(v.t0_edge != Itr::null() && v.t_edge == Itr::null() && v.intermediate_edge == Itr::null()) ++bends;
+    if(v.t0_edge == Itr::null() && v.t_edge != Itr::null() && v.intermediate_edge == Itr::null()) ++t_bends;
+  }
+  std::printf("%-26s Riemann map with %zu stuck edges: %zu suffix flips, %zu polygons, %zu vertices (%zu input edges bent on removed "
+              "Delaunay edges, %zu edges of T crossing them); map deviation across sides %.1e\n",
+              name.c_str(), rm.stuck_edges, rm.double_euclidean_suffix, rs.polygons.size(), rs.vertices.size(), bends, t_bends,
+              rs.max_suffix_map_error);
+  RF_CHECK_MSG(rs.euclidean_suffix == rm.double_euclidean_suffix && rm.double_euclidean_suffix % 3 == 0, name + ": the suffix is undos");
+  RF_CHECK_MSG(rs.max_suffix_map_error < 1e-9, name + ": both sides of a cut give the same input point, " + std::to_string(rs.max_suffix_map_error));
+  RF_CHECK_MSG(bends + t_bends > 0, name + ": the suffix cut the polygons");
+  // without the suffix, the same flips are not a vertex scaling: refused, with a message naming it
+  RF::Common_subdivision bad;
+  std::string msg;
+  const Status s = RF::compute_common_subdivision_of_double(itr, rm.triangulation, rm.double_flip_sequence, rm.double_euclidean_flips,
+                                                             rm.restoring_flips, rm.double_lengths, rm.double_edge, rm.double_face, bad, &msg);
+  RF_CHECK_MSG(s == Status::INVALID_PARAMETER && bad.polygons.empty() && msg.find("double_euclidean_suffix") != std::string::npos,
+               name + ": without its suffix the subdivision is refused: " + msg);
+}
+
 static void test_subdivision_corpus()
 {
   const std::string dir = ricci_flow_test::shared_meshes();
@@ -676,13 +705,11 @@ static void test_subdivision_corpus()
     const Status ss = subdivision_of(itr, rm, rs, msg);
     std::printf("%-26s Riemann map: %zu restoring flips, %zu stuck edges; subdivision %s\n", name, rm.restoring_flips, rm.stuck_edges,
                 ss == Status::OK ? "OK" : msg.c_str());
-    if(rm.stuck_edges == 0) {
-      RF_CHECK_MSG(ss == Status::OK, std::string(name) + ", Riemann map subdivision: " + msg);
-      if(ss == Status::OK) check_subdivision(std::string(name) + " Riemann map subdivision on the double", itr, rm, rs);
-    } else {
-      RF_CHECK_MSG(ss == Status::INVALID_PARAMETER && msg.find("stuck edges") != std::string::npos && rs.polygons.empty(),
-                   std::string(name) + ", Riemann map with stuck edges: the subdivision is refused, " + msg);
-    }
+    RF_CHECK_MSG(ss == Status::OK, std::string(name) + ", Riemann map subdivision: " + msg);
+    if(ss == Status::OK) check_subdivision(std::string(name) + " Riemann map subdivision on the double", itr, rm, rs);
+    RF_CHECK_MSG(rm.stuck_edges == 0 ? rm.double_euclidean_suffix == 0 : rm.double_euclidean_suffix > 0,
+                 std::string(name) + ": a Euclidean suffix exactly with stuck edges");
+    if(rm.stuck_edges > 0) check_stuck_subdivision(name, itr, rm, rs);
   }
 }
 

@@ -69,9 +69,19 @@ struct Flow_geometry
   /// Newton iteration would stall at the jumps of that metric) evaluates the double's Delaunay
   /// metric, found by plain Ptolemy flips, and `lengths` and `double_lengths` are that metric on
   /// the symmetric triangulation (Euclidean flips back): then `double_lengths` is no longer a
-  /// vertex scaling of `double_flip_sequence`, and `compute_common_subdivision_of_double()`
-  /// refuses it.
+  /// vertex scaling of `double_flip_sequence`, but `double_delaunay_lengths` is, and the
+  /// flips that lead from it to `double_lengths` are the `double_euclidean_suffix` last flips of
+  /// `double_flip_sequence` before the restoring ones (for `compute_common_subdivision_of_double()`).
   std::size_t stuck_edges = 0;
+  /// with `symmetric_double`, `Flow_settings::record_flips` and stuck edges at the end of a cyclic
+  /// boundary's flow: the number of Euclidean flips of the final metric that `double_flip_sequence`
+  /// has before its `restoring_flips` (the undo, three flips each, of the plain Ptolemy flips to the
+  /// Delaunay triangulation that precede them in the sequence); 0 otherwise
+  std::size_t double_euclidean_suffix = 0;
+  /// with `double_euclidean_suffix`: the final metric of the double on its Delaunay triangulation
+  /// (after the plain Ptolemy flips, before the Euclidean suffix), a vertex scaling of the replayed
+  /// Ptolemy flips; empty otherwise
+  std::vector<double> double_delaunay_lengths;
   std::size_t resolutions = 0;      ///< with `symmetric_double`: self-symmetric edges flipped to free a mirror pair
 };
 

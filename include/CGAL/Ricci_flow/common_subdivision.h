@@ -119,6 +119,13 @@ struct Common_subdivision
   /// the projective maps of the pieces of T0' ∩ T (from the light-cone vectors of the vertices)
   /// from those of the Ptolemy part's crossings and vertices
   double max_projective_map_error = 0;
+  /// T's lengths in the final metric: `final_lengths`, or with a Euclidean suffix those its flips give
+  std::vector<double> lengths;
+  std::size_t euclidean_suffix = 0;   ///< the number of Euclidean flips of the final metric the subdivision ended with
+  /// diagnostics, with a Euclidean suffix: max deviation of the T0 coordinates that the projective
+  /// maps of the two polygons on either side of a cut polygon side give its new vertex (in the same
+  /// face of T0: its barycentric coordinates; across an edge of T0: its parameter along it)
+  double max_suffix_map_error = 0;
 };
 
 #ifndef DOXYGEN_RUNNING
@@ -503,6 +510,132 @@ inline std::array<std::array<double, 2>, 3> face_chart(const Intrinsic_triangula
 inline std::array<double, 2> chart_point(const std::array<std::array<double, 2>, 3>& q, const std::array<double, 3>& b)
 { return { { b[0] * q[0][0] + b[1] * q[1][0] + b[2] * q[2][0], b[0] * q[0][1] + b[1] * q[1][1] + b[2] * q[2][1] } }; }
 
+/// 3 x 3 matrices, row-major: the projective maps between barycentric coordinates (homogeneous)
+typedef std::array<double, 9> Mat3;
+inline Mat3 mat3_mul(const Mat3& a, const Mat3& b)
+{
+  Mat3 r;
+  for(int i = 0; i < 3; ++i)
+    for(int j = 0; j < 3; ++j) r[3 * i + j] = a[3 * i] * b[j] + a[3 * i + 1] * b[3 + j] + a[3 * i + 2] * b[6 + j];
+  return r;
+}
+/// the adjugate: the inverse up to a factor (enough for a projective map)
+inline Mat3 mat3_adjugate(const Mat3& m)
+{
+  return { { m[4] * m[8] - m[5] * m[7], m[2] * m[7] - m[1] * m[8], m[1] * m[5] - m[2] * m[4],
+             m[5] * m[6] - m[3] * m[8], m[0] * m[8] - m[2] * m[6], m[2] * m[3] - m[0] * m[5],
+             m[3] * m[7] - m[4] * m[6], m[1] * m[6] - m[0] * m[7], m[0] * m[4] - m[1] * m[3] } };
+}
+/// the barycentric coordinates m b, normalised to sum 1
+inline std::array<double, 3> apply_projective(const Mat3& m, const std::array<double, 3>& b)
+{
+  std::array<double, 3> r;
+  double s = 0;
+  for(int j = 0; j < 3; ++j) { r[j] = m[3 * j] * b[0] + m[3 * j + 1] * b[1] + m[3 * j + 2] * b[2]; s += r[j]; }
+  for(int j = 0; j < 3; ++j) r[j] /= s;
+  return r;
+}
+/// barycentric coordinates -> homogeneous chart coordinates (x, y, 1) of a triangle's corners q
+inline Mat3 chart_matrix(const std::array<std::array<double, 2>, 3>& q)
+{ return { { q[0][0], q[1][0], q[2][0], q[0][1], q[1][1], q[2][1], 1, 1, 1 } }; }
+
+/// the projective map of every polygon P of `cs` (the Ptolemy part: T0' = `tp` with its lengths,
+/// T = `cs.t` with its final lengths): final T-barycentric ~ K[P] (T0'-barycentric), homogeneous,
+/// 3 x 3 row-major; from the light-cone vectors of T's corners in the frame of P's face of T0'
+inline bool ptolemy_polygon_maps(const Intrinsic_triangulation& tp, const Common_subdivision& cs, const Subdivision_extra& xs,
+                                 std::vector<std::array<double, 9> >& K, std::string& why)
+{
+  typedef Intrinsic_triangulation Itr;
+  typedef Common_subdivision::Polygon Polygon;
+  typedef Itr::Index Index;
+  auto nope = [&](const std::string& m) { why = m; return false; };
+  const Itr& t = cs.t;
+  const std::size_t nv = tp.number_of_vertices();
+  const std::vector<Polygon>& PP = cs.polygons;
+  K.assign(PP.size(), std::array<double, 9>());
+  for(std::size_t pi = 0; pi < PP.size(); ++pi) {
+    const Polygon& P = PP[pi];
+    const Index f = P.t_face, fp = P.t0_face;
+    const std::size_t n = P.vertices.size();
+    double C[3][3];
+    bool have[3] = { false, false, false };
+    for(std::size_t c = 0; c < n; ++c) {
+      if(P.vertices[c] >= nv) continue;
+      for(int j = 0; j < 3; ++j)
+        if(P.t_barycentric[c][j] == 1)
+          for(int a = 0; a < 3; ++a) if(P.t0_barycentric[c][a] == 1) { have[j] = true; for(int k = 0; k < 3; ++k) C[j][k] = (k == a); }
+    }
+    const double l01 = tp.length(tp.edge(3 * fp)), l12 = tp.length(tp.edge(3 * fp + 1)), l20 = tp.length(tp.edge(3 * fp + 2));
+    const double z = l01 * l01, x = l12 * l12, y = l20 * l20;
+    const double Gi[3][3] = { { -x * x, x * y, x * z }, { x * y, -y * y, y * z }, { x * z, y * z, -z * z } };
+    const double Gs = 1 / (2 * x * y * z);
+    for(std::size_t c = 0; c < n && !(have[0] && have[1] && have[2]); ++c) {
+      const std::size_t d = (c + 1) % n;
+      int s = -1;
+      for(int zz = 0; zz < 3; ++zz) if(P.t_barycentric[c][zz] == 0 && P.t_barycentric[d][zz] == 0) s = (zz + 1) % 3;
+      if(s < 0) continue;
+      std::size_t cx = c, cy = d; // cx: a crossing on the side
+      if(P.vertices[cx] < nv) std::swap(cx, cy);
+      if(P.vertices[cx] < nv) continue; // a side of f that is a side of f'
+      const Index e = cs.vertices[P.vertices[cx]].t_edge, hT = t.edge_halfedge(e);
+      if(t.edge(Itr::halfedge(f, s)) != e) return nope("inconsistent polygon side (Euclidean prefix)");
+      const int jk = (Itr::halfedge(f, s) == hT) ? s : (s + 1) % 3, jl = (jk == s) ? (s + 1) % 3 : s; // the corners k, l of f
+      const std::size_t m = P.vertices[cx] - nv - xs.offset[e], M = xs.offset[e + 1] - xs.offset[e];
+      bool towards_k;
+      if(P.vertices[cy] >= nv) towards_k = P.vertices[cy] - nv - xs.offset[e] < m;
+      else towards_k = P.t_barycentric[cy][jk] == 1;
+      const std::size_t id = xs.offset[e] + m;
+      const std::array<double, 4>& lm = xs.lambda[id]; // kL, kR, lL, lR
+      const double lkl = cs.ptolemy_lengths[e];
+      Index H;
+      double lk[3], ll[3];
+      if(towards_k) {
+        H = xs.strip[id]; // R -> L, apex on k's side
+        lk[H % 3] = lm[1]; ll[H % 3] = lm[3]; lk[(H + 1) % 3] = lm[0]; ll[(H + 1) % 3] = lm[2];
+        double ak, al;
+        if(m == 0) { ak = 0; al = lkl; }
+        else {
+          const Index tw = tp.twin(xs.strip[id - 1]);
+          const std::array<double, 4>& lq = xs.lambda[id - 1];
+          if(H == Itr::next(tw)) { ak = lq[0]; al = lq[2]; } else { ak = lq[1]; al = lq[3]; }
+        }
+        lk[(H + 2) % 3] = ak; ll[(H + 2) % 3] = al;
+      } else {
+        H = tp.twin(xs.strip[id]); // L -> R, apex on l's side
+        lk[H % 3] = lm[0]; ll[H % 3] = lm[2]; lk[(H + 1) % 3] = lm[1]; ll[(H + 1) % 3] = lm[3];
+        double ak, al;
+        if(m + 1 == M) { ak = lkl; al = 0; }
+        else {
+          const std::array<double, 4>& lq = xs.lambda[id + 1];
+          if(xs.strip[id + 1] == Itr::next(H)) { ak = lq[0]; al = lq[2]; } else { ak = lq[1]; al = lq[3]; }
+        }
+        lk[(H + 2) % 3] = ak; ll[(H + 2) % 3] = al;
+      }
+      if(Itr::face(H) != fp) return nope("inconsistent strip face (Euclidean prefix)");
+      for(int w = 0; w < 2; ++w) {
+        const int j = w ? jl : jk;
+        if(have[j]) continue;
+        const double* lv = w ? ll : lk;
+        const double L2[3] = { lv[0] * lv[0], lv[1] * lv[1], lv[2] * lv[2] };
+        for(int a = 0; a < 3; ++a) C[j][a] = Gs * (Gi[a][0] * L2[0] + Gi[a][1] * L2[1] + Gi[a][2] * L2[2]);
+        have[j] = true;
+      }
+    }
+    if(!(have[0] && have[1] && have[2])) return nope("a polygon without enough sides on T (Euclidean prefix)");
+    // beta = C^T gamma: gamma = (C^T)^{-1} beta; K = diag(e^{-u}) (C^T)^{-1}
+    const double a00 = C[0][0], a01 = C[1][0], a02 = C[2][0], a10 = C[0][1], a11 = C[1][1], a12 = C[2][1], a20 = C[0][2], a21 = C[1][2], a22 = C[2][2];
+    const double inv[9] = { a11 * a22 - a12 * a21, a02 * a21 - a01 * a22, a01 * a12 - a02 * a11,
+                            a12 * a20 - a10 * a22, a00 * a22 - a02 * a20, a02 * a10 - a00 * a12,
+                            a10 * a21 - a11 * a20, a01 * a20 - a00 * a21, a00 * a11 - a01 * a10 };
+    const double det = a00 * inv[0] + a01 * inv[3] + a02 * inv[6];
+    for(int j = 0; j < 3; ++j) {
+      const double w = std::exp(-xs.u[t.origin(Itr::halfedge(f, j))]) / det;
+      for(int k = 0; k < 3; ++k) K[pi][3 * j + k] = w * inv[3 * j + k];
+    }
+  }
+  return true;
+}
+
 /*
 The Euclidean prefix: `ov` is the subdivision of T0 and T0' (Euclidean overlay, ov.t = T0'), `tp`
 is T0' with its (Euclidean) lengths, `cs` the subdivision of T0' and T (Ptolemy part) with its
@@ -516,7 +649,8 @@ T0's face of Q by the isometry of Q, and to T's face f by the projective map of 
 inline Status refine_by_euclidean_overlay(const Intrinsic_triangulation& t0, const Intrinsic_triangulation& tp,
                                           const Common_subdivision& ov, const Subdivision_extra& xo,
                                           const Common_subdivision& cs, const Subdivision_extra& xs,
-                                          Common_subdivision& out, std::string* message)
+                                          Common_subdivision& out, std::string* message,
+                                          std::vector<Mat3>* maps = nullptr)
 {
   typedef Intrinsic_triangulation Itr;
   typedef Itr::Index Index;
@@ -584,86 +718,10 @@ inline Status refine_by_euclidean_overlay(const Intrinsic_triangulation& t0, con
 
   // the projective map of every polygon P of cs: final T-barycentric ~ K (T0'-barycentric)
   const std::vector<Polygon>& PP = cs.polygons;
-  std::vector<std::array<double, 9> > K(PP.size());
-  for(std::size_t pi = 0; pi < PP.size(); ++pi) {
-    const Polygon& P = PP[pi];
-    const Index f = P.t_face, fp = P.t0_face;
-    const std::size_t n = P.vertices.size();
-    double C[3][3];
-    bool have[3] = { false, false, false };
-    for(std::size_t c = 0; c < n; ++c) {
-      if(P.vertices[c] >= nv) continue;
-      for(int j = 0; j < 3; ++j)
-        if(P.t_barycentric[c][j] == 1)
-          for(int a = 0; a < 3; ++a) if(P.t0_barycentric[c][a] == 1) { have[j] = true; for(int k = 0; k < 3; ++k) C[j][k] = (k == a); }
-    }
-    const double l01 = tp.length(tp.edge(3 * fp)), l12 = tp.length(tp.edge(3 * fp + 1)), l20 = tp.length(tp.edge(3 * fp + 2));
-    const double z = l01 * l01, x = l12 * l12, y = l20 * l20;
-    const double Gi[3][3] = { { -x * x, x * y, x * z }, { x * y, -y * y, y * z }, { x * z, y * z, -z * z } };
-    const double Gs = 1 / (2 * x * y * z);
-    for(std::size_t c = 0; c < n && !(have[0] && have[1] && have[2]); ++c) {
-      const std::size_t d = (c + 1) % n;
-      int s = -1;
-      for(int zz = 0; zz < 3; ++zz) if(P.t_barycentric[c][zz] == 0 && P.t_barycentric[d][zz] == 0) s = (zz + 1) % 3;
-      if(s < 0) continue;
-      std::size_t cx = c, cy = d; // cx: a crossing on the side
-      if(P.vertices[cx] < nv) std::swap(cx, cy);
-      if(P.vertices[cx] < nv) continue; // a side of f that is a side of f'
-      const Index e = cs.vertices[P.vertices[cx]].t_edge, hT = t.edge_halfedge(e);
-      if(t.edge(Itr::halfedge(f, s)) != e) return fail("inconsistent polygon side (Euclidean prefix)");
-      const int jk = (Itr::halfedge(f, s) == hT) ? s : (s + 1) % 3, jl = (jk == s) ? (s + 1) % 3 : s; // the corners k, l of f
-      const std::size_t m = P.vertices[cx] - nv - xs.offset[e], M = xs.offset[e + 1] - xs.offset[e];
-      bool towards_k;
-      if(P.vertices[cy] >= nv) towards_k = P.vertices[cy] - nv - xs.offset[e] < m;
-      else towards_k = P.t_barycentric[cy][jk] == 1;
-      const std::size_t id = xs.offset[e] + m;
-      const std::array<double, 4>& lm = xs.lambda[id]; // kL, kR, lL, lR
-      const double lkl = cs.ptolemy_lengths[e];
-      Index H;
-      double lk[3], ll[3];
-      if(towards_k) {
-        H = xs.strip[id]; // R -> L, apex on k's side
-        lk[H % 3] = lm[1]; ll[H % 3] = lm[3]; lk[(H + 1) % 3] = lm[0]; ll[(H + 1) % 3] = lm[2];
-        double ak, al;
-        if(m == 0) { ak = 0; al = lkl; }
-        else {
-          const Index tw = tp.twin(xs.strip[id - 1]);
-          const std::array<double, 4>& lq = xs.lambda[id - 1];
-          if(H == Itr::next(tw)) { ak = lq[0]; al = lq[2]; } else { ak = lq[1]; al = lq[3]; }
-        }
-        lk[(H + 2) % 3] = ak; ll[(H + 2) % 3] = al;
-      } else {
-        H = tp.twin(xs.strip[id]); // L -> R, apex on l's side
-        lk[H % 3] = lm[0]; ll[H % 3] = lm[2]; lk[(H + 1) % 3] = lm[1]; ll[(H + 1) % 3] = lm[3];
-        double ak, al;
-        if(m + 1 == M) { ak = lkl; al = 0; }
-        else {
-          const std::array<double, 4>& lq = xs.lambda[id + 1];
-          if(xs.strip[id + 1] == Itr::next(H)) { ak = lq[0]; al = lq[2]; } else { ak = lq[1]; al = lq[3]; }
-        }
-        lk[(H + 2) % 3] = ak; ll[(H + 2) % 3] = al;
-      }
-      if(Itr::face(H) != fp) return fail("inconsistent strip face (Euclidean prefix)");
-      for(int w = 0; w < 2; ++w) {
-        const int j = w ? jl : jk;
-        if(have[j]) continue;
-        const double* lv = w ? ll : lk;
-        const double L2[3] = { lv[0] * lv[0], lv[1] * lv[1], lv[2] * lv[2] };
-        for(int a = 0; a < 3; ++a) C[j][a] = Gs * (Gi[a][0] * L2[0] + Gi[a][1] * L2[1] + Gi[a][2] * L2[2]);
-        have[j] = true;
-      }
-    }
-    if(!(have[0] && have[1] && have[2])) return fail("a polygon without enough sides on T (Euclidean prefix)");
-    // beta = C^T gamma: gamma = (C^T)^{-1} beta; K = diag(e^{-u}) (C^T)^{-1}
-    const double a00 = C[0][0], a01 = C[1][0], a02 = C[2][0], a10 = C[0][1], a11 = C[1][1], a12 = C[2][1], a20 = C[0][2], a21 = C[1][2], a22 = C[2][2];
-    const double inv[9] = { a11 * a22 - a12 * a21, a02 * a21 - a01 * a22, a01 * a12 - a02 * a11,
-                            a12 * a20 - a10 * a22, a00 * a22 - a02 * a20, a02 * a10 - a00 * a12,
-                            a10 * a21 - a11 * a20, a01 * a20 - a00 * a21, a00 * a11 - a01 * a10 };
-    const double det = a00 * inv[0] + a01 * inv[3] + a02 * inv[6];
-    for(int j = 0; j < 3; ++j) {
-      const double w = std::exp(-xs.u[t.origin(Itr::halfedge(f, j))]) / det;
-      for(int k = 0; k < 3; ++k) K[pi][3 * j + k] = w * inv[3 * j + k];
-    }
+  std::vector<std::array<double, 9> > K;
+  {
+    std::string why;
+    if(!ptolemy_polygon_maps(tp, cs, xs, K, why)) return fail(why);
   }
   auto apply_K = [&](std::size_t pi, const B3& b) {
     B3 r;
@@ -951,6 +1009,12 @@ inline Status refine_by_euclidean_overlay(const Intrinsic_triangulation& t0, con
         out_p.t_barycentric.push_back(e1b);
       }
       out.polygons.push_back(std::move(out_p));
+      if(maps) { // T-barycentric -> T0'-barycentric (K^-1) -> chart of f' -> isometry -> chart of g -> T0-barycentric
+        const Mat3 iso_m = { { I.cr, -I.sr, I.c1[0] - (I.cr * I.c0[0] - I.sr * I.c0[1]),
+                               I.sr, I.cr, I.c1[1] - (I.sr * I.c0[0] + I.cr * I.c0[1]), 0, 0, 1 } };
+        maps->push_back(mat3_mul(mat3_adjugate(chart_matrix(ch0)),
+                                 mat3_mul(iso_m, mat3_mul(chart_matrix(chp), mat3_adjugate(K[cell.P])))));
+      }
     }
   }
   for(std::size_t v = 0; v < V.size(); ++v)
@@ -958,38 +1022,368 @@ inline Status refine_by_euclidean_overlay(const Intrinsic_triangulation& t0, con
   return Status::OK;
 }
 
-} // namespace internal
-#endif
+/// the coordinates `b` in face `f` of `tr` of a point of edge `e` (a side of f), rewritten in
+/// face(tr.edge_halfedge(e)) exactly on e (the side's opposite coordinate 0); false if e is not a side of f
+inline bool onto_edge(const Intrinsic_triangulation& tr, Intrinsic_triangulation::Index& f, std::array<double, 3>& b,
+                      Intrinsic_triangulation::Index e)
+{
+  typedef Intrinsic_triangulation Itr;
+  int side = -1;
+  for(int k = 0; k < 3; ++k)
+    if(tr.edge(Itr::halfedge(f, k)) == e && (side < 0 || b[(k + 2) % 3] < b[(side + 2) % 3])) side = k;
+  if(side < 0) return false;
+  const Itr::Index S = Itr::halfedge(f, side), H = tr.edge_halfedge(e);
+  double wo = (std::max)(0.0, b[S % 3]), wt = (std::max)(0.0, b[(S + 1) % 3]); // origin(S), target(S)
+  const double sum = wo + wt;
+  wo /= sum; wt /= sum;
+  b = { { 0, 0, 0 } };
+  if(S == H) { b[H % 3] = wo; b[(H + 1) % 3] = wt; }
+  else { b[H % 3] = wt; b[(H + 1) % 3] = wo; } // S = twin(H) runs backwards
+  f = Itr::face(H);
+  return true;
+}
 
-/*!
-\ingroup PkgRicciFlowRef
-computes the common subdivision of `t0` and of T = `t0` after the flips `flip_sequence` (edge
-indices, in order, each a successful `Intrinsic_triangulation::flip_edge()`), for the final metric
-`final_lengths` on T (per edge of T). T0's metric is `t0.length()`. Closed triangulations and
-triangulations with boundary are accepted.
-
-The first `euclidean_prefix` flips are Euclidean (`Flip_rule::EUCLIDEAN` of T0's metric, which
-they keep: they lead to T0'), the others Ptolemy flips of T0''s lengths; `final_lengths` is a
-vertex scaling of the lengths these give. The default, 0, is a sequence of Ptolemy flips of T0's
-lengths. A flow run with `Flow_settings::flips` and `record_flips` gives such a sequence:
-`Flow_geometry::flip_sequence`, `Flow_geometry::euclidean_flips` and `Flow_geometry::lengths`.
-
-\return `Status::OK`; `Status::INVALID_PARAMETER` (and `*message` says why) if `final_lengths`
-has the wrong size or a non-positive length, if `euclidean_prefix` exceeds the sequence, if a flip
-of the sequence is refused, or if the combinatorics turn out inconsistent (which happens only if
-the sequence is not a flip sequence of t0).
+/*
+The Euclidean suffix: `cs` is a common subdivision of T0 and T_D (its polygons in T_D's faces with
+the final metric `lengths`, `maps[P]` the projective map of polygon P from its T-barycentric to its
+T0-barycentric coordinates), and the `n` flips `seq` are Euclidean flips of the final metric. They
+keep the metric, so the correspondence from T0 is unchanged: every polygon is cut by the new
+diagonals, straight segments in the Euclidean chart of the flipped quad. The T0 edges bend where
+they crossed the removed diagonals (in the quad's chart: the two faces are different Klein charts),
+so those crossings stay vertices, and the polygons are pieces of (face of T0) x (face of T_D) x
+(face of T). A new vertex is the crossing of a new diagonal with a polygon side; its T0 coordinates
+come from the projective map of the polygon (both polygons on a side give them: the deviation is
+`max_suffix_map_error`). A run of flips of one edge is one Euclidean flip if its length is odd (an
+undo is three flips), a relabelling if it is even. Side tests are made once per vertex and flip
+(consistent between the polygons that share it); a vertex within 1e-10 (relative to the
+diagonal) of the new diagonal is put on it (e.g. the mirror of a symmetric double, where the
+diagonal restores a mirror edge).
 */
-inline Status compute_common_subdivision(const Intrinsic_triangulation& t0,
-                                         const std::vector<Intrinsic_triangulation::Index>& flip_sequence,
-                                         const std::vector<double>& final_lengths,
-                                         Common_subdivision& out, std::string* message = nullptr,
-                                         std::size_t euclidean_prefix = 0)
+inline Status euclidean_suffix(const Intrinsic_triangulation& t0, Common_subdivision& cs, std::vector<Mat3>& maps,
+                               std::vector<double>& lengths, const Intrinsic_triangulation::Index* seq, std::size_t n,
+                               std::string* message)
+{
+  typedef Intrinsic_triangulation Itr;
+  typedef Itr::Index Index;
+  typedef std::array<double, 2> P2;
+  typedef std::array<double, 3> B3;
+  typedef Common_subdivision::Vertex Vertex;
+  typedef Common_subdivision::Polygon Polygon;
+  auto fail = [&](const std::string& m) { if(message) *message = "compute_common_subdivision: " + m + " (Euclidean suffix)"; return Status::INVALID_PARAMETER; };
+  Itr& T = cs.t;
+  const Index null = Itr::null();
+  const std::size_t nv = t0.number_of_vertices(), ne = T.number_of_edges();
+  std::vector<Polygon>& PP = cs.polygons;
+  std::vector<Vertex>& V = cs.vertices;
+  if(maps.size() != PP.size()) return fail("the polygons have no projective maps");
+  std::vector<std::vector<std::size_t> > of_face(T.number_of_faces());
+  for(std::size_t p = 0; p < PP.size(); ++p) of_face[PP[p].t_face].push_back(p);
+  std::vector<char> flipped(ne, 0);
+  std::vector<int> stamp(V.size(), -1), vside(V.size(), 0);
+  std::vector<double> vorient(V.size(), 0);
+  // the parameter of a point of T0 edge e0 (barycentric b in face g) along t0.edge_halfedge(e0)
+  auto t0_param = [&](Index g, const B3& b, Index e0) {
+    Index f = g;
+    B3 c = b;
+    if(!onto_edge(t0, f, c, e0)) return -1.0;
+    return c[(t0.edge_halfedge(e0) + 1) % 3];
+  };
+  int step = 0;
+  for(std::size_t s = 0; s < n; ++step) {
+    const Index e = seq[s];
+    if(e >= Index(ne)) return fail("edge " + std::to_string(e) + " does not exist");
+    std::size_t run = 1;
+    while(s + run < n && seq[s + run] == e) ++run;
+    s += run;
+    const bool geometric = run % 2 == 1;
+    if(T.is_boundary_edge(e)) return fail("boundary edge " + std::to_string(e) + " cannot flip");
+    const Index h = T.edge_halfedge(e), w = T.twin(h);
+    const Index f[2] = { Itr::face(h), Itr::face(w) };
+    if(f[0] == f[1]) return fail("edge " + std::to_string(e) + " has one face on both sides");
+    // the quad's corners i, j, k, l (labels 0..3) in its chart; per halfedge of the two faces, the label of its origin
+    const Index slot[6] = { h, Itr::next(h), Itr::prev(h), w, Itr::next(w), Itr::prev(w) };
+    int label[6] = { 0, 1, 2, 1, 0, 3 };
+    auto label_of = [&](Index g) { for(int q = 0; q < 6; ++q) if(slot[q] == g) return q; return -1; };
+    const Index vertex_of[4] = { T.origin(h), T.origin(w), T.origin(Itr::prev(h)), T.origin(Itr::prev(w)) };
+    double q5[5];
+    quad_lengths(T, lengths, e, q5); // ik, jk, il, jl, ij
+    P2 P[4];
+    P[0] = P2{ { 0, 0 } }; P[1] = P2{ { q5[4], 0 } };
+    P[2] = apex_position(P[0], P[1], q5[0], q5[1]);
+    P[3] = apex_position(P[1], P[0], q5[3], q5[2]);
+    const Index side_edge[4] = { T.edge(Itr::prev(h)), T.edge(Itr::next(h)), T.edge(Itr::next(w)), T.edge(Itr::prev(w)) }; // ik, jk, il, jl
+    double new_length = lengths[e];
+    if(geometric) {
+      new_length = euclidean_flip_length(q5);
+      const double oi = orient2(P[2], P[3], P[0]), oj = orient2(P[2], P[3], P[1]);
+      if(!(new_length > 0) || !(oi * oj < 0) || !(orient2(P[0], P[1], P[2]) > 0) || !(orient2(P[1], P[0], P[3]) > 0))
+        return fail("the quad of edge " + std::to_string(e) + " is not convex in the final metric");
+    }
+    // old faces: per face, per corner, the label
+    int old_label[2][3];
+    for(int a = 0; a < 2; ++a) for(int c = 0; c < 3; ++c) old_label[a][c] = label[label_of(Itr::halfedge(f[a], c))];
+    // the flips, with the labels they move
+    for(std::size_t r = 0; r < run; ++r) {
+      const Index hh = T.edge_halfedge(e), ww = T.twin(hh);
+      const int qi = label_of(hh), qj = label_of(ww), qk = label_of(Itr::prev(hh)), ql = label_of(Itr::prev(ww));
+      const int qn = label_of(Itr::next(hh)), qm = label_of(Itr::next(ww));
+      if(qi < 0 || qj < 0 || qk < 0 || ql < 0 || qn < 0 || qm < 0) return fail("flip of edge " + std::to_string(e) + " left its quad");
+      const int li = label[qi], lj = label[qj], lk = label[qk], ll = label[ql];
+      if(!T.flip_edge(e)) return fail("flip of edge " + std::to_string(e) + " is refused");
+      label[qi] = lk; label[qn] = ll; label[qk] = lj; label[qj] = ll; label[qm] = lk; label[ql] = li;
+    }
+    for(int q = 0; q < 6; ++q)
+      if(T.origin(slot[q]) != vertex_of[label[q]]) return fail("flip of edge " + std::to_string(e) + ": inconsistent relabelling");
+    int new_label[2][3];
+    for(int a = 0; a < 2; ++a) for(int c = 0; c < 3; ++c) new_label[a][c] = label[label_of(Itr::halfedge(f[a], c))];
+    if(geometric) {
+      lengths[e] = new_length;
+      const std::vector<double>& lp = cs.ptolemy_lengths;
+      cs.ptolemy_lengths[e] = (lp[side_edge[0]] * lp[side_edge[3]] + lp[side_edge[1]] * lp[side_edge[2]]) / lp[e];
+      flipped[e] = 1;
+    }
+    // the new faces: which one holds label 0 (i), which label 1 (j)
+    auto has = [&](const int* lab, int x) { return lab[0] == x || lab[1] == x || lab[2] == x; };
+    int face_of_i = has(new_label[0], 0) ? 0 : 1, face_of_j = has(new_label[0], 1) ? 0 : 1;
+    if(geometric ? face_of_i == face_of_j : false) return fail("flip of edge " + std::to_string(e) + ": i and j in one face");
+    for(int a = 0; a < 2; ++a)
+      if(orient2(P[new_label[a][0]], P[new_label[a][1]], P[new_label[a][2]]) <= 0)
+        return fail("flip of edge " + std::to_string(e) + ": a new face is not positively oriented");
+    // the diagonal's pair of labels, after
+    const int d0 = geometric ? 2 : 0, d1 = geometric ? 3 : 1;
+    const double dlen = std::hypot(P[d1][0] - P[d0][0], P[d1][1] - P[d0][1]);
+    const double sign_i = orient2(P[2], P[3], P[0]) > 0 ? 1 : -1;
+    // the old polygons
+    std::vector<std::size_t> polys = of_face[f[0]];
+    polys.insert(polys.end(), of_face[f[1]].begin(), of_face[f[1]].end());
+    of_face[f[0]].clear(); of_face[f[1]].clear();
+    struct Corner { Index v; P2 x; B3 b_old; B3 b0; int zero_pair_a, zero_pair_b; bool on_diagonal; };
+    // a corner's chart point and the label pairs of the quad sides it lies on
+    auto make_corner = [&](int a, Index v, const B3& b, const B3& b0) {
+      Corner c;
+      c.v = v; c.b_old = b; c.b0 = b0; c.on_diagonal = false;
+      c.x = P2{ { 0, 0 } };
+      for(int k = 0; k < 3; ++k) { c.x[0] += b[k] * P[old_label[a][k]][0]; c.x[1] += b[k] * P[old_label[a][k]][1]; }
+      c.zero_pair_a = c.zero_pair_b = -1; // bit masks of labels of the sides it is on (up to two)
+      for(int k = 0; k < 3; ++k)
+        if(b[k] == 0) {
+          const int mask = (1 << old_label[a][(k + 1) % 3]) | (1 << old_label[a][(k + 2) % 3]);
+          if(c.zero_pair_a < 0) c.zero_pair_a = mask; else c.zero_pair_b = mask;
+        }
+      return c;
+    };
+    // coordinates in new face a2 of a corner, exact on the sides it is on
+    auto new_bary = [&](int a2, const Corner& c, int hot_label) {
+      B3 b;
+      const int* L = new_label[a2];
+      if(hot_label >= 0) {
+        b = { { 0, 0, 0 } };
+        for(int k = 0; k < 3; ++k) if(L[k] == hot_label) b[k] = 1;
+        return b;
+      }
+      const double A = orient2(P[L[0]], P[L[1]], P[L[2]]);
+      b = { { orient2(c.x, P[L[1]], P[L[2]]) / A, orient2(P[L[0]], c.x, P[L[2]]) / A, orient2(P[L[0]], P[L[1]], c.x) / A } };
+      const int dmask = (1 << d0) | (1 << d1);
+      for(int k = 0; k < 3; ++k) {
+        const int mask = (1 << L[(k + 1) % 3]) | (1 << L[(k + 2) % 3]);
+        const bool diagonal_side = mask == dmask;
+        const bool on_old = (c.zero_pair_a == mask || c.zero_pair_b == mask) && (!geometric || mask != 3); // not the removed ij
+        if((diagonal_side && c.on_diagonal) || on_old) b[k] = 0;
+      }
+      double sum = 0;
+      for(int k = 0; k < 3; ++k) { b[k] = (std::max)(0.0, b[k]); sum += b[k]; }
+      for(int k = 0; k < 3; ++k) b[k] /= sum;
+      return b;
+    };
+    // the map from new-face coordinates to old-face coordinates (the columns: the new corners in the old face)
+    auto change_of_face = [&](int a, int a2) {
+      Mat3 B;
+      const int* Lo = old_label[a];
+      const double A = orient2(P[Lo[0]], P[Lo[1]], P[Lo[2]]);
+      for(int c = 0; c < 3; ++c) {
+        const P2& x = P[new_label[a2][c]];
+        const B3 b = { { orient2(x, P[Lo[1]], P[Lo[2]]) / A, orient2(P[Lo[0]], x, P[Lo[2]]) / A, orient2(P[Lo[0]], P[Lo[1]], x) / A } };
+        for(int k = 0; k < 3; ++k) B[3 * k + c] = (Lo[k] == new_label[a2][c]) ? 1.0 : (has(Lo, new_label[a2][c]) ? 0.0 : b[k]);
+      }
+      return B;
+    };
+    struct Cut { Index v; P2 x; Index t0_face; B3 b0; Index e0; };
+    std::map<std::pair<Index, Index>, std::vector<Cut> > cut_of; // polygon side (vertex pair) -> the new vertices on it
+    for(std::size_t p : polys) {
+      const Polygon Pg = PP[p];
+      const Mat3 map_p = maps[p];
+      const int a = Pg.t_face == f[0] ? 0 : 1;
+      const std::size_t m = Pg.vertices.size();
+      std::vector<Corner> C(m);
+      std::vector<int> hot(m, -1), sd(m, 1);
+      std::vector<double> od(m, 0);
+      for(std::size_t c = 0; c < m; ++c) {
+        const Index v = Pg.vertices[c];
+        C[c] = make_corner(a, v, Pg.t_barycentric[c], Pg.t0_barycentric[c]);
+        if(v < Index(nv)) {
+          for(int k = 0; k < 3; ++k) if(Pg.t_barycentric[c][k] == 1) hot[c] = old_label[a][k];
+          if(hot[c] < 0) return fail("a vertex of T is not a corner of its face");
+          if(geometric) {
+            sd[c] = hot[c] >= 2 ? 0 : (hot[c] == 0 ? int(sign_i) : -int(sign_i));
+            od[c] = hot[c] >= 2 ? 0.0 : orient2(P[2], P[3], P[hot[c]]);
+          }
+          continue;
+        }
+        if(!geometric) continue;
+        if(stamp[v] != step) {
+          stamp[v] = step;
+          const double o = orient2(P[2], P[3], C[c].x);
+          vorient[v] = o;
+          vside[v] = std::fabs(o) <= 1e-10 * dlen * dlen ? 0 : (o > 0 ? 1 : -1);
+          if(V[v].t_edge == e) V[v].t_edge = null; // on the removed diagonal: now inside a face
+          if(vside[v] == 0) V[v].t_edge = e;       // on the new one
+        }
+        sd[c] = vside[v];
+        od[c] = vorient[v];
+        C[c].on_diagonal = sd[c] == 0;
+      }
+      bool plus = false, minus = false;
+      for(std::size_t c = 0; c < m; ++c) { plus |= sd[c] > 0; minus |= sd[c] < 0; }
+      if(!plus && !minus) return fail("a polygon lies on the new diagonal of edge " + std::to_string(e));
+      std::vector<Corner> piece[2];
+      std::vector<int> piece_hot[2];
+      int piece_face[2] = { -1, -1 };
+      if(!geometric) { // a relabelling: the face with the same corners
+        piece[0] = C; piece_hot[0] = hot;
+        for(int a2 = 0; a2 < 2; ++a2)
+          if(has(new_label[a2], old_label[a][0]) && has(new_label[a2], old_label[a][1]) && has(new_label[a2], old_label[a][2])) piece_face[0] = a2;
+        if(piece_face[0] < 0) return fail("flip of edge " + std::to_string(e) + ": an even run changed the faces");
+      } else if(!(plus && minus)) {
+        piece[0] = C; piece_hot[0] = hot;
+        piece_face[0] = (plus ? 1 : -1) == int(sign_i) ? face_of_i : face_of_j;
+      } else {
+        piece_face[0] = int(sign_i) == 1 ? face_of_i : face_of_j;  // side > 0
+        piece_face[1] = int(sign_i) == 1 ? face_of_j : face_of_i;  // side < 0
+        for(std::size_t c = 0; c < m; ++c) {
+          const std::size_t d = (c + 1) % m;
+          if(sd[c] >= 0) { piece[0].push_back(C[c]); piece_hot[0].push_back(hot[c]); }
+          if(sd[c] <= 0) { piece[1].push_back(C[c]); piece_hot[1].push_back(hot[c]); }
+          if(sd[c] * sd[d] >= 0) continue;
+          const double sigma = od[c] / (od[c] - od[d]);
+          Corner X;
+          X.x = P2{ { C[c].x[0] + sigma * (C[d].x[0] - C[c].x[0]), C[c].x[1] + sigma * (C[d].x[1] - C[c].x[1]) } };
+          X.zero_pair_a = X.zero_pair_b = -1;
+          for(int k = 0; k < 3; ++k) {
+            const bool z = C[c].b_old[k] == 0 && C[d].b_old[k] == 0;
+            X.b_old[k] = z ? 0.0 : (1 - sigma) * C[c].b_old[k] + sigma * C[d].b_old[k];
+            if(z) X.zero_pair_a = (1 << old_label[a][(k + 1) % 3]) | (1 << old_label[a][(k + 2) % 3]);
+          }
+          X.on_diagonal = true;
+          // its T0 coordinates by the polygon's projective map, exact on the T0 side the polygon side is on
+          B3 b0 = apply_projective(map_p, X.b_old);
+          int zero = -1;
+          for(int k = 0; k < 3; ++k) if(C[c].b0[k] == 0 && C[d].b0[k] == 0) { b0[k] = 0; zero = k; }
+          double sum = 0;
+          for(int k = 0; k < 3; ++k) { b0[k] = (std::max)(0.0, b0[k]); sum += b0[k]; }
+          if(!(sum > 0)) return fail("a new vertex has no input coordinates (" + std::to_string(b0[0]) + ", " + std::to_string(b0[1]) + ", " + std::to_string(b0[2]) + ")");
+          for(int k = 0; k < 3; ++k) b0[k] /= sum;
+          X.b0 = b0;
+          const Index e0 = zero >= 0 ? t0.edge(Itr::halfedge(Pg.t0_face, (zero + 1) % 3)) : null;
+          const Index vc = C[c].v, vd = C[d].v;
+          std::vector<Cut>& found = cut_of[std::make_pair((std::min)(vc, vd), (std::max)(vc, vd))];
+          Index id = null;
+          for(const Cut& k : found) {
+            if(std::hypot(k.x[0] - X.x[0], k.x[1] - X.x[1]) > 1e-9 * dlen) continue;
+            id = k.v;
+            double dev = -1;
+            if(k.t0_face == Pg.t0_face) { dev = 0; for(int j = 0; j < 3; ++j) dev = (std::max)(dev, std::fabs(k.b0[j] - b0[j])); }
+            else if(e0 != null && k.e0 == e0) dev = std::fabs(t0_param(k.t0_face, k.b0, e0) - t0_param(Pg.t0_face, b0, e0));
+            if(dev >= 0) cs.max_suffix_map_error = (std::max)(cs.max_suffix_map_error, dev);
+            break;
+          }
+          if(id == null) {
+            id = Index(V.size());
+            Vertex x;
+            x.t0_vertex = null; x.t0_edge = e0; x.t_edge = e;
+            x.t0_face = Pg.t0_face; x.t0_barycentric = b0;
+            if(e0 != null && !onto_edge(t0, x.t0_face, x.t0_barycentric, e0)) return fail("a new vertex is not on its input edge");
+            x.t_face = null; x.t_barycentric = { { 0, 0, 0 } };
+            x.intermediate_edge = V[vc].intermediate_edge == V[vd].intermediate_edge ? V[vc].intermediate_edge : null;
+            V.push_back(x);
+            stamp.push_back(step); vside.push_back(0); vorient.push_back(0);
+            found.push_back(Cut{ id, X.x, Pg.t0_face, b0, e0 });
+          }
+          X.v = id;
+          piece[0].push_back(X); piece[1].push_back(X);
+          piece_hot[0].push_back(-1); piece_hot[1].push_back(-1);
+        }
+      }
+      for(int pc = 0; pc < 2; ++pc) {
+        if(piece_face[pc] < 0) continue;
+        if(piece[pc].size() < 3) return fail("a degenerate piece of a polygon cut by edge " + std::to_string(e));
+        const int a2 = piece_face[pc];
+        Polygon Q;
+        Q.t0_face = Pg.t0_face; Q.t_face = f[a2];
+        for(std::size_t c = 0; c < piece[pc].size(); ++c) {
+          Q.vertices.push_back(piece[pc][c].v);
+          Q.t0_barycentric.push_back(piece[pc][c].b0);
+          Q.t_barycentric.push_back(new_bary(a2, piece[pc][c], piece_hot[pc][c]));
+        }
+        const Mat3 M = mat3_mul(map_p, change_of_face(a, a2));
+        std::size_t id = p;
+        if(pc == 1 && piece_face[0] >= 0) { id = PP.size(); PP.push_back(Polygon()); maps.push_back(Mat3()); }
+        PP[id] = std::move(Q);
+        maps[id] = M;
+        of_face[f[a2]].push_back(id);
+      }
+    }
+  }
+  // the vertices' coordinates in T (a face of T that contains them; on their edge of T exactly)
+  std::vector<char> seen(V.size(), 0);
+  for(const Polygon& Q : PP)
+    for(std::size_t c = 0; c < Q.vertices.size(); ++c) {
+      const Index v = Q.vertices[c];
+      if(seen[v]) continue;
+      seen[v] = 1;
+      V[v].t_face = Q.t_face; V[v].t_barycentric = Q.t_barycentric[c];
+      if(V[v].t_edge != null && !onto_edge(T, V[v].t_face, V[v].t_barycentric, V[v].t_edge))
+        return fail("vertex " + std::to_string(v) + " is not on its edge of T");
+    }
+  for(std::size_t v = 0; v < V.size(); ++v) if(!seen[v]) return fail("vertex " + std::to_string(v) + " is in no polygon");
+  for(Index e = 0; e < Index(ne); ++e) if(!(cs.normal_coordinates[e] < 0 && !flipped[e])) cs.normal_coordinates[e] = 0;
+  for(const Vertex& x : V)
+    if(x.t0_vertex == null && x.t0_edge != null && x.t_edge != null && cs.normal_coordinates[x.t_edge] >= 0) ++cs.normal_coordinates[x.t_edge];
+  cs.lengths = lengths;
+  cs.euclidean_suffix = n;
+  if(message) message->clear();
+  return Status::OK;
+}
+
+/// `compute_common_subdivision()` without a suffix; with `maps`, the projective map of every
+/// polygon from its T-barycentric to its T0-barycentric coordinates
+inline Status common_subdivision_prefix(const Intrinsic_triangulation& t0,
+                                        const std::vector<Intrinsic_triangulation::Index>& flip_sequence,
+                                        const std::vector<double>& final_lengths,
+                                        Common_subdivision& out, std::string* message,
+                                        std::size_t euclidean_prefix, std::vector<Mat3>* maps)
 {
   typedef Intrinsic_triangulation Itr;
   typedef Itr::Index Index;
   const Index* seq = flip_sequence.data();
-  if(euclidean_prefix == 0)
-    return internal::subdivision_impl(t0, seq, flip_sequence.size(), Flip_rule::PTOLEMY, &final_lengths, out, message, nullptr);
+  if(maps) maps->clear();
+  if(euclidean_prefix == 0) {
+    Subdivision_extra x;
+    const Status s = internal::subdivision_impl(t0, seq, flip_sequence.size(), Flip_rule::PTOLEMY, &final_lengths, out, message,
+                                                maps ? &x : nullptr);
+    if(s != Status::OK) return s;
+    out.lengths = final_lengths;
+    if(maps) {
+      std::vector<Mat3> K;
+      std::string why;
+      if(!ptolemy_polygon_maps(t0, out, x, K, why)) {
+        out = Common_subdivision();
+        if(message) *message = "compute_common_subdivision: " + why;
+        return Status::INVALID_PARAMETER;
+      }
+      for(const Mat3& k : K) maps->push_back(mat3_adjugate(k));
+    }
+    return s;
+  }
   out = Common_subdivision();
   if(euclidean_prefix > flip_sequence.size()) {
     if(message) *message = "compute_common_subdivision: a Euclidean prefix of " + std::to_string(euclidean_prefix) + " flips in a sequence of " +
@@ -1011,8 +1405,9 @@ inline Status compute_common_subdivision(const Intrinsic_triangulation& t0,
     if(message) *message += " (after the Euclidean prefix)";
     return s;
   }
-  s = internal::refine_by_euclidean_overlay(t0, tp, ov, xo, cs, xs, out, message);
+  s = internal::refine_by_euclidean_overlay(t0, tp, ov, xo, cs, xs, out, message, maps);
   if(s != Status::OK) { out = Common_subdivision(); return s; }
+  out.lengths = final_lengths;
   out.t = cs.t;
   out.ptolemy_lengths = cs.ptolemy_lengths;
   out.intermediate = tp;
@@ -1029,6 +1424,61 @@ inline Status compute_common_subdivision(const Intrinsic_triangulation& t0,
     if(xs.shared[e] != Itr::null() && xo.shared[xs.shared[e]] != Itr::null()) out.normal_coordinates[e] = -1;
   if(message) message->clear();
   return Status::OK;
+}
+} // namespace internal
+#endif
+
+/*!
+\ingroup PkgRicciFlowRef
+computes the common subdivision of `t0` and of T = `t0` after the flips `flip_sequence` (edge
+indices, in order, each a successful `Intrinsic_triangulation::flip_edge()`), for the final metric
+`final_lengths` on T (per edge of T). T0's metric is `t0.length()`. Closed triangulations and
+triangulations with boundary are accepted.
+
+The first `euclidean_prefix` flips are Euclidean (`Flip_rule::EUCLIDEAN` of T0's metric, which
+they keep: they lead to T0'), the others Ptolemy flips of T0''s lengths; `final_lengths` is a
+vertex scaling of the lengths these give. The default, 0, is a sequence of Ptolemy flips of T0's
+lengths. The last `euclidean_suffix` flips (default 0) are Euclidean flips of the final metric:
+`final_lengths` is then the final metric on the triangulation T_D before them, they keep it and
+lead to T, whose lengths are `out.lengths`. A run of flips of one edge counts as one Euclidean
+flip if its length is odd (an undo of a flip is three more flips), as a relabelling if it is even.
+The correspondence is the one above from T0 to T_D, then the identity of the flat surface: T's
+new edges are straight in the charts of T_D's faces, T0's edges bend on T_D's edges, and the
+polygons are the pieces of (face of T0) ∩ (face of T_D) ∩ (face of T) (with a prefix, of T0' too).
+A vertex can then also be a crossing of a T0 edge or of a T edge with an edge of T_D that T does
+not have (`t0_edge` resp. `t_edge` set, the other `null()`; T_D's edges are not recorded), and
+`normal_coordinates` counts the crossings of T's edges with T0's; `ptolemy_lengths` of a flipped
+edge is the Ptolemy length of the flip. A flow run with `Flow_settings::flips` and `record_flips` gives such a sequence:
+`Flow_geometry::flip_sequence`, `Flow_geometry::euclidean_flips` and `Flow_geometry::lengths`.
+
+\return `Status::OK`; `Status::INVALID_PARAMETER` (and `*message` says why) if `final_lengths`
+has the wrong size or a non-positive length, if `euclidean_prefix` and `euclidean_suffix` exceed
+the sequence, if a flip of the sequence is refused, if a flip of the suffix has a quad that is not
+strictly convex in the final metric, or if the combinatorics turn out inconsistent (which happens only if
+the sequence is not a flip sequence of t0).
+*/
+inline Status compute_common_subdivision(const Intrinsic_triangulation& t0,
+                                         const std::vector<Intrinsic_triangulation::Index>& flip_sequence,
+                                         const std::vector<double>& final_lengths,
+                                         Common_subdivision& out, std::string* message = nullptr,
+                                         std::size_t euclidean_prefix = 0, std::size_t euclidean_suffix = 0)
+{
+  typedef Intrinsic_triangulation::Index Index;
+  if(euclidean_suffix == 0) return internal::common_subdivision_prefix(t0, flip_sequence, final_lengths, out, message, euclidean_prefix, nullptr);
+  out = Common_subdivision();
+  if(euclidean_prefix > flip_sequence.size() || euclidean_suffix > flip_sequence.size() - euclidean_prefix) {
+    if(message) *message = "compute_common_subdivision: a Euclidean prefix of " + std::to_string(euclidean_prefix) + " and a suffix of " +
+                           std::to_string(euclidean_suffix) + " flips in a sequence of " + std::to_string(flip_sequence.size());
+    return Status::INVALID_PARAMETER;
+  }
+  const std::vector<Index> head(flip_sequence.begin(), flip_sequence.end() - std::ptrdiff_t(euclidean_suffix));
+  std::vector<internal::Mat3> maps;
+  Status s = internal::common_subdivision_prefix(t0, head, final_lengths, out, message, euclidean_prefix, &maps);
+  if(s != Status::OK) return s;
+  std::vector<double> l = final_lengths;
+  s = internal::euclidean_suffix(t0, out, maps, l, flip_sequence.data() + head.size(), euclidean_suffix, message);
+  if(s != Status::OK) out = Common_subdivision();
+  return s;
 }
 
 /*!
@@ -1081,7 +1531,9 @@ inline Status compute_common_subdivision_of_double(const Intrinsic_triangulation
                                                    const std::vector<double>& double_lengths,
                                                    const std::vector<Intrinsic_triangulation::Index>& double_edge,
                                                    const std::vector<Intrinsic_triangulation::Index>& double_face,
-                                                   Common_subdivision& out, std::string* message = nullptr)
+                                                   Common_subdivision& out, std::string* message = nullptr,
+                                                   std::size_t euclidean_suffix = 0,
+                                                   const std::vector<double>& delaunay_lengths = std::vector<double>())
 {
   typedef Intrinsic_triangulation Itr;
   typedef Itr::Index Index;
@@ -1101,9 +1553,11 @@ inline Status compute_common_subdivision_of_double(const Intrinsic_triangulation
   const Itr& D0 = sd.D;
   const std::size_t n = t0.number_of_vertices(), F = t0.number_of_faces(), nde = D0.number_of_edges(), ndf = D0.number_of_faces();
   const std::size_t ns = double_flip_sequence.size();
-  if(restoring_flips > ns || double_euclidean_flips > ns - restoring_flips)
-    return fail(std::to_string(double_euclidean_flips) + " Euclidean and " + std::to_string(restoring_flips) + " restoring flips in a sequence of " +
-                std::to_string(ns));
+  if(restoring_flips > ns || double_euclidean_flips > ns - restoring_flips || euclidean_suffix > ns - restoring_flips - double_euclidean_flips)
+    return fail(std::to_string(double_euclidean_flips) + " Euclidean, " + std::to_string(euclidean_suffix) + " suffix and " +
+                std::to_string(restoring_flips) + " restoring flips in a sequence of " + std::to_string(ns));
+  if(euclidean_suffix > 0 && delaunay_lengths.size() != nde)
+    return fail(std::to_string(delaunay_lengths.size()) + " Delaunay lengths for the " + std::to_string(nde) + " edges of the double");
   if(double_lengths.size() != nde) return fail(std::to_string(double_lengths.size()) + " lengths for the " + std::to_string(nde) + " edges of the double");
   if(t.number_of_vertices() != n || double_edge.size() != t.number_of_edges() || double_face.size() != t.number_of_faces() ||
      2 * t.number_of_faces() != ndf)
@@ -1114,15 +1568,22 @@ inline Status compute_common_subdivision_of_double(const Intrinsic_triangulation
   {
     const std::vector<Index> seq(double_flip_sequence.begin(), double_flip_sequence.end() - std::ptrdiff_t(restoring_flips));
     std::string m;
-    const Status s = compute_common_subdivision(D0, seq, double_lengths, cs, &m, double_euclidean_flips);
+    const Status s = compute_common_subdivision(D0, seq, euclidean_suffix > 0 ? delaunay_lengths : double_lengths, cs, &m,
+                                                double_euclidean_flips, euclidean_suffix);
     if(s != Status::OK) { out = Common_subdivision(); if(message) *message = m + " (on the symmetric double)"; return s; }
-    // the final metric must be a vertex scaling of the replayed flips (it is not when a Riemann
-    // map's double kept stuck edges: its Delaunay metric needs Euclidean flips after the Ptolemy ones)
+    // the metric before the suffix must be a vertex scaling of the replayed flips (it is not when a
+    // Riemann map's double kept stuck edges and the suffix is not given: its Delaunay metric is put
+    // on the symmetric triangulation by Euclidean flips after the Ptolemy ones)
     if(!(cs.max_scale_factor_spread <= 1e-6))
       return fail("the final metric of the double is not a vertex scaling of its replayed flips (scale factors of a vertex differ by " +
-                  std::to_string(cs.max_scale_factor_spread) + "): a discrete Riemann map whose double has a Delaunay cell that the "
-                  "boundary crosses through two of its sides (stuck edges) has its Delaunay metric on a symmetric triangulation only "
-                  "after Euclidean flips, which this subdivision does not follow");
+                  std::to_string(cs.max_scale_factor_spread) + ")" +
+                  (euclidean_suffix == 0 ? std::string(": a discrete Riemann map whose double kept stuck edges needs its Euclidean suffix and "
+                                                       "Delaunay lengths (Flow_geometry::double_euclidean_suffix, double_delaunay_lengths)")
+                                         : std::string()));
+    // the suffix's Euclidean flips reproduce the final metric
+    double dev = 0;
+    for(Index e = 0; e < Index(nde); ++e) dev = (std::max)(dev, std::fabs(cs.lengths[e] / double_lengths[e] - 1));
+    if(!(dev <= 1e-9)) return fail("the Euclidean suffix does not lead to the final metric (relative deviation " + std::to_string(dev) + ")");
   }
   const Itr& TP = cs.t;
 
@@ -1296,22 +1757,7 @@ inline Status compute_common_subdivision_of_double(const Intrinsic_triangulation
   }
   std::vector<Index> input_edge_of(nde, null); // copy0^-1 (the boundary edges: copy0 = copy1)
   for(Index e = 0; e < Index(t0.number_of_edges()); ++e) input_edge_of[sd.copy0[e]] = e;
-  // the coordinates of a point of edge e (of tr) given in face f: in face(tr.edge_halfedge(e))
-  auto onto_edge = [](const Itr& tr, Index& f, B3& b, Index e) {
-    int side = -1;
-    for(int k = 0; k < 3; ++k)
-      if(tr.edge(Itr::halfedge(f, k)) == e && (side < 0 || b[(k + 2) % 3] < b[(side + 2) % 3])) side = k;
-    if(side < 0) return false;
-    const Index S = Itr::halfedge(f, side), H = tr.edge_halfedge(e);
-    double wo = (std::max)(0.0, b[S % 3]), wt = (std::max)(0.0, b[(S + 1) % 3]); // origin(S), target(S)
-    const double sum = wo + wt;
-    wo /= sum; wt /= sum;
-    b = { { 0, 0, 0 } };
-    if(S == H) { b[H % 3] = wo; b[(H + 1) % 3] = wt; }
-    else { b[H % 3] = wt; b[(H + 1) % 3] = wo; } // S = twin(H) runs backwards
-    f = Itr::face(H);
-    return true;
-  };
+  const auto onto_edge = internal::onto_edge; // the coordinates of a point of edge e given in face f: in face(tr.edge_halfedge(e))
   for(Index v = Index(nd); v < Index(cs.vertices.size()); ++v) {
     if(use[v].first == std::size_t(-1)) continue;
     const Vertex& o = cs.vertices[v];
@@ -1352,7 +1798,15 @@ inline Status compute_common_subdivision_of_double(const Intrinsic_triangulation
   out.max_scale_factor_spread = cs.max_scale_factor_spread;
   out.max_correspondence_error = cs.max_correspondence_error;
   out.max_projective_map_error = cs.max_projective_map_error;
+  out.max_suffix_map_error = cs.max_suffix_map_error;
+  out.euclidean_suffix = cs.euclidean_suffix;
   const std::size_t ne = t.number_of_edges();
+  out.lengths.resize(ne);
+  for(Index e = 0; e < Index(ne); ++e) {
+    const int ke = kite_of_edge[double_edge[e]];
+    const Kite* K = ke >= 0 ? &kites[std::size_t(ke)] : nullptr;
+    out.lengths[e] = K ? std::hypot(K->pos[2][0] - K->pos[3][0], K->pos[2][1] - K->pos[3][1]) : double_lengths[double_edge[e]];
+  }
   out.ptolemy_lengths.resize(ne);
   out.normal_coordinates.assign(ne, 0);
   for(Index e = 0; e < Index(ne); ++e) {

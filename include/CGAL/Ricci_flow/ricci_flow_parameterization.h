@@ -64,6 +64,8 @@ struct Parameterization_result
   std::size_t double_euclidean_flips = 0; ///< with `symmetric_double`: `Flow_geometry::double_euclidean_flips`
   std::size_t restoring_flips = 0;        ///< with `symmetric_double`: `Flow_geometry::restoring_flips`
   std::size_t stuck_edges = 0;            ///< with `symmetric_double`: `Flow_geometry::stuck_edges`
+  std::size_t double_euclidean_suffix = 0; ///< with `symmetric_double`: `Flow_geometry::double_euclidean_suffix`
+  std::vector<double> double_delaunay_lengths; ///< with `symmetric_double`: `Flow_geometry::double_delaunay_lengths`
   std::vector<double> double_lengths;     ///< with `symmetric_double`: `Flow_geometry::double_lengths`
   std::vector<Intrinsic_triangulation::Index> double_edge; ///< with `symmetric_double`: `Flow_geometry::double_edge`
   std::vector<Intrinsic_triangulation::Index> double_face; ///< with `symmetric_double`: `Flow_geometry::double_face`
@@ -295,6 +297,8 @@ inline Parameterization_result ricci_flow_parameterization(const Intrinsic_trian
   r.double_euclidean_flips = g.double_euclidean_flips;
   r.restoring_flips = g.restoring_flips;
   r.stuck_edges = g.stuck_edges;
+  r.double_euclidean_suffix = g.double_euclidean_suffix;
+  r.double_delaunay_lengths = std::move(g.double_delaunay_lengths);
   r.double_lengths = std::move(g.double_lengths);
   r.double_edge = std::move(g.double_edge);
   r.double_face = std::move(g.double_face);

@@ -1090,6 +1090,10 @@ private:
       else r.message += " [intrinsic face " + std::to_string(bad) + " after " + std::to_string(flips_) + " flips]";
     }
     r.flips = flips_;
+    // the Delaunay metric of a double with stuck edges, before W goes back to its symmetric connectivity
+    final_stuck_flips_ = stuck_flips_;
+    final_delaunay_lengths_.clear();
+    if(!final_stuck_flips_.empty()) final_delaunay_lengths_ = delaunay_lengths_;
     restore_symmetric_connectivity();
     try {
       store_geometry(r);
@@ -1124,6 +1128,7 @@ private:
     std::vector<double> lengths = metric_->lengths();
     Intrinsic_triangulation D = W_;
     std::vector<char> ever = ever_flipped_;
+    for(Index e : final_stuck_flips_) ever[e] = 1; // flipped and put back by a Euclidean flip: another curve
     Cut_surface cs;
     std::string message;
     const Status st = cut_symmetric_double(D, lengths, sd_, boundary_next, cs, message, [&](Index e) {
@@ -1155,8 +1160,15 @@ private:
     geometry_.stuck_edges = stuck_edges_.size();
     geometry_.resolutions = resolutions_;
     if(settings_.record_flips) {
-      geometry_.double_flip_sequence = double_log_;
-      geometry_.double_flip_sequence.insert(geometry_.double_flip_sequence.end(), cs.restoring.begin(), cs.restoring.end());
+      std::vector<Index>& seq = geometry_.double_flip_sequence;
+      seq = double_log_;
+      if(!final_stuck_flips_.empty()) { // the plain Ptolemy flips to the Delaunay metric, then their undo (Euclidean)
+        seq.insert(seq.end(), final_stuck_flips_.begin(), final_stuck_flips_.end());
+        for(auto it = final_stuck_flips_.rbegin(); it != final_stuck_flips_.rend(); ++it) seq.insert(seq.end(), 3, *it);
+        geometry_.double_euclidean_suffix = 3 * final_stuck_flips_.size();
+        geometry_.double_delaunay_lengths = final_delaunay_lengths_;
+      }
+      seq.insert(seq.end(), cs.restoring.begin(), cs.restoring.end());
       geometry_.double_euclidean_flips = double_euclidean_flips_;
     }
   }
@@ -1214,6 +1226,8 @@ private:
   std::size_t explicit_segments_ = 0;     ///< segments applied outside the sparse pattern (kites, or all on T_d)
   std::vector<Index> stuck_flips_;        ///< the plain flips from the symmetric to the Delaunay connectivity
   std::vector<double> delaunay_lengths_, symmetric_lengths_; ///< the Delaunay metric on both connectivities
+  std::vector<Index> final_stuck_flips_;  ///< `stuck_flips_` at the end of the run (for the flip record)
+  std::vector<double> final_delaunay_lengths_; ///< `delaunay_lengths_` at the end of the run, with `final_stuck_flips_`
   std::vector<char> undone_;              ///< per edge of W: its symmetric length comes from an undo flip
   std::vector<Sparse_gradient> undone_gradient_; ///< per edge of W with `undone_`: d length / du
   Vector wg_;                             ///< with kites: G = sum c_e g_e
