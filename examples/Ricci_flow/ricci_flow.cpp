@@ -144,7 +144,9 @@ const char* const usage_text =
   "                         cut along the intrinsic edges, positions on the input surface, texture\n"
   "                         coordinates in the intrinsic layout (exact texture mapping; its\n"
   "                         triangles do not fold where the intrinsic layout is injective); with\n"
-  "                         --boundary-flips on, of the flowed double cut back to the disk\n"
+  "                         --boundary-flips on, of the flowed double cut back to the disk (also\n"
+  "                         for --boundary circle with stuck edges: through the Euclidean flips\n"
+  "                         that put the Delaunay metric back on the symmetric triangulation)\n"
   "  --repair               if the faces are not consistently oriented, re-orient them (the\n"
   "                         repair is recorded in the report); nothing else is ever repaired\n"
   "  --reject-unreferenced  refuse vertices used by no face (UNREFERENCED_VERTICES); by default\n"
@@ -901,7 +903,7 @@ int run_disk(Run_state& s)
     const RF::Status ss = pr.symmetric_double
                             ? RF::compute_common_subdivision_of_double(itr, pr.triangulation, pr.double_flip_sequence, pr.double_euclidean_flips,
                                                                         pr.restoring_flips, pr.double_lengths, pr.double_edge, pr.double_face, cs,
-                                                                        &message)
+                                                                        &message, pr.double_euclidean_suffix, pr.double_delaunay_lengths)
                             : RF::compute_common_subdivision(itr, pr.flip_sequence, pr.lengths, cs, &message, pr.euclidean_flips);
     if(ss != RF::Status::OK)
       return fail(s, ss, std::string(RF::status_message(ss)) + " (common subdivision: " + message + ")");

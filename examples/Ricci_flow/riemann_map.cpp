@@ -13,8 +13,8 @@
 // Newton's method from u = 0 fails: the warm start's fixed-point rounds bring it close enough.
 //
 // Usage: riemann_map [mesh.off]      (default: data/mushroom.off)
-// Output: riemann_map.obj, rectangle_map.obj, riemann_map_flips.obj and riemann_map_strip.obj in
-// the current directory.
+// Output: riemann_map.obj, rectangle_map.obj, riemann_map_flips.obj (and its common subdivision with
+// the input, riemann_map_flips_subdivision.obj) and riemann_map_strip.obj in the current directory.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -142,6 +142,44 @@ int main(int argc, char* argv[])
             << flipped.input_faces_flipped << std::endl;
   if(!write_obj(mesh, uv, "riemann_map_flips.obj", "discrete Riemann map with flips across the boundary of " + filename)) return 1;
   std::cout << "wrote riemann_map_flips.obj" << std::endl;
+
+  // 3b. Its common subdivision with the input, for exact texture mapping: the input's triangles cut
+  //     by the intrinsic edges, every piece with its exact place on the surface and in the disk
+  //     (where the double kept stuck edges, through the Euclidean flips that put their Delaunay
+  //     metric back on the symmetric triangulation)
+  {
+    RF::Intrinsic_triangulation itr;
+    RF::Mesh_correspondence<Mesh> corr;
+    const RF::Input_report ir = RF::make_intrinsic_triangulation(mesh, itr, corr);
+    if(!ir) { std::cerr << ir.message << std::endl; return 1; }
+    RF::Flow_settings st;
+    st.flips = true;
+    st.symmetric_double = true;
+    st.record_flips = true;
+    const RF::Parameterization_result pr = RF::ricci_flow_parameterization(itr, RF::make_riemann_map_target(itr), st);
+    if(!pr) { std::cerr << pr.message << std::endl; return 1; }
+    RF::Common_subdivision cs;
+    std::string message;
+    const RF::Status s = pr.symmetric_double
+                           ? RF::compute_common_subdivision_of_double(itr, pr.triangulation, pr.double_flip_sequence, pr.double_euclidean_flips,
+                                                                       pr.restoring_flips, pr.double_lengths, pr.double_edge, pr.double_face, cs,
+                                                                       &message, pr.double_euclidean_suffix, pr.double_delaunay_lengths)
+                           : RF::compute_common_subdivision(itr, pr.flip_sequence, pr.lengths, cs, &message, pr.euclidean_flips);
+    if(s != RF::Status::OK) { std::cerr << "common subdivision: " << message << std::endl; return 1; }
+    std::cout << "  common subdivision: " << cs.polygons.size() << " pieces, " << cs.vertices.size() << " vertices, "
+              << pr.double_euclidean_suffix / 3 << " Euclidean flips after the Ptolemy ones (stuck edges)" << std::endl;
+    std::vector<std::array<double, 3> > input_points;
+    for(vertex_descriptor v : vertices(mesh)) input_points.push_back({{ mesh.point(v).x(), mesh.point(v).y(), mesh.point(v).z() }});
+    const std::vector<std::array<double, 3> > points = RF::subdivision_vertex_points(itr, cs, input_points);
+    const std::vector<std::array<double, 2> > uvs = RF::subdivision_vertex_uv(cs, pr.corner_uv);
+    std::vector<std::array<std::size_t, 3> > triangles;
+    for(const RF::Common_subdivision::Polygon& P : cs.polygons)
+      for(std::size_t c = 1; c + 1 < P.vertices.size(); ++c) triangles.push_back({{ P.vertices[0], P.vertices[c], P.vertices[c + 1] }});
+    if(RF::IO::write_textured_obj("riemann_map_flips_subdivision.obj", points, triangles, uvs,
+                                  "common subdivision of " + filename + " and its Riemann map with flips across the boundary") != RF::Status::OK)
+      return 1;
+    std::cout << "wrote riemann_map_flips_subdivision.obj" << std::endl;
+  }
 
   // 4. An elongated disk: a zigzag strip of 42 boundary vertices. Newton's method on the cyclic
   //    rule fails from u = 0; compute_ricci_flow() then solves convex maps with prescribed

@@ -1792,7 +1792,8 @@ void test_flips(const Mesh& nef)
                    "--boundary-flips on: doubled, restoring_flips, stuck_edges reported");
     }
     // the Riemann map on the double: nefertiti's double keeps stuck edges, measured through their
-    // Delaunay metric; its subdivision is refused with a clear status
+    // Delaunay metric; its subdivision follows the Euclidean flips that put that metric back on
+    // the symmetric triangulation
     const Run c = run({"disk", nefertiti, "--boundary", "circle", "--boundary-flips", "on", "-o", tmp("flips/bfc.obj")});
     RF_CHECK_MSG(c.exited && c.code == 0, "--boundary circle --boundary-flips on: " + describe(c));
     const Json jc = load_report(tmp("flips/bfc_report.json"), ok, "Riemann map on the double");
@@ -1810,10 +1811,7 @@ void test_flips(const Mesh& nef)
     double rmax = 0;
     for(const auto& t : oc.vt) rmax = std::max(rmax, std::hypot(t[0], t[1]));
     RF_CHECK_MSG(oc.parsed && std::abs(rmax - 1) <= 1e-9, "--boundary circle --boundary-flips on: the layout fills the unit disk, max |uv| " + num(rmax));
-    const Run cs = run({"disk", nefertiti, "--boundary", "circle", "--boundary-flips", "on", "--subdivision", "-o", tmp("flips/bfcs.obj")});
-    RF_CHECK_MSG(cs.exited && cs.code == 1 && cs.err.find("INVALID_PARAMETER") != std::string::npos &&
-                 cs.err.find("stuck edges") != std::string::npos,
-                 "--boundary circle --boundary-flips on --subdivision with stuck edges: refused, " + describe(cs));
+    check_subdivision(nefertiti, "sub_nefertiti_bfc", {"--boundary", "circle", "--boundary-flips", "on"}); // with stuck edges
   }
   const Run bad = run({"disk", nefertiti, "--flips", "maybe"});
   RF_CHECK_MSG(bad.exited && bad.code == 2 && bad.err.find("--flips") != std::string::npos, "--flips maybe: a usage error");

@@ -1519,11 +1519,18 @@ The result keeps the polygons of `t0`'s faces, in the numbering of `t0` and `t`:
 \return `Status::OK`; `Status::INVALID_PARAMETER` (and `*message` says why) if `t0` has no
 boundary, if the sizes do not match, if a flip is refused or the data do not describe a cut of
 the double (a restored edge that is not a kite diagonal across the mirror, a polygon of the
-surface's half on the mirror's side), or if `double_lengths` is not a vertex scaling of the
-replayed flips (the scale factors of a vertex differ by more than 1e-6 between its corners):
-this is the case of a discrete Riemann map whose double had stuck edges at the end, whose
-Delaunay metric is put on the symmetric triangulation by Euclidean flips after the Ptolemy ones
-(see `Flow_geometry::stuck_edges`).
+surface's half on the mirror's side), or if the metric is not a vertex scaling of the replayed
+flips (the scale factors of a vertex differ by more than 1e-6 between its corners).
+
+<b>Euclidean suffix.</b> A discrete Riemann map whose double had stuck edges at the end has its
+Delaunay metric put on the symmetric triangulation by Euclidean flips after the Ptolemy ones (see
+`Flow_geometry::stuck_edges`): pass `euclidean_suffix` = `Flow_geometry::double_euclidean_suffix`
+(those flips, the last of `double_flip_sequence` before the restoring ones) and
+`delaunay_lengths` = `Flow_geometry::double_delaunay_lengths` (the metric before them, a vertex
+scaling of the replayed flips); the subdivision of the double is then the one of
+`compute_common_subdivision()` with that suffix, whose lengths must reproduce `double_lengths`
+(relative deviation 1e-9). Without them such a result is refused (its `double_lengths` is not a
+vertex scaling).
 */
 inline Status compute_common_subdivision_of_double(const Intrinsic_triangulation& t0, const Intrinsic_triangulation& t,
                                                    const std::vector<Intrinsic_triangulation::Index>& double_flip_sequence,

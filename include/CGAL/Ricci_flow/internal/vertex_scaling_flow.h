@@ -266,8 +266,9 @@ private:
   /// the next evaluation. If an undo is not a valid flip, the flow keeps the symmetric lengths.
   /// Only for a cyclic boundary (the Riemann map), whose Newton iteration stalls at the jumps; a
   /// free boundary keeps the vertex-scaling metric of its symmetric triangulation (Delaunay except
-  /// at the stuck edges), which its common subdivision needs: the corrected metric is not a vertex
-  /// scaling of the replayed flips (`compute_common_subdivision_of_double()` refuses it).
+  /// at the stuck edges). The flip record of a cyclic run ends with these plain flips and their
+  /// undo (`Flow_geometry::double_euclidean_suffix`, `double_delaunay_lengths`), which
+  /// `compute_common_subdivision_of_double()` follows.
   void delaunay_metric_at_stuck_edges()
   {
     std::vector<double> l = metric_->lengths();
