@@ -898,13 +898,9 @@ int run_disk(Run_state& s)
   if(o.subdivision) {
     RF::Common_subdivision cs;
     std::string message;
-    // on the symmetric double (--boundary-flips on, when the flow doubled): the subdivision of the
-    // double with its flips, cut back to the disk by the restoring flips
-    const RF::Status ss = pr.symmetric_double
-                            ? RF::compute_common_subdivision_of_double(itr, pr.triangulation, pr.double_flip_sequence, pr.double_euclidean_flips,
-                                                                        pr.restoring_flips, pr.double_lengths, pr.double_edge, pr.double_face, cs,
-                                                                        &message, pr.double_euclidean_suffix, pr.double_delaunay_lengths)
-                            : RF::compute_common_subdivision(itr, pr.flip_sequence, pr.lengths, cs, &message, pr.euclidean_flips);
+    // (on the symmetric double, --boundary-flips on when the flow doubled: the subdivision of the
+    // double with its flips, cut back to the disk by the restoring flips)
+    const RF::Status ss = RF::compute_common_subdivision(itr, pr, cs, &message);
     if(ss != RF::Status::OK)
       return fail(s, ss, std::string(RF::status_message(ss)) + " (common subdivision: " + message + ")");
     sub_points = RF::subdivision_vertex_points(itr, cs, soup.points);

@@ -160,11 +160,7 @@ int main(int argc, char* argv[])
     if(!pr) { std::cerr << pr.message << std::endl; return 1; }
     RF::Common_subdivision cs;
     std::string message;
-    const RF::Status s = pr.symmetric_double
-                           ? RF::compute_common_subdivision_of_double(itr, pr.triangulation, pr.double_flip_sequence, pr.double_euclidean_flips,
-                                                                       pr.restoring_flips, pr.double_lengths, pr.double_edge, pr.double_face, cs,
-                                                                       &message, pr.double_euclidean_suffix, pr.double_delaunay_lengths)
-                           : RF::compute_common_subdivision(itr, pr.flip_sequence, pr.lengths, cs, &message, pr.euclidean_flips);
+    const RF::Status s = RF::compute_common_subdivision(itr, pr, cs, &message);
     if(s != RF::Status::OK) { std::cerr << "common subdivision: " << message << std::endl; return 1; }
     std::cout << "  common subdivision: " << cs.polygons.size() << " pieces, " << cs.vertices.size() << " vertices, "
               << pr.double_euclidean_suffix / 3 << " Euclidean flips after the Ptolemy ones (stuck edges)" << std::endl;

@@ -487,11 +487,7 @@ static bool layout_done(const RF::Parameterization_result& pr)
 
 static RF::Status subdivision_of(const Itr& itr, const RF::Parameterization_result& pr, RF::Common_subdivision& cs, std::string& msg)
 {
-  return pr.symmetric_double
-           ? RF::compute_common_subdivision_of_double(itr, pr.triangulation, pr.double_flip_sequence, pr.double_euclidean_flips, pr.restoring_flips,
-                                                       pr.double_lengths, pr.double_edge, pr.double_face, cs, &msg, pr.double_euclidean_suffix,
-                                                       pr.double_delaunay_lengths)
-           : RF::compute_common_subdivision(itr, pr.flip_sequence, pr.lengths, cs, &msg, pr.euclidean_flips);
+  return RF::compute_common_subdivision(itr, pr, cs, &msg);
 }
 
 /// the needle of (c), parameterized on the double, and its subdivision
@@ -551,6 +547,12 @@ static void test_subdivision_needle(double height, double cone_value, bool skew 
   RF_CHECK(RF::compute_common_subdivision_of_double(pr.triangulation, pr.triangulation, pr.double_flip_sequence, pr.double_euclidean_flips,
                                                      pr.restoring_flips, pr.double_lengths, pr.double_edge, pr.double_face, bad, &msg) ==
            Status::INVALID_PARAMETER); // not the flips of this surface
+  // the same flow without its flip record: refused by the parameterization's overload, which names it
+  st.record_flips = false;
+  const RF::Parameterization_result unrecorded = RF::ricci_flow_parameterization(itr, RF::make_free_boundary_target(itr, cone), st);
+  RF_CHECK_MSG(unrecorded.flow.flips > 0 && RF::compute_common_subdivision(itr, unrecorded, bad, &msg) == Status::INVALID_PARAMETER &&
+               msg.find("record_flips") != std::string::npos && bad.polygons.empty(),
+               tag + ": a flow that flipped without recording its flips has no subdivision: " + msg);
 }
 
 /// the double path on a flow that never crossed the boundary: its flips mirrored on both copies of

@@ -10,6 +10,7 @@
 /// Flat conformal parameterization of a disk: flow to a flat metric (free boundary or cones),
 /// cut from the cones to the boundary, lay out in the plane, check injectivity exactly.
 
+#include <CGAL/Ricci_flow/common_subdivision.h>
 #include <CGAL/Ricci_flow/compute_ricci_flow.h>
 #include <CGAL/Ricci_flow/layout_planar.h>
 
@@ -382,6 +383,33 @@ Parameterization_result ricci_flow_parameterization(const TriangleMesh& tm,
     }
   }
   return r;
+}
+
+/*!
+\ingroup PkgRicciFlowRef
+the common subdivision of the input `t0` of a parameterization and of its triangulation
+`pr.triangulation`: `compute_common_subdivision()` with the recorded flips, or, when the flow ran
+on the symmetric double (`pr.symmetric_double`), `compute_common_subdivision_of_double()` with the
+double's flips, its Euclidean suffix and its Delaunay lengths. The flow must have run with
+`Flow_settings::record_flips`.
+
+\return `Status::OK`; `Status::INVALID_PARAMETER` (and `*message` says why) if the flow flipped
+without recording its flips, or as the two functions above.
+*/
+inline Status compute_common_subdivision(const Intrinsic_triangulation& t0, const Parameterization_result& pr,
+                                         Common_subdivision& out, std::string* message = nullptr)
+{
+  if(pr.flow.flips > 0 && pr.flip_sequence.empty() && pr.double_flip_sequence.empty()) {
+    out = Common_subdivision();
+    if(message) *message = "compute_common_subdivision: the flow flipped " + std::to_string(pr.flow.flips) +
+                           " edges without recording them (Flow_settings::record_flips)";
+    return Status::INVALID_PARAMETER;
+  }
+  if(pr.symmetric_double)
+    return compute_common_subdivision_of_double(t0, pr.triangulation, pr.double_flip_sequence, pr.double_euclidean_flips, pr.restoring_flips,
+                                                pr.double_lengths, pr.double_edge, pr.double_face, out, message, pr.double_euclidean_suffix,
+                                                pr.double_delaunay_lengths);
+  return compute_common_subdivision(t0, pr.flip_sequence, pr.lengths, out, message, pr.euclidean_flips);
 }
 
 } // namespace Ricci_flow

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <string>
 #include <sys/stat.h>
+#include <limits.h>
 
 namespace ricci_flow_test {
 
@@ -38,8 +39,12 @@ inline std::string shared_meshes()
   const char* env = std::getenv("RICCI_FLOW_SHARED_MESHES");
   struct stat st;
   if(env && stat(env, &st) == 0) return env;
-  if(stat("../shared/meshes", &st) == 0) return "../shared/meshes";
-  return "";
+  if(stat("../shared/meshes", &st) != 0) return "";
+  // absolute, so that programs run from another directory (test_cli) find it too
+  char* real = realpath("../shared/meshes", nullptr);
+  const std::string path = real ? std::string(real) : std::string("../shared/meshes");
+  std::free(real);
+  return path;
 }
 
 inline int finish()
