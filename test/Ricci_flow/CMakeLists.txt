@@ -37,6 +37,14 @@ if(TARGET ricci_flow)
   add_test(NAME test_cap_commands COMMAND test_cap_commands WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
 
+# The analysis behind the manual's limit on thin strips (scripts/analysis): standard-library Python,
+# a few seconds; it checks its own figures (and is not registered where Python is absent)
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME analysis_zigzag_strip_crowding
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/analysis/zigzag_strip_crowding.py --check)
+endif()
+
 # The package as a user's project sees it: find_package after cmake --install, and add_subdirectory
 foreach(mode find_package add_subdirectory)
   add_test(NAME test_consumer_${mode}
