@@ -17,6 +17,8 @@
 //   ricci_flow_free    the same call with the free boundary (boundary lengths kept)
 //   ricci_flow_circle_double  the Riemann map with edge_flips(true).symmetric_double(true): intrinsic
 //                      flips inside the flow, across the boundary through the symmetric double
+//   ricci_flow_circle_flips   the Riemann map with edge_flips(true): interior intrinsic flips only
+//   ricci_flow_free_flips     the free boundary with edge_flips(true)
 //   cgal_dcm_circle    CGAL Discrete_conformal_map_parameterizer_3 + Circular_border_arc_length_parameterizer_3
 //   cgal_lscm          CGAL LSCM_parameterizer_3 (its default border: two fixed vertices)
 //   cgal_mvc_circle    CGAL Mean_value_coordinates_parameterizer_3 + Circular_border_arc_length_parameterizer_3
@@ -24,7 +26,7 @@
 //
 // CSV columns (see README.md): mesh, faces, method, seconds_call, seconds_total, iterations,
 // factorizations, final_error, qc_mean, qc_p95, qc_max, flipped_faces, peak_rss_mb, then status,
-// seconds_read, seconds_quality, linear_solves.
+// seconds_read, seconds_quality, linear_solves, flips.
 
 #include <CGAL/Ricci_flow.h>
 #include <CGAL/Ricci_flow/IO/read_polygon_soup.h>
@@ -76,7 +78,7 @@ const double nan_value = std::numeric_limits<double>::quiet_NaN();
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 const char* const all_methods[] = {"ricci_flow_circle", "ricci_flow_free", "cgal_dcm_circle", "cgal_lscm", "cgal_mvc_circle",
-                                   "ricci_flow_circle_double"};
+                                   "ricci_flow_circle_double", "ricci_flow_circle_flips", "ricci_flow_free_flips"};
 
 // ---------------------------------------------------------------------------------------------
 // Counting CGAL's solves: the parameterizers are templates on their solver traits, so a traits
@@ -232,7 +234,7 @@ struct Run_result
   char status[64] = {0};
   std::size_t faces = 0;
   double seconds_read = nan_value, seconds_call = nan_value, seconds_quality = nan_value, seconds_total = nan_value;
-  long long iterations = -1, factorizations = -1, linear_solves = -1; // -1: not applicable
+  long long iterations = -1, factorizations = -1, linear_solves = -1, flips = -1; // -1: not applicable
   double final_error = nan_value;
   int has_quality = 0;
   double qc_mean = nan_value, qc_p95 = nan_value, qc_max = nan_value;
@@ -272,18 +274,21 @@ Run_result run_method(const std::string& path, const std::string& method, std::s
   r.seconds_read = now() - t0;
   if(max_faces != 0 && r.faces > max_faces) { set_status(r, "SKIPPED"); r.skipped = 1; return r; }
 
-  if(method == "ricci_flow_circle" || method == "ricci_flow_free" || method == "ricci_flow_circle_double") {
-    const RF::Boundary_condition bc = method == "ricci_flow_free" ? RF::Boundary_condition::FREE : RF::Boundary_condition::CIRCLE;
+  if(method.compare(0, 10, "ricci_flow") == 0) {
+    const bool free_boundary = method == "ricci_flow_free" || method == "ricci_flow_free_flips";
+    const RF::Boundary_condition bc = free_boundary ? RF::Boundary_condition::FREE : RF::Boundary_condition::CIRCLE;
     const bool doubled = method == "ricci_flow_circle_double"; // intrinsic flips, across the boundary too
+    const bool flips = doubled || method == "ricci_flow_circle_flips" || method == "ricci_flow_free_flips";
     auto huv = m.add_property_map<HI, K::Point_2>("h:uv", K::Point_2(0, 0)).first;
     const double s0 = now();
     const RF::Parameterization_result pr = RF::ricci_flow_parameterization(
-      m, RF::parameters::boundary_condition(bc).accuracy(accuracy).halfedge_uv_map(huv).edge_flips(doubled).symmetric_double(doubled));
+      m, RF::parameters::boundary_condition(bc).accuracy(accuracy).halfedge_uv_map(huv).edge_flips(flips).symmetric_double(doubled));
     r.seconds_call = now() - s0;
     set_status(r, RF::status_name(pr.status));
     r.iterations = (long long)pr.flow.iterations;
     r.factorizations = (long long)pr.flow.factorizations;
     r.linear_solves = (long long)pr.flow.linear_solves;
+    r.flips = (long long)pr.flow.flips;
     r.final_error = pr.flow.max_curvature_error;
     const double q0 = now();
     if(pr) {
@@ -418,7 +423,8 @@ std::string csv_line(const Row& w)
                   fmt("%.6f", r.seconds_total) + "," + fmt_count(r.iterations) + "," + fmt_count(r.factorizations) + "," +
                   fmt("%.3e", r.final_error) + "," + fmt("%.6f", r.qc_mean) + "," + fmt("%.6f", r.qc_p95) + "," +
                   fmt("%.6g", r.qc_max) + "," + fmt_count(r.flipped) + "," + fmt("%.1f", w.peak_mb) + "," + r.status + "," +
-                  fmt("%.6f", r.seconds_read) + "," + fmt("%.6f", r.seconds_quality) + "," + fmt_count(r.linear_solves);
+                  fmt("%.6f", r.seconds_read) + "," + fmt("%.6f", r.seconds_quality) + "," + fmt_count(r.linear_solves) + "," +
+                  fmt_count(r.flips);
   return s;
 }
 
@@ -428,7 +434,7 @@ void usage()
                "                             [--max-faces N] [--accuracy EPS] [--timeout SECONDS]\n"
                "  default folder ../shared/meshes/disk, default output benchmark_disk.csv\n"
                "  methods: ricci_flow_circle, ricci_flow_free, cgal_dcm_circle, cgal_lscm, cgal_mvc_circle,\n"
-               "           ricci_flow_circle_double (default: all)\n";
+               "           ricci_flow_circle_double, ricci_flow_circle_flips, ricci_flow_free_flips (default: all)\n";
 }
 
 } // namespace
@@ -494,7 +500,7 @@ int main(int argc, char** argv)
   std::ofstream csv(out);
   if(!csv) { std::cerr << "cannot write " << out << "\n"; return 2; }
   csv << "mesh,faces,method,seconds_call,seconds_total,iterations,factorizations,final_error,qc_mean,qc_p95,qc_max,"
-         "flipped_faces,peak_rss_mb,status,seconds_read,seconds_quality,linear_solves\n";
+         "flipped_faces,peak_rss_mb,status,seconds_read,seconds_quality,linear_solves,flips\n";
   csv.flush();
 
   // the memory a child has before it does anything (the forked image of this process)
@@ -558,14 +564,14 @@ int main(int argc, char** argv)
   }
 
   // summary
-  std::printf("\n%-26s %9s %-18s %-22s %9s %9s %4s %4s %9s %9s %9s %9s %7s %8s\n", "mesh", "faces", "method", "status",
-              "call_s", "total_s", "it", "fact", "error", "qc_mean", "qc_p95", "qc_max", "flipped", "rss_MB");
+  std::printf("\n%-26s %9s %-24s %-22s %9s %9s %4s %4s %9s %9s %9s %9s %7s %8s %6s\n", "mesh", "faces", "method", "status",
+              "call_s", "total_s", "it", "fact", "error", "qc_mean", "qc_p95", "qc_max", "flipped", "rss_MB", "flips");
   for(const Row& w : rows) {
     const Run_result& r = w.r;
-    std::printf("%-26s %9zu %-18s %-22s %9.3f %9.3f %4s %4s %9s %9s %9s %9s %7s %8.0f\n", w.mesh.c_str(), r.faces, w.method.c_str(),
+    std::printf("%-26s %9zu %-24s %-22s %9.3f %9.3f %4s %4s %9s %9s %9s %9s %7s %8.0f %6s\n", w.mesh.c_str(), r.faces, w.method.c_str(),
                 r.status, r.seconds_call, r.seconds_total, fmt_count(r.iterations).c_str(), fmt_count(r.factorizations).c_str(),
                 fmt("%.1e", r.final_error).c_str(), fmt("%.4f", r.qc_mean).c_str(), fmt("%.4f", r.qc_p95).c_str(),
-                fmt("%.4g", r.qc_max).c_str(), fmt_count(r.flipped).c_str(), w.peak_mb);
+                fmt("%.4g", r.qc_max).c_str(), fmt_count(r.flipped).c_str(), w.peak_mb, fmt_count(r.flips).c_str());
   }
   // ratios of our seconds_call to cgal_dcm_circle's, per mesh
   std::map<std::string, std::map<std::string, const Row*> > by_mesh;
@@ -575,16 +581,16 @@ int main(int argc, char** argv)
     by_mesh[w.mesh][w.method] = &w;
   }
   std::printf("\nseconds_call / cgal_dcm_circle seconds_call (same run; status in brackets when not OK)\n");
-  std::printf("%-26s %9s %12s %22s %22s %26s\n", "mesh", "faces", "dcm_call_s", "ricci_flow_circle", "ricci_flow_free",
-              "ricci_flow_circle_double");
+  std::printf("%-26s %9s %12s %22s %22s %26s %24s %22s\n", "mesh", "faces", "dcm_call_s", "ricci_flow_circle", "ricci_flow_free",
+              "ricci_flow_circle_double", "ricci_flow_circle_flips", "ricci_flow_free_flips");
   for(const std::string& mesh : order) {
     const auto& mm = by_mesh[mesh];
     auto dcm = mm.find("cgal_dcm_circle");
     if(dcm == mm.end() || std::string(dcm->second->r.status) != "OK") continue;
     const double base = dcm->second->r.seconds_call;
-    std::string cells[3];
-    const char* ours[3] = {"ricci_flow_circle", "ricci_flow_free", "ricci_flow_circle_double"};
-    for(int k = 0; k < 3; ++k) {
+    std::string cells[5];
+    const char* ours[5] = {"ricci_flow_circle", "ricci_flow_free", "ricci_flow_circle_double", "ricci_flow_circle_flips", "ricci_flow_free_flips"};
+    for(int k = 0; k < 5; ++k) {
       auto it = mm.find(ours[k]);
       if(it == mm.end()) { cells[k] = "-"; continue; }
       char b[96];
@@ -592,8 +598,8 @@ int main(int argc, char** argv)
       cells[k] = b;
       if(std::string(it->second->r.status) != "OK") cells[k] += std::string(" [") + it->second->r.status + "]";
     }
-    std::printf("%-26s %9zu %12.3f %22s %22s %26s\n", mesh.c_str(), dcm->second->r.faces, base, cells[0].c_str(), cells[1].c_str(),
-                cells[2].c_str());
+    std::printf("%-26s %9zu %12.3f %22s %22s %26s %24s %22s\n", mesh.c_str(), dcm->second->r.faces, base, cells[0].c_str(), cells[1].c_str(),
+                cells[2].c_str(), cells[3].c_str(), cells[4].c_str());
   }
   std::printf("\nwrote %s\n", out.c_str());
   return 0;
