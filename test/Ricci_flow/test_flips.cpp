@@ -271,6 +271,23 @@ static void test_predicate()
       if(ex == 0) ++zero;
       ++signs[ex + 1];
     }
+    // and around the static filter's error bound (about 1e-15 of the terms): perturbations of up to 64 ulps
+    std::uniform_int_distribution<int> wide(-64, 64);
+    for(int it = 0; it < 5000; ++it) {
+      double t[4];
+      for(double& a : t) a = ang(rng);
+      std::sort(t, t + 4);
+      const P2 i = { std::cos(t[0]), std::sin(t[0]) }, l = { std::cos(t[1]), std::sin(t[1]) },
+               j = { std::cos(t[2]), std::sin(t[2]) }, k = { std::cos(t[3]), std::sin(t[3]) };
+      double q[5] = { dist(i, k), dist(j, k), dist(i, l), dist(j, l), dist(i, j) };
+      for(double& x : q) {
+        const int u = wide(rng);
+        for(int s = 0; s < std::abs(u); ++s) x = std::nextafter(x, u > 0 ? 10.0 : 0.0);
+      }
+      const CGAL::Sign sg = RF::internal::delaunay_sign(q[0], q[1], q[2], q[3], q[4]);
+      ++total;
+      if(int(sg) == gmpq_delaunay_sign(q[0], q[1], q[2], q[3], q[4])) ++agree;
+    }
     RF_CHECK_MSG(agree == total, std::to_string(total - agree) + " near-tie disagreements with the exact polynomial");
     RF_CHECK_MSG(signs[0] > 100 && signs[2] > 100, "near ties fall on both sides: " + std::to_string(signs[0]) + " / " +
                  std::to_string(signs[2]) + " (exact zeros " + std::to_string(zero) + ")");

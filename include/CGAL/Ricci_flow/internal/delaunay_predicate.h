@@ -6,15 +6,18 @@
 #ifndef CGAL_RICCI_FLOW_INTERNAL_DELAUNAY_PREDICATE_H
 #define CGAL_RICCI_FLOW_INTERNAL_DELAUNAY_PREDICATE_H
 
-// The exact Delaunay test of an edge in lambda-length (horocyclic) form, on double lengths:
-// an interval filter (CGAL::Interval_nt) with an exact rational fallback (CGAL::Gmpq) on the
-// exact squares of the lengths. No square root is taken (MATH_flow.md, section 7).
+// The exact Delaunay test of an edge in lambda-length (horocyclic) form, on double lengths: a
+// static floating-point filter (an a-priori error bound, no change of rounding mode), then an
+// interval filter (CGAL::Interval_nt), then an exact rational fallback (CGAL::Gmpq) on the exact
+// squares of the lengths. The exact stages take no square root (MATH_flow.md, section 7).
 
 #include <CGAL/Ricci_flow/internal/exact_predicates.h>
 
 #include <CGAL/Interval_nt.h>
 #include <CGAL/Gmpq.h>
 #include <CGAL/enum.h>
+
+#include <cmath>
 
 namespace CGAL {
 namespace Ricci_flow {
@@ -76,6 +79,22 @@ condition of the decorated ideal hyperbolic metric with these lambda-lengths (Pe
 */
 inline CGAL::Sign delaunay_sign(double l_ik, double l_jk, double l_il, double l_jl, double l_ij)
 {
+  // Static filter: D = X sqrt(q) + Y sqrt(p) in double, with a = l_ik^2 etc. rounded. With
+  // u = 2^-53, |X~ - X| <= 3.01 u M_X (M_X = a + b + e), sqrt(q~) = sqrt(q) (1 + 2.52 u), so each
+  // product is within 6.53 u M_X sqrt(q) and the sum within 7.6 u (M_X sqrt(q) + M_Y sqrt(p)) of
+  // the exact value; 10 u is used. The lengths are kept in [1e-70, 1e70] so that no product
+  // leaves the normal range (the bound needs no underflow or overflow).
+  {
+    const double lo = 1e-70, hi = 1e70;
+    if(l_ik > lo && l_ik < hi && l_jk > lo && l_jk < hi && l_il > lo && l_il < hi && l_jl > lo && l_jl < hi && l_ij > lo && l_ij < hi) {
+      const double a = l_ik * l_ik, b = l_jk * l_jk, c = l_il * l_il, d = l_jl * l_jl, e = l_ij * l_ij;
+      const double sq = std::sqrt(c * d), sp = std::sqrt(a * b);
+      const double D = (a + b - e) * sq + (c + d - e) * sp;
+      const double bound = 10 * 0x1p-53 * ((a + b + e) * sq + (c + d + e) * sp);
+      if(D > bound) return CGAL::POSITIVE;
+      if(D < -bound) return CGAL::NEGATIVE;
+    }
+  }
   {
     CGAL::Protect_FPU_rounding<true> guard;
     typedef CGAL::Interval_nt<false> I;
