@@ -230,19 +230,49 @@ public:
   /// builds the lower-triangular pattern over the free vertices (`free_index[v]` = row, or -1)
   void build_pattern(const std::vector<int>& free_index, int n_free, Matrix& H)
   {
+    // the lower triangle in compressed columns, built directly (a counting sort of the entries by
+    // column, then each short column sorted and made unique) into buffers and a matrix that keep
+    // their storage from one call to the next: flows with flips rebuild it after every change
     free_index_ = free_index;
-    std::vector<Eigen::Triplet<double, int> > trip;
-    trip.reserve(std::size_t(n_free) + itr_.number_of_halfedges());
-    for(int i = 0; i < n_free; ++i) trip.emplace_back(i, i, 0.0);
-    const std::size_t nh = itr_.number_of_halfedges();
+    const std::size_t nh = itr_.number_of_halfedges(), n = std::size_t(n_free);
+    std::vector<int>& start = pattern_start_;
+    std::vector<int>& rows = pattern_rows_;
+    start.assign(n + 1, 0);
+    for(std::size_t i = 0; i < n; ++i) ++start[i + 1];
     for(Index h = 0; h < Index(nh); ++h) {
       const int i = free_index[itr_.origin(h)], j = free_index[itr_.target(h)];
-      if(i >= 0 && j >= 0 && i != j) trip.emplace_back((std::max)(i, j), (std::min)(i, j), 0.0);
+      if(i >= 0 && j >= 0 && i != j) ++start[std::size_t((std::min)(i, j)) + 1];
     }
+    for(std::size_t c = 0; c < n; ++c) start[c + 1] += start[c];
+    rows.resize(std::size_t(start[n]));
+    pattern_fill_.assign(start.begin(), start.end() - 1);
+    std::vector<int>& fill = pattern_fill_;
+    for(std::size_t i = 0; i < n; ++i) rows[std::size_t(fill[i]++)] = int(i);
+    for(Index h = 0; h < Index(nh); ++h) {
+      const int i = free_index[itr_.origin(h)], j = free_index[itr_.target(h)];
+      if(i >= 0 && j >= 0 && i != j) rows[std::size_t(fill[std::size_t((std::min)(i, j))]++)] = (std::max)(i, j);
+    }
+    // sort and compact each column (a few entries each: insertion sort)
+    int nnz = 0;
+    for(std::size_t c = 0; c < n; ++c) {
+      const int b = start[c], e = start[c + 1];
+      for(int k = b + 1; k < e; ++k) {
+        const int x = rows[std::size_t(k)];
+        int m = k - 1;
+        while(m >= b && rows[std::size_t(m)] > x) { rows[std::size_t(m + 1)] = rows[std::size_t(m)]; --m; }
+        rows[std::size_t(m + 1)] = x;
+      }
+      start[c] = nnz;
+      for(int k = b; k < e; ++k)
+        if(k == b || rows[std::size_t(k)] != rows[std::size_t(k - 1)]) rows[std::size_t(nnz++)] = rows[std::size_t(k)];
+    }
+    start[n] = nnz;
     H.resize(n_free, n_free);
-    H.setFromTriplets(trip.begin(), trip.end());
-    H.makeCompressed();
-    diag_slot_.assign(std::size_t(n_free), -1);
+    H.resizeNonZeros(nnz);
+    std::copy(start.begin(), start.end(), H.outerIndexPtr());
+    std::copy(rows.begin(), rows.begin() + nnz, H.innerIndexPtr());
+    std::fill(H.valuePtr(), H.valuePtr() + nnz, 0.0);
+    diag_slot_.assign(n, -1);
     off_slot_.assign(nh, -1);
     auto slot = [&H](int row, int col) -> int {
       const int* inner = H.innerIndexPtr();
@@ -333,6 +363,7 @@ private:
   std::vector<double> length_, angle_, cot_, curvature_;
   Index first_invalid_face_ = Intrinsic_triangulation::null();
   std::vector<int> free_index_, diag_slot_, off_slot_;
+  std::vector<int> pattern_start_, pattern_rows_, pattern_fill_; // build_pattern()'s buffers (kept)
   bool parallel_;
   std::vector<Index> vertex_corner_begin_, vertex_corner_; // corners per vertex, increasing (parallel only)
   const Circle_packing* packing_ = nullptr;  // circle-packing scheme, or vertex scaling
