@@ -1288,7 +1288,8 @@ static void test_limit_of_double_precision()
     const double double_bound = dc == Double_class::SAME ? c.bound : std::numeric_limits<double>::quiet_NaN(); // NaN: unknown
     std::printf("  %-30s with flips across the boundary: %s\n", "",
                 dc == Double_class::SAME ? "the same class (the double is Delaunay)"
-                : dc == Double_class::SELF_FOLDED ? "the double's Delaunay triangulation needs self-folded triangles (not developed)"
+                : dc == Double_class::SELF_FOLDED ? "the double's Delaunay triangulation needs self-folded triangles "
+                                                    "(developed by scripts/analysis/zigzag_strip_crowding.py: it crowds further)"
                                                   : "another class (not developed)");
     struct Mode { const char* name; bool flips, boundary_flips; };
     const Mode modes[] = { { "fixed triangulation", false, false }, { "interior flips", true, false }, { "flips across the boundary", true, true } };
@@ -1326,6 +1327,20 @@ static void test_limit_of_double_precision()
       RF_CHECK_MSG(!p.layout.injective, named.first + ", " + mode.name + ": no injective layout claimed");
       if(mode.flips && !mode.boundary_flips)
         RF_CHECK_MSG(p.message.find("crowded") != std::string::npos, named.first + ", " + mode.name + ": the message names the crowding");
+    }
+    if(dc == Double_class::SELF_FOLDED) { // flips across the boundary need a self-folded triangle: a failure that says so
+      RF::Flow_settings settings;
+      settings.flips = settings.symmetric_double = true;
+      settings.max_seconds = 10;
+      const RF::Parameterization_result p = RF::ricci_flow_parameterization(itr, RF::make_riemann_map_target(itr), settings);
+      RF_CHECK_MSG(p.status != Status::OK && p.message.find("self-folded") != std::string::npos,
+                   named.first + ", flips across the boundary: the message names the self-folded triangle: " + p.message);
+      // a convex problem there too (equal boundary curvature on the double): converged, or a failure that says why
+      std::vector<double> k(itr.number_of_vertices(), 2 * PI / double(itr.number_of_vertices()));
+      const RF::Parameterization_result q = RF::ricci_flow_parameterization(itr, RF::make_curvature_target(itr, k), settings);
+      std::printf("    %-26s %s%s\n", "equal curvature, double", RF::status_name(q.status), q.status == Status::OK ? "" : (": " + q.message.substr(0, 90) + "...").c_str());
+      RF_CHECK_MSG(q.status == Status::OK || q.message.find("self-folded") != std::string::npos,
+                   named.first + ", equal boundary curvature on the double: " + q.message);
     }
   }
 }

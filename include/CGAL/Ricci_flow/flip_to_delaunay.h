@@ -148,6 +148,22 @@ inline bool flip_edge(Intrinsic_triangulation& itr, std::vector<double>& lengths
 
 namespace internal {
 
+/// the first interior edge that is not Delaunay for `lengths` and cannot flip because an end point
+/// has degree 2 (its flip would leave that vertex inside a loop, a self-folded triangle, which
+/// `Intrinsic_triangulation` does not hold), or `null()`
+inline Intrinsic_triangulation::Index needs_self_folded_triangle(const Intrinsic_triangulation& itr, const std::vector<double>& lengths)
+{
+  typedef Intrinsic_triangulation Itr;
+  for(Itr::Index e = 0; e < Itr::Index(itr.number_of_edges()); ++e) {
+    if(itr.is_boundary_edge(e)) continue;
+    const Itr::Index h = itr.edge_halfedge(e), t = itr.twin(h);
+    if(Itr::face(h) == Itr::face(t)) continue;
+    const bool degree_2 = itr.twin(Itr::next(h)) == Itr::prev(t) || itr.twin(Itr::prev(h)) == Itr::next(t);
+    if(degree_2 && !is_delaunay_edge(itr, lengths, e)) return e;
+  }
+  return Itr::null();
+}
+
 /// undoes the connectivity of the last flip of `e` (three more flips: four flips of an edge leave
 /// its quadrilateral, and every face, halfedge and edge index, as they were); lengths untouched
 inline void undo_flip(Intrinsic_triangulation& itr, Intrinsic_triangulation::Index e)

@@ -1085,10 +1085,22 @@ private:
     }
     r.status = s;
     r.message = std::string(status_message(s)) + detail;
+    if(s != Status::OK && s != Status::INTERRUPTED && s != Status::TIME_LIMIT_REACHED && flips_on_ && !packing_on_) {
+      const Index e = needs_self_folded_triangle(W_, metric_->lengths());
+      if(e != Intrinsic_triangulation::null())
+        r.message += " (the Delaunay triangulation of this metric needs a self-folded triangle, a vertex of degree 1 inside a loop, "
+                     "which an intrinsic triangulation does not hold: edge " + std::to_string(e) + " is not Delaunay and an end point "
+                     "of it has degree 2; see the manual's limits, self-folded triangles)";
+    }
     const Index bad = metric_->first_invalid_face() != Intrinsic_triangulation::null() ? metric_->first_invalid_face() : bad_face_;
     if(s == Status::TRIANGLE_INEQUALITY_VIOLATED && bad != Intrinsic_triangulation::null()) {
       if(!W_.has_flips()) r.message += " [input face " + std::to_string(W_.input_face(bad)) + "]";
       else r.message += " [intrinsic face " + std::to_string(bad) + " after " + std::to_string(flips_) + " flips]";
+      bool at_boundary = false;
+      for(int k = 0; k < 3 && bad < Index(W_.number_of_faces()); ++k) at_boundary = at_boundary || W_.is_boundary_edge(W_.edge(3 * bad + k));
+      if(flips_on_ && !doubled_ && !may_double_ && at_boundary)
+        r.message += " (with interior flips: the face has a boundary edge, which they cannot change; flips across the boundary "
+                     "may: Flow_settings::symmetric_double, --boundary-flips on)";
     }
     r.flips = flips_;
     // the Delaunay metric of a double with stuck edges, before W goes back to its symmetric connectivity
