@@ -45,8 +45,10 @@ struct Flow_geometry
   /// with `symmetric_double` and `Flow_settings::record_flips`: the flips in the edge numbering
   /// of the double built from the input (`internal::make_symmetric_double()`): the flips done
   /// before the flow doubled the surface (each on both copies), the double's own flips (Euclidean
-  /// first, `double_euclidean_flips` of them counted from the start, then Ptolemy), and at the
-  /// end the `restoring_flips` Euclidean flips that put the boundary edges back
+  /// first, `double_euclidean_flips` of them counted from the start, then Ptolemy; with stuck
+  /// edges at the end of a cyclic boundary's flow, the plain Ptolemy flips to the Delaunay
+  /// triangulation and then their undo, the `double_euclidean_suffix` Euclidean flips), and at
+  /// the end the `restoring_flips` Euclidean flips that put the boundary edges back
   std::vector<Index> double_flip_sequence;
   std::size_t double_euclidean_flips = 0; ///< the length of the Euclidean prefix of `double_flip_sequence`
   /// with `symmetric_double`: the final metric of the double on the triangulation its flips ended

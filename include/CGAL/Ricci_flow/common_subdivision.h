@@ -1323,6 +1323,8 @@ inline Status euclidean_suffix(const Intrinsic_triangulation& t0, Common_subdivi
           Q.vertices.push_back(piece[pc][c].v);
           Q.t0_barycentric.push_back(piece[pc][c].b0);
           Q.t_barycentric.push_back(new_bary(a2, piece[pc][c], piece_hot[pc][c]));
+          const B3& b = Q.t_barycentric.back();
+          if(!(std::fabs(b[0] + b[1] + b[2] - 1) < 1e-9)) return fail("a corner of a piece is not in its new face (edge " + std::to_string(e) + ")");
         }
         const Mat3 M = mat3_mul(map_p, change_of_face(a, a2));
         std::size_t id = p;
