@@ -127,6 +127,7 @@ int main(int argc, char* argv[])
     RF::ricci_flow_parameterization(mesh, RF::parameters::boundary_condition(RF::Boundary_condition::CIRCLE)
                                                          .edge_flips(true)
                                                          .symmetric_double(true)
+                                                         .record_flips(true) // for its common subdivision (3b)
                                                          .anchor_vertex(boundary.front())
                                                          .vertex_uv_map(uv));
   std::cout << "Riemann map with flips across the boundary: " << RF::status_name(flipped.status) << " (" << flipped.message << ")"
@@ -148,16 +149,12 @@ int main(int argc, char* argv[])
   //     (where the double kept stuck edges, through the Euclidean flips that put their Delaunay
   //     metric back on the symmetric triangulation)
   {
+    // the input triangulation the call flowed, rebuilt from the mesh the same way
     RF::Intrinsic_triangulation itr;
     RF::Mesh_correspondence<Mesh> corr;
     const RF::Input_report ir = RF::make_intrinsic_triangulation(mesh, itr, corr);
     if(!ir) { std::cerr << ir.message << std::endl; return 1; }
-    RF::Flow_settings st;
-    st.flips = true;
-    st.symmetric_double = true;
-    st.record_flips = true;
-    const RF::Parameterization_result pr = RF::ricci_flow_parameterization(itr, RF::make_riemann_map_target(itr), st);
-    if(!pr) { std::cerr << pr.message << std::endl; return 1; }
+    const RF::Parameterization_result& pr = flipped;
     RF::Common_subdivision cs;
     std::string message;
     const RF::Status s = RF::compute_common_subdivision(itr, pr, cs, &message);

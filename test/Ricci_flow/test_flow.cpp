@@ -1189,6 +1189,53 @@ static void test_named_parameters(const std::string& mesh_name, Call call)
 }
 
 /// vertex_uv_map and halfedge_uv_map of ricci_flow_parameterization (free boundary: no cut)
+/// record_flips at the mesh level: the result of a Riemann map with flips across the boundary
+/// (nefertiti's double keeps stuck edges) has its common subdivision with the input rebuilt from
+/// the mesh; without the named parameter the subdivision is refused with a message naming it
+template <class Mesh>
+static void test_record_flips(const std::string& mesh_name)
+{
+  const std::string tag = "record_flips on " + mesh_name + ": ";
+  const RF::Polygon_soup soup = read_soup(bundled("nefertiti.off"));
+  Mesh mesh;
+  soup_to_mesh(soup, mesh);
+  const auto np = RF::parameters::boundary_condition(RF::Boundary_condition::CIRCLE).edge_flips(true).symmetric_double(true);
+  const RF::Parameterization_result pr = RF::ricci_flow_parameterization(mesh, np.record_flips(true));
+  const RF::Parameterization_result bare = RF::ricci_flow_parameterization(mesh, np);
+  RF_CHECK_MSG(pr.status == Status::OK && pr.symmetric_double && pr.stuck_edges > 0 && pr.double_euclidean_suffix > 0 &&
+               !pr.double_flip_sequence.empty() && bare.status == Status::OK && bare.double_flip_sequence.empty(),
+               tag + "the flips are recorded exactly when asked: " + pr.message);
+  RF::Intrinsic_triangulation itr;
+  RF::Mesh_correspondence<Mesh> corr;
+  RF_CHECK(bool(RF::make_intrinsic_triangulation(mesh, itr, corr)));
+  RF::Common_subdivision cs;
+  std::string msg;
+  RF_CHECK_MSG(RF::compute_common_subdivision(itr, pr, cs, &msg) == Status::OK, tag + msg);
+  // the pieces tile every input face (input metric)
+  std::vector<double> area(itr.number_of_faces(), 0.0);
+  for(const RF::Common_subdivision::Polygon& P : cs.polygons) {
+    const Index f = P.t0_face;
+    const double a = itr.length(itr.edge(3 * f)), b = itr.length(itr.edge(3 * f + 1)), c = itr.length(itr.edge(3 * f + 2));
+    const double x = (a * a + c * c - b * b) / (2 * a), y = std::sqrt((std::max)(0.0, c * c - x * x));
+    double s = 0;
+    for(std::size_t k = 0; k < P.vertices.size(); ++k) {
+      const auto& p = P.t0_barycentric[k];
+      const auto& q = P.t0_barycentric[(k + 1) % P.vertices.size()];
+      s += (p[1] * a + p[2] * x) * (q[2] * y) - (q[1] * a + q[2] * x) * (p[2] * y);
+    }
+    area[f] += 0.5 * s;
+  }
+  double worst = 0;
+  for(Index f = 0; f < Index(itr.number_of_faces()); ++f) {
+    const double a = itr.length(itr.edge(3 * f)), b = itr.length(itr.edge(3 * f + 1)), c = itr.length(itr.edge(3 * f + 2));
+    const double x = (a * a + c * c - b * b) / (2 * a), A = 0.5 * a * std::sqrt((std::max)(0.0, c * c - x * x));
+    worst = (std::max)(worst, std::abs(area[f] - A) / A);
+  }
+  RF_CHECK_MSG(!cs.polygons.empty() && worst <= 1e-12, tag + "the subdivision tiles the input faces, " + str(worst));
+  RF_CHECK_MSG(RF::compute_common_subdivision(itr, bare, cs, &msg) == Status::INVALID_PARAMETER && msg.find("record_flips") != std::string::npos,
+               tag + "without record_flips: refused, " + msg);
+}
+
 template <class Mesh>
 static void test_uv_maps(const std::string& mesh_name)
 {
@@ -1765,6 +1812,8 @@ int main()
   test_named_parameters<Polyhedron>("Polyhedron_3", Call_parameterization());
   test_uv_maps<Surface_mesh>("Surface_mesh");
   test_uv_maps<Polyhedron>("Polyhedron_3");
+  test_record_flips<Surface_mesh>("Surface_mesh");
+  test_record_flips<Polyhedron>("Polyhedron_3");
   test_bit_identical();
   std::printf("9. failures leave the outputs unwritten\n");
   test_failure_leaves_outputs<Surface_mesh>("Surface_mesh");

@@ -60,6 +60,7 @@ enum symmetric_double_t { symmetric_double };
 enum conformal_scheme_t { conformal_scheme };
 enum thurston_radius_factor_t { thurston_radius_factor };
 enum dynamic_flips_t { dynamic_flips };
+enum record_flips_t { record_flips };
 } // namespace internal_np
 /// \endcond
 
