@@ -65,7 +65,9 @@ struct Flow_settings
   /// flow evaluates the double's Delaunay metric (see `Flow_geometry::stuck_edges`). `false`
   /// (the default): boundary edges are never flipped.
   bool symmetric_double = false;
-  /// keep the sequence of flips (`Flow_geometry::flip_sequence`), for the common subdivision
+  /// keep the sequence of flips (`Flow_geometry::flip_sequence`; on the symmetric double
+  /// `double_flip_sequence`, with its Euclidean suffix and Delaunay lengths where stuck edges
+  /// remain), for the common subdivision (`compute_common_subdivision()`); named parameter `record_flips`
   bool record_flips = false;
   /// intrinsic mollification (Sharp and Crane 2020) of inputs that are degenerate before any flow:
   /// with eps = `mollification` times the mean edge length, every edge length grows by
