@@ -254,14 +254,18 @@ static void test_predicate()
     std::uniform_real_distribution<double> ang(0, 2 * PI);
     std::uniform_int_distribution<int> ulps(-3, 3), which(0, 4);
     int agree = 0, total = 0, zero = 0, signs[3] = { 0, 0, 0 };
-    for(int it = 0; it < 5000; ++it) {
+    // the quad lengths (ik, jk, il, jl, ij) of a random cyclic quad i, l, j, k (counter-clockwise on the unit circle)
+    auto cyclic_quad = [&](double q[5]) {
       double t[4];
       for(double& a : t) a = ang(rng);
       std::sort(t, t + 4);
-      // quad i, l, j, k counter-clockwise on the unit circle: i = t0, l = t1, j = t2, k = t3
       const P2 i = { std::cos(t[0]), std::sin(t[0]) }, l = { std::cos(t[1]), std::sin(t[1]) },
                j = { std::cos(t[2]), std::sin(t[2]) }, k = { std::cos(t[3]), std::sin(t[3]) };
-      double q[5] = { dist(i, k), dist(j, k), dist(i, l), dist(j, l), dist(i, j) };
+      q[0] = dist(i, k); q[1] = dist(j, k); q[2] = dist(i, l); q[3] = dist(j, l); q[4] = dist(i, j);
+    };
+    for(int it = 0; it < 5000; ++it) {
+      double q[5];
+      cyclic_quad(q);
       const int w = which(rng), u = ulps(rng);
       for(int s = 0; s < std::abs(u); ++s) q[w] = std::nextafter(q[w], u > 0 ? 10.0 : 0.0);
       const CGAL::Sign sg = RF::internal::delaunay_sign(q[0], q[1], q[2], q[3], q[4]);
@@ -274,12 +278,8 @@ static void test_predicate()
     // and around the static filter's error bound (about 1e-15 of the terms): perturbations of up to 64 ulps
     std::uniform_int_distribution<int> wide(-64, 64);
     for(int it = 0; it < 5000; ++it) {
-      double t[4];
-      for(double& a : t) a = ang(rng);
-      std::sort(t, t + 4);
-      const P2 i = { std::cos(t[0]), std::sin(t[0]) }, l = { std::cos(t[1]), std::sin(t[1]) },
-               j = { std::cos(t[2]), std::sin(t[2]) }, k = { std::cos(t[3]), std::sin(t[3]) };
-      double q[5] = { dist(i, k), dist(j, k), dist(i, l), dist(j, l), dist(i, j) };
+      double q[5];
+      cyclic_quad(q);
       for(double& x : q) {
         const int u = wide(rng);
         for(int s = 0; s < std::abs(u); ++s) x = std::nextafter(x, u > 0 ? 10.0 : 0.0);
