@@ -543,7 +543,7 @@ inline Mat3 chart_matrix(const std::array<std::array<double, 2>, 3>& q)
 /// T = `cs.t` with its final lengths): final T-barycentric ~ K[P] (T0'-barycentric), homogeneous,
 /// 3 x 3 row-major; from the light-cone vectors of T's corners in the frame of P's face of T0'
 inline bool ptolemy_polygon_maps(const Intrinsic_triangulation& tp, const Common_subdivision& cs, const Subdivision_extra& xs,
-                                 std::vector<std::array<double, 9> >& K, std::string& why)
+                                 std::vector<Mat3>& K, std::string& why)
 {
   typedef Intrinsic_triangulation Itr;
   typedef Common_subdivision::Polygon Polygon;
@@ -552,7 +552,7 @@ inline bool ptolemy_polygon_maps(const Intrinsic_triangulation& tp, const Common
   const Itr& t = cs.t;
   const std::size_t nv = tp.number_of_vertices();
   const std::vector<Polygon>& PP = cs.polygons;
-  K.assign(PP.size(), std::array<double, 9>());
+  K.assign(PP.size(), Mat3());
   for(std::size_t pi = 0; pi < PP.size(); ++pi) {
     const Polygon& P = PP[pi];
     const Index f = P.t_face, fp = P.t0_face;
@@ -718,18 +718,11 @@ inline Status refine_by_euclidean_overlay(const Intrinsic_triangulation& t0, con
 
   // the projective map of every polygon P of cs: final T-barycentric ~ K (T0'-barycentric)
   const std::vector<Polygon>& PP = cs.polygons;
-  std::vector<std::array<double, 9> > K;
+  std::vector<Mat3> K;
   {
     std::string why;
     if(!ptolemy_polygon_maps(tp, cs, xs, K, why)) return fail(why);
   }
-  auto apply_K = [&](std::size_t pi, const B3& b) {
-    B3 r;
-    double s = 0;
-    for(int j = 0; j < 3; ++j) { r[j] = K[pi][3 * j] * b[0] + K[pi][3 * j + 1] * b[1] + K[pi][3 * j + 2] * b[2]; s += r[j]; }
-    for(int j = 0; j < 3; ++j) r[j] /= s;
-    return r;
-  };
 
   // the isometry of every overlay piece Q: chart of f' -> chart of its T0 face
   const std::vector<Polygon>& QQ = ov.polygons;
@@ -978,7 +971,7 @@ inline Status refine_by_euclidean_overlay(const Intrinsic_triangulation& t0, con
         else { V[v].t0_face = g; V[v].t0_barycentric = b0; vrec0[v] = 1; e0b = b0; }
         for(int k = 0; k < 3; ++k) out.max_correspondence_error = (std::max)(out.max_correspondence_error, std::fabs(e0b[k] - b0[k]));
         // T side
-        const B3 b1 = apply_K(cell.P, x.b);
+        const B3 b1 = apply_projective(K[cell.P], x.b);
         B3 e1b = { 0, 0, 0 };
         if(v < nv) {
           int best = -1;
