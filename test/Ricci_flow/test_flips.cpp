@@ -368,7 +368,7 @@ static std::vector<std::array<std::size_t, 3> > torus_triangles(int n, int m)
   return t;
 }
 
-static void random_flips(Itr itr, const std::string& name, std::mt19937& rng)
+static void random_flips(Itr itr, const std::string& name, std::mt19937& rng, std::size_t* self_folded_seen = nullptr)
 {
   const long chi = itr.euler_characteristic();
   const std::size_t loops = itr.number_of_boundary_loops();
@@ -401,6 +401,11 @@ static void random_flips(Itr itr, const std::string& name, std::mt19937& rng)
     const Index g = itr.edge_halfedge(e);
     if(!(itr.origin(g) == k && itr.target(g) == l)) { RF_CHECK_MSG(false, name + ": the new edge goes from k to l"); ok = false; }
     if(it % 50 == 0 || it < 30) ok = ok && connectivity_ok(itr, name);
+    if(self_folded_seen) {
+      const std::size_t n = itr.number_of_self_folded_faces();
+      if(n > 0) { ok = ok && connectivity_ok(itr, name); *self_folded_seen += n; }
+      RF_CHECK_MSG(itr.self_folded_triangles() || n == 0, name + ": no self-folded face unless they are allowed");
+    }
   }
   RF_CHECK_MSG(ok && connectivity_ok(itr, name), name + ": invariants after random flips");
   RF_CHECK_MSG(done > 1000 && degree_ok == done, name + ": " + std::to_string(done) + " flips, degrees i,j -1 and k,l +1 in " +
@@ -462,6 +467,131 @@ static void test_flip_edge()
     RF_CHECK(total == 2 && refused == 2);
     RF_CHECK(triangle_set(itr) == triangle_set(before));
     RF_CHECK(itr.euler_characteristic() == 2);
+    RF_CHECK(itr.number_of_self_folded_faces() == 0);
+
+    // with self-folded triangles allowed, the same flips are done: each leaves i with one edge,
+    // inside a loop (a face (k, k, i) holding both halfedges of i's edge)
+    Itr sf = itr;
+    sf.set_self_folded_triangles(true);
+    RF_CHECK(Itr(sf).self_folded_triangles()); // copied with the triangulation
+    int made = 0;
+    sf.for_each_outgoing(i, [&](Index g) {
+      Itr copy = sf;
+      const Index e1 = sf.edge(g);
+      if(!copy.flip_edge(e1)) return;
+      ++made;
+      int deg = 0;
+      copy.for_each_outgoing(i, [&](Index) { ++deg; });
+      const Index h1 = copy.edge_halfedge(e1);
+      const Index f1 = Itr::face(h1), f2 = Itr::face(copy.twin(h1));
+      RF_CHECK_MSG(deg == 1 && copy.origin(h1) == copy.target(h1), "self-folded flip: i keeps one edge, the new edge is a loop");
+      RF_CHECK_MSG(copy.number_of_self_folded_faces() == 1 && (copy.is_self_folded_face(f1) != copy.is_self_folded_face(f2)),
+                   "self-folded flip: one of the loop's faces is self-folded");
+      RF_CHECK(connectivity_ok(copy, "self-folded tetrahedron") && copy.euler_characteristic() == 2);
+      // the edge inside the self-folded face cannot flip (its two halfedges are in one face)
+      const Index fs = copy.is_self_folded_face(f1) ? f1 : f2;
+      for(int c = 0; c < 3; ++c) {
+        const Index x = 3 * fs + Index(c);
+        if(Itr::face(copy.twin(x)) == fs) { Itr c2 = copy; RF_CHECK(!c2.flip_edge(copy.edge(x))); }
+      }
+      // four flips of the loop restore the arrays
+      Itr back = copy;
+      bool ok4 = back.flip_edge(e1) && back.flip_edge(e1) && back.flip_edge(e1);
+      for(Index x = 0; ok4 && x < Index(sf.number_of_halfedges()); ++x)
+        ok4 = back.origin(x) == sf.origin(x) && back.twin(x) == sf.twin(x) && back.edge(x) == sf.edge(x);
+      RF_CHECK_MSG(ok4, "self-folded flip: four flips of an edge restore the arrays");
+    });
+    RF_CHECK(made == 2);
+  }
+  { // random flips with self-folded triangles allowed: the invariants hold through them
+    std::vector<P2> none;
+    std::size_t seen_grid = 0, seen_torus = 0;
+    Itr grid = build(100, grid_triangles(10, rng), none);
+    grid.set_self_folded_triangles(true);
+    random_flips(grid, "grid disk, self-folded", rng, &seen_grid);
+    Itr torus = build(48, torus_triangles(8, 6), none);
+    torus.set_self_folded_triangles(true);
+    random_flips(torus, "torus, self-folded", rng, &seen_torus);
+    RF_CHECK_MSG(seen_grid > 0 && seen_torus > 0, "random flips go through self-folded faces: " + std::to_string(seen_grid) +
+                 " / " + std::to_string(seen_torus) + " face-steps");
+    std::size_t none_seen = 0;
+    random_flips(build(48, torus_triangles(8, 6), none), "torus", rng, &none_seen);
+    RF_CHECK(none_seen == 0);
+  }
+}
+
+/// the symmetric double of the zigzag strip of height h (42 vertices on the x axis at spacing
+/// 0.025, odd ones raised to h; both copies share every vertex): a sphere with 80 faces whose
+/// Delaunay triangulation needs a self-folded triangle when the apex angles are obtuse
+static Itr zigzag_double(double h, std::vector<P2>& pts)
+{
+  pts.clear();
+  std::vector<std::array<std::size_t, 3> > tris;
+  const std::size_t n = 42;
+  for(std::size_t i = 0; i < n; ++i) pts.push_back({ { 0.025 * double(i), (i % 2) ? h : 0.0 } });
+  for(std::size_t i = 0; i + 2 < n; ++i) tris.push_back(i % 2 == 0 ? std::array<std::size_t, 3>{ { i, i + 2, i + 1 } } : std::array<std::size_t, 3>{ { i, i + 1, i + 2 } });
+  // the strip, then its mirror (faces reversed) glued to it along the boundary
+  const Itr strip = build(n, tris, pts);
+  const Index nh = Index(strip.number_of_halfedges());
+  std::vector<Index> origin(2 * nh), twin(2 * nh), input_vertex(n), input_face(2 * strip.number_of_faces());
+  std::vector<double> hl(2 * nh);
+  // mirror face f = (c, b, a) of (a, b, c): its halfedge 3f+k runs backwards along the strip's 3f+(1-k) mod 3
+  auto mirror = [nh](Index h) { const Index f = h / 3, k = h % 3; return nh + 3 * f + (3 + 1 - k) % 3; };
+  for(Index h = 0; h < nh; ++h) {
+    origin[h] = strip.origin(h); origin[mirror(h)] = strip.target(h);
+    hl[h] = hl[mirror(h)] = strip.length(strip.edge(h));
+    const Index t = strip.twin(h);
+    if(t == Itr::null()) { twin[h] = mirror(h); twin[mirror(h)] = h; }
+    else { twin[h] = t; twin[mirror(h)] = mirror(t); }
+  }
+  for(std::size_t v = 0; v < n; ++v) input_vertex[v] = Index(v);
+  for(std::size_t f = 0; f < input_face.size(); ++f) input_face[f] = Index(f % strip.number_of_faces());
+  Itr d;
+  RF_CHECK(d.assign(origin, twin, hl, input_vertex, input_face, false) == Status::OK);
+  return d;
+}
+
+/// Delaunay triangulations that need self-folded triangles: the double of an obtuse zigzag strip,
+/// flipped with Euclidean flips (the metric is kept); cross-checked against the independent
+/// 500-digit implementation of scripts/analysis/zigzag_strip_crowding.py (40 flips to a Delaunay
+/// triangulation with two self-folded faces, one at each end of the strip)
+static void test_self_folded_delaunay()
+{
+  std::printf("Delaunay triangulations with self-folded triangles\n");
+  for(double h : { 0.03, 0.01, 1e-3 }) {
+    std::vector<P2> pts;
+    const Itr d0 = zigzag_double(h, pts);
+    const std::string name = "zigzag double h=" + std::to_string(h);
+    RF_CHECK(d0.euler_characteristic() == 2 && d0.number_of_boundary_loops() == 0);
+    std::vector<long double> before;
+    RF_CHECK(angle_sums(d0, d0.lengths(), before));
+    // refused: the flips stop at an edge that would need the loop
+    Itr off = d0;
+    std::vector<double> loff = d0.lengths();
+    const RF::Flip_result r_off = RF::flip_to_delaunay(off, loff, 0, RF::Flip_rule::EUCLIDEAN);
+    // allowed
+    Itr on = d0;
+    on.set_self_folded_triangles(true);
+    std::vector<double> lon = d0.lengths();
+    const RF::Flip_result r_on = RF::flip_to_delaunay(on, lon, 0, RF::Flip_rule::EUCLIDEAN);
+    RF_CHECK_MSG(r_on.status == Status::OK && RF::is_delaunay(on, lon), name + ": Delaunay with self-folded triangles, " + r_on.message);
+    RF_CHECK(connectivity_ok(on, name) && on.euler_characteristic() == 2);
+    std::vector<long double> after;
+    RF_CHECK_MSG(angle_sums(on, lon, after) && all_faces_strict_triangles(on, lon), name + ": every face a strict triangle");
+    double d = 0;
+    for(std::size_t v = 0; v < before.size(); ++v) d = std::max(d, double(std::fabs(after[v] - before[v])));
+    RF_CHECK_MSG(d < 1e-12, name + ": Euclidean flips keep every cone angle, " + std::to_string(d));
+    const std::size_t folded = on.number_of_self_folded_faces();
+    if(h >= 0.03) { // acute apices: the double is Delaunay already
+      RF_CHECK(r_on.flips == 0 && r_off.status == Status::OK && folded == 0);
+    } else {
+      RF_CHECK_MSG(folded == 2 && r_on.flips == 40, name + ": 40 flips and two self-folded faces, as the 500-digit script finds: " +
+                   std::to_string(r_on.flips) + ", " + std::to_string(folded));
+      RF_CHECK_MSG(r_off.status == Status::NOT_CONVERGED && r_off.message.find("self-folded") != std::string::npos,
+                   name + ": without them the flips stop with a message, " + r_off.message);
+    }
+    std::printf("  %s: %zu Euclidean flips, %zu self-folded faces; without them: %s\n", name.c_str(), r_on.flips, folded,
+                RF::status_name(r_off.status));
   }
 }
 
@@ -818,6 +948,34 @@ static void test_flow_with_flips()
     }
     RF_CHECK_MSG(dx <= 1e-12, "planar with flips: input edge lengths reproduced in the layout, " + std::to_string(dx));
   }
+  // (c) sharp cones: the Delaunay triangulation of the flat cone metric holds the cone in a
+  // self-folded triangle (angle below pi, one neighbour much closer than the others). Without
+  // them the flow stops on a non-Delaunay edge; with them (the default) it converges, and the
+  // layout cut through the cone's single edge is injective
+  {
+    RF::Polygon_soup soup;
+    RF_CHECK(RF::IO::read_polygon_soup(RICCI_FLOW_DATA_DIR "/nefertiti.off", soup) == Status::OK);
+    Itr itr;
+    RF_CHECK(bool(RF::make_intrinsic_triangulation(soup, itr)));
+    for(const std::pair<Index, double>& cone : { std::pair<Index, double>(150, 6.0), std::pair<Index, double>(175, 5.5) }) {
+      const Index v = itr.input_vertex(cone.first) == cone.first ? cone.first : Itr::null(); // nefertiti uses every vertex
+      RF_CHECK(v != Itr::null() && !itr.is_boundary_vertex(v));
+      RF::Flow_target t = RF::make_free_boundary_target(itr);
+      t.value[v] = cone.second;
+      const std::string tag = "nefertiti cone " + std::to_string(cone.second) + " at " + std::to_string(cone.first);
+      RF::Flow_settings s;
+      s.flips = true;
+      s.self_folded_triangles = false;
+      const RF::Parameterization_result refused = RF::ricci_flow_parameterization(itr, t, s, RF::Flow_callbacks());
+      RF_CHECK_MSG(refused.status == Status::TRIANGLE_INEQUALITY_VIOLATED, tag + " without self-folded triangles: fails cleanly, " + refused.message);
+      std::size_t events = 0;
+      const RF::Parameterization_result p = run_with_flips(itr, t, true, events);
+      RF_CHECK_MSG(p.status == Status::OK, tag + ": " + p.message);
+      RF_CHECK_MSG(p.triangulation.number_of_self_folded_faces() >= 1, tag + ": the final triangulation has a self-folded face");
+      RF_CHECK_MSG(p.cones.size() == 1 && !p.layout.per_vertex && p.layout.cut_edges >= 1, tag + ": the cone is cut");
+      if(p) check_flipped_result(tag, itr, t, p, events);
+    }
+  }
   // (b) meshes on which the fixed triangulation fails and the flips succeed
   std::vector<std::pair<std::string, std::string> > meshes;
   const std::string dir = ricci_flow_test::shared_meshes();
@@ -901,6 +1059,7 @@ int main()
   const auto t0 = std::chrono::steady_clock::now();
   test_predicate();
   test_flip_edge();
+  test_self_folded_delaunay();
   test_planar();
   test_parameters();
   test_corpus();

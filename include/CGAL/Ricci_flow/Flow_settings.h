@@ -69,6 +69,15 @@ struct Flow_settings
   /// `double_flip_sequence`, with its Euclidean suffix and Delaunay lengths where stuck edges
   /// remain), for the common subdivision (`compute_common_subdivision()`); named parameter `record_flips`
   bool record_flips = false;
+  /// with `flips`, on a surface whose flow never runs on the symmetric double (closed, or with
+  /// boundary and without `symmetric_double`): `true` (the default) lets the flips make
+  /// self-folded triangles (`Intrinsic_triangulation::is_self_folded_face()`), which the Delaunay
+  /// triangulation of a metric with a sharp cone (angle below pi, one neighbour much closer than
+  /// the others) needs; `false` refuses them, and such a metric stays on a non-Delaunay edge (the
+  /// behaviour before this setting existed). The double never makes them: its mirror vertices
+  /// would need a self-folded triangle that crosses the mirror, which its cut-back does not hold.
+  /// Named parameter `self_folded_triangles`
+  bool self_folded_triangles = true;
   /// intrinsic mollification (Sharp and Crane 2020) of inputs that are degenerate before any flow:
   /// with eps = `mollification` times the mean edge length, every edge length grows by
   /// delta = max(0, max over the corners of the faces of eps - (l_a + l_b - l_c)), the smallest

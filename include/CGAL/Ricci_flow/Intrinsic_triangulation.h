@@ -51,6 +51,14 @@ see `has_flips()`).
 <b>Flips.</b> `flip_edge(e)` turns an interior edge inside the quadrilateral of its two faces; face
 and edge indices are kept, only the connectivity changes.
 
+<b>Self-folded triangles.</b> A flip whose end point has degree 2 would leave that vertex with a
+single edge, inside a loop: a <em>self-folded triangle</em>, a face two of whose sides are the two
+halfedges of one edge (`is_self_folded_face()`). The Delaunay triangulation of a metric needs
+them around vertices of angle below pi that are much closer to one neighbour than to the others
+(a sharp cone). The halfedge arrays hold them as they are (the two halfedges of the inner edge
+are twins within the face), but algorithms that assume three distinct sides do not, so such flips
+are refused unless `set_self_folded_triangles(true)`; the setting is copied with the triangulation.
+
 The class does not keep a reference to the input; it never modifies it.
 */
 class Intrinsic_triangulation
@@ -285,7 +293,8 @@ public:
 
   \return false, and nothing changes, if `e` is a boundary edge, if its two halfedges lie in the
   same face, or if an end point of `e` is an interior vertex of degree 2 (the flip would leave it
-  with a single edge inside a face).
+  with a single edge inside a face) and `self_folded_triangles()` is false. With it, that flip
+  makes the face (k, k, j) self-folded, j inside the loop kk (the quad's k and l are one vertex).
   */
   bool flip_edge(Index e)
   {
@@ -293,7 +302,7 @@ public:
     const Index t = twin_[h];
     if(t == null() || face(h) == face(t)) return false;
     const Index hn = next(h), hp = prev(h), tn = next(t), tp = prev(t);
-    if(twin_[hn] == tp || twin_[hp] == tn) return false; // j resp. i has degree 2
+    if(!self_folded_ && (twin_[hn] == tp || twin_[hp] == tn)) return false; // j resp. i has degree 2
     const Index i = origin_[h], j = origin_[t], k = origin_[hp], l = origin_[tp];
 
     // the four sides move: hn (j->k) -> hp, hp (k->i) -> tn, tn (i->l) -> tp, tp (l->j) -> hn;
@@ -334,6 +343,28 @@ public:
 
   /// true once `flip_edge()` succeeded (until `build()` or `clear()`): `input_face()` is then meaningless
   bool has_flips() const { return has_flips_; }
+
+  /// lets `flip_edge()` make self-folded triangles (off by default; `build()`, `assign()` and
+  /// `clear()` keep the setting)
+  void set_self_folded_triangles(bool allowed) { self_folded_ = allowed; }
+  /// whether `flip_edge()` may make self-folded triangles
+  bool self_folded_triangles() const { return self_folded_; }
+  /// true iff two sides of face f are the two halfedges of one edge (f = (k, k, j), j of degree 1)
+  bool is_self_folded_face(Index f) const
+  {
+    for(int k = 0; k < 3; ++k) {
+      const Index t = twin_[3 * f + Index(k)];
+      if(t != null() && face(t) == f) return true;
+    }
+    return false;
+  }
+  /// the number of self-folded faces
+  std::size_t number_of_self_folded_faces() const
+  {
+    std::size_t n = 0;
+    for(Index f = 0; f < Index(number_of_faces()); ++f) n += is_self_folded_face(f) ? 1 : 0;
+    return n;
+  }
   /// @}
 
   /// \name Metric and correspondence
@@ -356,6 +387,7 @@ private:
   std::vector<Index> input_vertex_;      // per vertex
   std::vector<Index> input_face_;        // per face
   bool has_flips_ = false;
+  bool self_folded_ = false;
 };
 
 } // namespace Ricci_flow

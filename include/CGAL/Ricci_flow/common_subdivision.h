@@ -188,6 +188,7 @@ inline Status subdivision_impl(const Intrinsic_triangulation& t0, const Intrinsi
   // 1. replay the flips: connectivity, Ptolemy lengths of T0's metric, crossings
   Itr& t = out.t;
   t = t0;
+  t.set_self_folded_triangles(true); // the sequence may make them (a flow with sharp cones)
   std::vector<double>& lambda = out.ptolemy_lengths;
   lambda = t0.lengths();
   internal::Normal_coordinates nc;

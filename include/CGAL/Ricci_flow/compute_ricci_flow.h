@@ -383,6 +383,7 @@ Flow_settings flow_settings_from(const NamedParameters& np)
   s.thurston_radius_factor = choose_parameter(get_parameter(np, Ricci_flow::internal_np::thurston_radius_factor), 1.0);
   s.dynamic_flips = choose_parameter(get_parameter(np, Ricci_flow::internal_np::dynamic_flips), false);
   s.record_flips = choose_parameter(get_parameter(np, Ricci_flow::internal_np::record_flips), false);
+  s.self_folded_triangles = choose_parameter(get_parameter(np, Ricci_flow::internal_np::self_folded_triangles), true);
   return s;
 }
 
@@ -524,6 +525,7 @@ satisfy Gauss-Bonnet.
   \cgalParamNBegin{conformal_scheme} \cgalParamDescription{a `Conformal_scheme` (`Flow_settings::scheme`)} \cgalParamDefault{`Conformal_scheme::VERTEX_SCALING`} \cgalParamNEnd
   \cgalParamNBegin{dynamic_flips} \cgalParamDescription{`bool`: experimental, with `INVERSIVE_DISTANCE` or `VIRTUAL_RADIUS`: Delaunay flips at every evaluation with the new edge's eta from its current length (path-dependent, changes the conformal structure; `Flow_settings::dynamic_flips`)} \cgalParamDefault{`false`} \cgalParamNEnd
   \cgalParamNBegin{record_flips} \cgalParamDescription{`bool`: with `edge_flips`, record the flips (`Flow_settings::record_flips`) in the `Parameterization_result`, for its common subdivision with the input: `compute_common_subdivision(t0, result)` with `t0` rebuilt by `make_intrinsic_triangulation(tm, t0, corr, np)`} \cgalParamDefault{`false`} \cgalParamNEnd
+  \cgalParamNBegin{self_folded_triangles} \cgalParamDescription{`bool`: with `edge_flips` and without `symmetric_double`, the flips may make self-folded triangles, which the Delaunay triangulation of a metric with a sharp cone needs (`Flow_settings::self_folded_triangles`)} \cgalParamDefault{`true`} \cgalParamNEnd
   \cgalParamNBegin{thurston_radius_factor} \cgalParamDescription{`double` in [1, sqrt 2]: with `THURSTON`, the factor s of the initial radii (`Flow_settings::thurston_radius_factor`)} \cgalParamDefault{1} \cgalParamNEnd
   \cgalParamNBegin{mollification} \cgalParamDescription{`double` in [0, 1): intrinsic mollification relative to the mean edge length (`Flow_settings::mollification`)} \cgalParamDefault{0 (off)} \cgalParamNEnd
   \cgalParamNBegin{sparse_solver} \cgalParamDescription{a pointer to a `Sparse_symmetric_solver` (not owned) that factors the flow's matrices} \cgalParamDefault{a `Sparse_cholesky_solver` of the flow's own} \cgalParamNEnd

@@ -150,10 +150,11 @@ namespace internal {
 
 /// the first interior edge that is not Delaunay for `lengths` and cannot flip because an end point
 /// has degree 2 (its flip would leave that vertex inside a loop, a self-folded triangle, which
-/// `Intrinsic_triangulation` does not hold), or `null()`
+/// `itr.self_folded_triangles()` refuses), or `null()` (always when self-folded triangles are allowed)
 inline Intrinsic_triangulation::Index needs_self_folded_triangle(const Intrinsic_triangulation& itr, const std::vector<double>& lengths)
 {
   typedef Intrinsic_triangulation Itr;
+  if(itr.self_folded_triangles()) return Itr::null();
   for(Itr::Index e = 0; e < Itr::Index(itr.number_of_edges()); ++e) {
     if(itr.is_boundary_edge(e)) continue;
     const Itr::Index h = itr.edge_halfedge(e), t = itr.twin(h);
@@ -244,8 +245,8 @@ Flip_result flip_to_delaunay_impl(Intrinsic_triangulation& itr, std::vector<doub
     if(flips_in_pass == 0) {
       r.status = Status::NOT_CONVERGED;
       r.message = "edge " + std::to_string(first_bad) + " is not Delaunay and cannot be flipped" +
-                  std::string(rule == Flip_rule::EUCLIDEAN ? " (an end point of degree 2, or a non-convex quad)"
-                                                           : " (an end point of degree 2)");
+                  std::string(rule == Flip_rule::EUCLIDEAN ? " (an end point of degree 2 with self-folded triangles off, or a non-convex quad)"
+                                                           : " (an end point of degree 2, with self-folded triangles off)");
       return r;
     }
   }
@@ -277,7 +278,10 @@ then valid but not Delaunay.
 \return `Flip_result::status`: `OK` iff `is_delaunay(itr, lengths)` holds at the end;
 `INVALID_PARAMETER` if `lengths` has the wrong size or a length is not positive and finite
 (nothing is flipped); `NOT_CONVERGED` at the flip cap, or if a non-Delaunay edge cannot be flipped
-(an end point of degree 2, or for `Flip_rule::EUCLIDEAN` a face that is not a triangle).
+(an end point of degree 2 while `itr.self_folded_triangles()` is false, or for
+`Flip_rule::EUCLIDEAN` a face that is not a triangle). With self-folded triangles allowed, Ptolemy
+flips reach the Delaunay triangulation of every metric (Indermitte et al. 2001; Bobenko and
+Springborn 2007).
 `Flip_result::flips` counts the flips done.
 
 After a flip, `itr.input_face()` is meaningless (`itr.has_flips()`), and `itr.length()` is not

@@ -61,6 +61,7 @@ enum conformal_scheme_t { conformal_scheme };
 enum thurston_radius_factor_t { thurston_radius_factor };
 enum dynamic_flips_t { dynamic_flips };
 enum record_flips_t { record_flips };
+enum self_folded_triangles_t { self_folded_triangles };
 } // namespace internal_np
 /// \endcond
 

@@ -30,3 +30,4 @@ CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, conformal_scheme_t, con
 CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, thurston_radius_factor_t, thurston_radius_factor)
 CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, dynamic_flips_t, dynamic_flips)
 CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, record_flips_t, record_flips)
+CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, self_folded_triangles_t, self_folded_triangles)

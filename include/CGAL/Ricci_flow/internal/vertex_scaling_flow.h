@@ -99,6 +99,9 @@ public:
     may_double_ = false;
     if(flips_on_ && settings_.symmetric_double)
       for(Index v = 0; v < Index(nv) && !may_double_; ++v) may_double_ = W_.is_boundary_vertex(v);
+    // self-folded triangles where the flow stays on W's own surface (the double is a new
+    // triangulation, which refuses them)
+    W_.set_self_folded_triangles(flips_on_ && settings_.self_folded_triangles && !may_double_);
     if(settings_.mollification > 0) mollify(r);
     if(settings_.scheme != Conformal_scheme::VERTEX_SCALING) {
       // the conformal structure of the packing, from the (mollified) input lengths
