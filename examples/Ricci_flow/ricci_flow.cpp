@@ -131,6 +131,12 @@ const char* const usage_text =
   "                         boundary is measured through the edges that cross it. The report\n"
   "                         gives doubled, restoring_flips (edges that crossed the boundary at\n"
   "                         the end) and stuck_edges (non-Delaunay edges left by the symmetry)\n"
+  "  --self-folded on|off   with --flips on and --boundary-flips off: let the flips make\n"
+  "                         self-folded triangles (a vertex of degree 1 inside a loop), which the\n"
+  "                         Delaunay triangulation of a sharp cone (angle below 180 degrees)\n"
+  "                         needs (default on; off refuses them, and such a flow can stop on a\n"
+  "                         non-Delaunay edge). The report gives self_folded_faces (in the final\n"
+  "                         intrinsic triangulation)\n"
   "  --mollify EPS          intrinsic mollification of a degenerate input (zero-length edges,\n"
   "                         collinear triangles, which are refused otherwise): every edge length\n"
   "                         grows by the smallest delta that gives every triangle inequality a\n"
@@ -167,7 +173,7 @@ const char* const short_usage =
   "                  [--scale FILE] [--cones FILE]\n"
   "                  [--scheme vertex-scaling|thurston|tangential|inversive|virtual] [--solver newton|gradient]\n"
   "                  [--tolerance T] [--max-iterations N] [--time-step DT] [--max-seconds S]\n"
-  "                  [--flips on|off] [--boundary-flips on|off] [--dynamic-flips] [--subdivision] [--mollify EPS] [--repair]\n"
+  "                  [--flips on|off] [--boundary-flips on|off] [--self-folded on|off] [--dynamic-flips] [--subdivision] [--mollify EPS] [--repair]\n"
   "                  [--reject-unreferenced] [-o OUT.obj]\n"
   "                  [--report REPORT.json] [--quiet]\n"
   "       ricci_flow cap INPUT [--flow [EPS]] [-o OUT.obj] [--report R.json]\n"
@@ -198,6 +204,7 @@ struct Options
   bool subdivision = false;
   bool dynamic_flips = false;          // --dynamic-flips (inversive, virtual)
   bool boundary_flips = false;
+  bool self_folded = true;             // --self-folded on|off
   double mollify = 0;
   bool repair = false;
   bool reject_unreferenced = false;
@@ -296,6 +303,11 @@ bool parse_command_line(int argc, char** argv, Options& o)
       const std::string v = value();
       if(v != "on" && v != "off") throw Usage_error{"unknown --boundary-flips '" + v + "' (use on or off)"};
       o.boundary_flips = v == "on";
+    }
+    else if(name == "--self-folded") {
+      const std::string v = value();
+      if(v != "on" && v != "off") throw Usage_error{"unknown --self-folded '" + v + "' (use on or off)"};
+      o.self_folded = v == "on";
     }
     else if(name == "--mollify") {
       const std::string v = value();
@@ -592,6 +604,7 @@ struct Run_state
   std::size_t input_faces_flipped = 0;
   bool doubled = false;                // the flow ran on the symmetric double (--boundary-flips on)
   std::size_t restoring_flips = 0, stuck_edges = 0;
+  std::size_t self_folded_faces = 0;   // in the final intrinsic triangulation
   std::size_t cones = 0;
   std::string subdivision_path;        // set when --subdivision was written
   std::size_t subdivision_triangles = 0, subdivision_faces_flipped = 0;
@@ -640,6 +653,8 @@ std::string report_text(const Run_state& s)
   o.set("doubled", s.doubled);
   o.set("restoring_flips", s.restoring_flips);
   o.set("stuck_edges", s.stuck_edges);
+  o.set("self_folded_triangles", s.options.self_folded);
+  o.set("self_folded_faces", s.self_folded_faces);
   o.set("mollified_edges", s.flow.mollified_edges);
   o.set("mollification_delta", s.flow.mollification_delta);
   o.set("max_curvature_error", s.flow.max_curvature_error); // NaN (not computed) -> null
@@ -850,6 +865,7 @@ int run_disk(Run_state& s)
   settings.record_flips = o.subdivision;
   settings.mollification = o.mollify;
   settings.symmetric_double = o.boundary_flips;
+  settings.self_folded_triangles = o.self_folded;
   settings.time_step = o.time_step;
   RF::Flow_callbacks callbacks;
   bool printed_progress = false;
@@ -882,6 +898,7 @@ int run_disk(Run_state& s)
   s.doubled = pr.symmetric_double;
   s.restoring_flips = pr.restoring_flips;
   s.stuck_edges = pr.stuck_edges;
+  s.self_folded_faces = pr.triangulation.number_of_self_folded_faces();
   if(pr.flow.status == RF::Status::OK && pr.input_corner_uv.size() == itr.number_of_halfedges()) {
     s.layout_done = true;
     s.layout = pr.layout;

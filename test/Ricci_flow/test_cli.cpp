@@ -1102,6 +1102,45 @@ void test_cones(const Mesh& nef)
     RF_CHECK(num_of(j, "max_curvature_error") <= 1e-10);
   }
 
+  // a sharp cone (curvature 6, an angle of 16 degrees) at vertex 150: the Delaunay triangulation
+  // of its metric holds it in a self-folded triangle (--self-folded on, the default); with
+  // --self-folded off the flips stop on a non-Delaunay edge, and the message says so (--flips on:
+  // this part of the suite runs without flips unless asked)
+  {
+    write_bytes(tmp("sharp.txt"), "150 6.0\n");
+    const Run rs = run({"disk", nefertiti, "--cones", tmp("sharp.txt"), "--flips", "on", "--quiet", "-o", tmp("sharp/map.obj")});
+    RF_CHECK_MSG(rs.exited && rs.code == 0, "sharp cone: " + describe(rs));
+    bool okj = false;
+    const Json js = load_report(tmp("sharp/map_report.json"), okj, "sharp cone");
+    if(okj) {
+      const Json* sf = js.get("self_folded_triangles");
+      const Json* inj = js.get("layout_injective");
+      RF_CHECK_MSG(sf && sf->type == Json::BOOL && sf->boolean && num_of(js, "self_folded_faces") == 1 && inj && inj->type == Json::BOOL &&
+                   inj->boolean && num_of(js, "max_curvature_error") <= 1e-10 && num_of(js, "input_faces_flipped") == 0,
+                   "sharp cone: OK with one self-folded face, injective, no input face folds");
+    }
+    const Obj o = read_obj(tmp("sharp/map.obj"));
+    if(o.ft.size() == nef.faces.size()) { // the input faces' uv angles at the cone sum to its angle
+      double sum = 0;
+      for(std::size_t f = 0; f < nef.faces.size(); ++f)
+        for(int k = 0; k < 3; ++k)
+          if(nef.faces[f][std::size_t(k)] == 150)
+            sum += uv_angle(o.vt[o.ft[f][std::size_t(k)]], o.vt[o.ft[f][std::size_t((k + 1) % 3)]], o.vt[o.ft[f][std::size_t((k + 2) % 3)]]);
+      RF_CHECK_MSG(std::abs(sum - (2 * pi - 6.0)) < 1e-8, "sharp cone: angle sum in the OBJ " + num(sum));
+    } else RF_CHECK_MSG(false, "sharp cone: per-corner uvs");
+    const Run ro = run({"disk", nefertiti, "--cones", tmp("sharp.txt"), "--flips", "on", "--self-folded", "off", "--quiet", "-o", tmp("sharp_off/map.obj")});
+    RF_CHECK_MSG(ro.exited && ro.code == 1, "sharp cone, --self-folded off: exit 1, " + describe(ro));
+    const Json jo = load_report(tmp("sharp_off/map_report.json"), okj, "sharp cone off");
+    if(okj) {
+      const Json* sf = jo.get("self_folded_triangles");
+      RF_CHECK_MSG(str_of(jo, "status") == "TRIANGLE_INEQUALITY_VIOLATED" && sf && sf->type == Json::BOOL && !sf->boolean &&
+                   str_of(jo, "message").find("self-folded triangles off") != std::string::npos,
+                   "sharp cone, --self-folded off: a clear status naming the refused flip: " + str_of(jo, "message"));
+    }
+    const Run ru = run({"disk", nefertiti, "--self-folded", "maybe"});
+    RF_CHECK_MSG(ru.exited && ru.code == 2, "--self-folded maybe: a usage error");
+  }
+
   // cones file errors
   std::size_t boundary_vertex = 0;
   {

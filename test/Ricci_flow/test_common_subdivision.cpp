@@ -1182,6 +1182,101 @@ static void test_prefix_flow(const std::string& name)
   RF_CHECK(cs.max_projective_map_error < 1e-8 && cs.max_correspondence_error < 1e-9); // long sliver strips unfolded
 }
 
+// =============================================================================================
+// (f) self-folded triangles in the flip sequence
+
+/// random Ptolemy flips that go through self-folded triangles (a vertex of degree 1 inside a
+/// loop), then Delaunay flips of a scaled metric: the invariants of (d) and the strips of (c);
+/// and a flow with a sharp cone whose final triangulation holds the cone in a self-folded face,
+/// its subdivision tiling the input, the final faces and the cut layout
+static void test_self_folded()
+{
+  std::mt19937 rng(29);
+  std::vector<P2> pts;
+  std::vector<std::array<std::size_t, 3> > tris;
+  grid(10, rng, 0.4, pts, tris);
+  for(int closed = 0; closed < 2; ++closed) {
+    const Itr t0 = grid_triangulation(pts, tris, 10, closed != 0);
+    const std::string name = std::string(closed ? "closed double" : "grid") + " with self-folded flips";
+    Itr t = t0;
+    t.set_self_folded_triangles(true);
+    std::vector<double> lam = t0.lengths();
+    std::vector<Index> seq;
+    std::size_t seen = 0;
+    std::uniform_int_distribution<Index> pick(0, Index(t.number_of_edges() - 1));
+    for(int it = 0; it < 3000; ++it) {
+      const Index e = pick(rng);
+      if(!RF::flip_edge(t, lam, e, RF::Flip_rule::PTOLEMY)) continue;
+      seq.push_back(e);
+      seen += t.number_of_self_folded_faces();
+    }
+    delaunay_flips(t, lam, seq);
+    RF_CHECK(RF::is_delaunay(t, lam));
+    std::uniform_real_distribution<double> uu(-0.7, 0.7);
+    std::vector<double> u(t.number_of_vertices());
+    for(double& x : u) x = uu(rng);
+    std::vector<double> fl(lam.size());
+    for(Index e = 0; e < Index(lam.size()); ++e) {
+      const Index h = t.edge_halfedge(e);
+      fl[e] = lam[e] * std::exp(0.5 * (u[t.origin(h)] + u[t.target(h)]));
+    }
+    delaunay_flips(t, fl, seq);
+    RF::Common_subdivision cs;
+    std::string msg;
+    RF_CHECK_MSG(RF::compute_common_subdivision(t0, seq, fl, cs, &msg) == Status::OK, name + ": " + msg);
+    RF_CHECK_MSG(seen > 0, name + ": the sequence goes through self-folded faces (" + std::to_string(seen) + " face-steps)");
+    std::cout << name << ": " << seq.size() << " flips, " << seen << " self-folded face-steps, " << cs.t.number_of_self_folded_faces()
+              << " at the end, " << cs.polygons.size() << " polygons\n";
+    RF_CHECK(cs.max_scale_factor_spread < 1e-12);
+    check_invariants(name, t0, cs, fl, true);
+    check_strips(name, t0, cs, 60, 1e-12);
+  }
+  // a flow: nefertiti with a cone of angle 2 pi - 6 (16 degrees) at input vertex 150
+  RF::Polygon_soup soup;
+  RF_CHECK(RF::IO::read_polygon_soup(RICCI_FLOW_DATA_DIR "/nefertiti.off", soup) == Status::OK);
+  Itr t0;
+  RF_CHECK(bool(RF::make_intrinsic_triangulation(soup, t0)));
+  RF::Flow_settings settings;
+  settings.flips = true;
+  settings.record_flips = true;
+  RF::Flow_target target = RF::make_free_boundary_target(t0);
+  target.value[150] = 6.0;
+  std::vector<double> u;
+  RF::Flow_geometry geometry;
+  const RF::Flow_result r = RF::compute_ricci_flow(t0, target, u, settings, RF::Flow_callbacks(), nullptr, &geometry);
+  RF_CHECK_MSG(r.status == Status::OK, r.message);
+  if(r.status != Status::OK) return;
+  RF_CHECK_MSG(geometry.triangulation.number_of_self_folded_faces() == 1, "sharp cone: the final triangulation has a self-folded face");
+  RF::Common_subdivision cs;
+  std::string msg;
+  RF_CHECK_MSG(RF::compute_common_subdivision(t0, geometry.flip_sequence, geometry.lengths, cs, &msg, geometry.euclidean_flips) == Status::OK, msg);
+  // (with a Euclidean prefix the crossings of a T edge are not numbered along it: as test_prefix_flow)
+  const Invariant_report ir = check_invariants("sharp cone flow", t0, cs, geometry.lengths, true, false);
+  // the layout, cut from the cone to the boundary (through its single edge), and the pieces in it
+  const std::vector<char> cut = RF::cut_cones_to_boundary(geometry.triangulation, geometry.lengths, { Index(150) });
+  std::vector<std::array<double, 2> > corner_uv;
+  const auto lr = RF::layout_planar(geometry.triangulation, geometry.lengths, corner_uv, cut);
+  RF_CHECK_MSG(lr.status == Status::OK && lr.injective, "sharp cone flow: injective cut layout, " + lr.message);
+  const auto puv = RF::subdivision_polygon_uv(cs, corner_uv);
+  std::size_t negative = 0;
+  double area = 0, area_t = 0;
+  for(std::size_t p = 0; p < puv.size(); ++p) {
+    const std::size_t n = puv[p].size();
+    double a = 0;
+    for(std::size_t c = 0; c < n; ++c) a += 0.5 * (puv[p][c][0] * puv[p][(c + 1) % n][1] - puv[p][(c + 1) % n][0] * puv[p][c][1]);
+    if(!(a > 0)) ++negative;
+    area += a;
+  }
+  for(Index f = 0; f < Index(geometry.triangulation.number_of_faces()); ++f) {
+    const auto& A = corner_uv[3 * f]; const auto& B = corner_uv[3 * f + 1]; const auto& C = corner_uv[3 * f + 2];
+    area_t += 0.5 * ((B[0] - A[0]) * (C[1] - A[1]) - (C[0] - A[0]) * (B[1] - A[1]));
+  }
+  RF_CHECK_MSG(negative == 0 && std::fabs(area - area_t) <= 1e-12 * area_t,
+               "sharp cone flow: the pieces are positive in the layout and tile it, " + std::to_string(negative) + " not positive");
+  std::cout << "sharp cone flow: " << geometry.flip_sequence.size() << " flips, " << cs.polygons.size() << " polygons, "
+            << ir.nonconvex0 << " / " << ir.nonconvex1 << " non-convex corners\n";
+}
+
 int main()
 {
   const auto t0 = std::chrono::steady_clock::now();
@@ -1195,6 +1290,7 @@ int main()
   test_suffix_planar_moebius();
   test_prefix_general();
   test_prefix_flow();
+  test_self_folded();
   std::cout << "time " << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n";
   return ricci_flow_test::finish();
 }

@@ -930,7 +930,9 @@ private:
       if(seconds() > settings_.max_seconds) return finish(r, Status::TIME_LIMIT_REACHED, "", u);
       if(blocked >= 5)
         return finish(r, Status::TRIANGLE_INEQUALITY_VIOLATED,
-                      " (5 consecutive Newton steps were cut below 1e-3 by faces about to degenerate)", u);
+                      " (5 consecutive Newton steps were cut below 1e-3 by faces about to degenerate" +
+                      (flip_message_.empty() ? std::string() : "; the last step's trial points stopped flipping: " + flip_message_) + ")", u);
+      flip_message_.clear(); // (set again by the flips of this step's trial points, if they fail)
       assemble_operator(newton_shift_, 1.0);
       fresh_ = false;
       if(need_factor) {
@@ -1091,9 +1093,11 @@ private:
     if(s != Status::OK && s != Status::INTERRUPTED && s != Status::TIME_LIMIT_REACHED && flips_on_ && !packing_on_) {
       const Index e = needs_self_folded_triangle(W_, metric_->lengths());
       if(e != Intrinsic_triangulation::null())
-        r.message += " (the Delaunay triangulation of this metric needs a self-folded triangle, a vertex of degree 1 inside a loop, "
-                     "which an intrinsic triangulation does not hold: edge " + std::to_string(e) + " is not Delaunay and an end point "
-                     "of it has degree 2; see the manual's limits, self-folded triangles)";
+        r.message += " (the Delaunay triangulation of this metric needs a self-folded triangle, a vertex of degree 1 inside a loop, " +
+                     std::string(may_double_ ? "which flows with flips across the boundary (the symmetric double) do not make"
+                                             : "which Flow_settings::self_folded_triangles = false refuses") +
+                     ": edge " + std::to_string(e) + " is not Delaunay and an end point of it has degree 2; see the manual's limits, "
+                     "self-folded triangles)";
     }
     const Index bad = metric_->first_invalid_face() != Intrinsic_triangulation::null() ? metric_->first_invalid_face() : bad_face_;
     if(s == Status::TRIANGLE_INEQUALITY_VIOLATED && bad != Intrinsic_triangulation::null()) {
