@@ -27,6 +27,7 @@
 //      sequence of the bundled nefertiti, frame by frame (include/deformation_tests.h).
 
 #include <CGAL/Ricci_flow/convex_cap_embedding.h>
+#include <CGAL/Ricci_flow/flip_to_delaunay.h>
 #include <CGAL/Ricci_flow/make_intrinsic_triangulation.h>
 #include <CGAL/Ricci_flow/IO/read_polygon_soup.h>
 
@@ -534,6 +535,47 @@ static void test_scrambled_triangulation()
   RF_CHECK(same_edges);
 }
 
+/// a sharp pyramid (apex j at height 6 over a regular octagon of radius 1; a flat vertex k on the
+/// ridge from j to b0, 5 % of the way down): the intrinsic Delaunay triangulation of its metric
+/// holds the apex in a self-folded triangle (j has angle 1.0 and k is 20 times nearer than its
+/// other neighbours). The embedding unfolds it by a Euclidean flip of the loop and reconstructs the
+/// pyramid, as from the original triangulation
+static void test_self_folded_input()
+{
+  Cap_mesh c;
+  const std::size_t m = 8;
+  c.H = 6;
+  c.boundary = m;
+  for(std::size_t i = 0; i < m; ++i) c.points.push_back({{std::cos(2 * PI * double(i) / double(m)), std::sin(2 * PI * double(i) / double(m)), 0.0}});
+  const std::size_t j = m, k = m + 1;
+  c.points.push_back({{0.0, 0.0, c.H}});
+  const double t = 0.05;
+  c.points.push_back({{t * c.points[0][0], t * c.points[0][1], (1 - t) * c.H}});
+  for(std::size_t i = 1; i + 1 < m; ++i) c.triangles.push_back({{i, i + 1, j}});
+  c.triangles.push_back({{m - 1, 0, k}}); c.triangles.push_back({{m - 1, k, j}});
+  c.triangles.push_back({{0, 1, k}}); c.triangles.push_back({{k, 1, j}});
+  Itr itr;
+  RF_CHECK(build_itr(c, itr));
+  Itr folded = itr;
+  folded.set_self_folded_triangles(true);
+  std::vector<double> fl = itr.lengths();
+  const RF::Flip_result fr = RF::flip_to_delaunay(folded, fl, 0, RF::Flip_rule::EUCLIDEAN);
+  RF_CHECK_MSG(fr.status == Status::OK && folded.number_of_self_folded_faces() == 1,
+               "sharp pyramid: its Delaunay triangulation has a self-folded face, " + std::to_string(folded.number_of_self_folded_faces()));
+  const RF::Cap_result a = RF::convex_cap_embedding(itr, itr.lengths());
+  const RF::Cap_result b = RF::convex_cap_embedding(folded, fl);
+  RF_CHECK_MSG(a.status == Status::OK && b.status == Status::OK, "sharp pyramid: " + a.message + " / " + b.message);
+  if(a.status != Status::OK || b.status != Status::OK) return;
+  RF_CHECK(b.triangulation.number_of_self_folded_faces() == 0 && !b.triangulation.self_folded_triangles());
+  const Cap_errors ea = compare(c, itr, itr.lengths(), a), eb = compare(c, folded, fl, b);
+  std::printf("sharp pyramid: %zu Delaunay flips, self-folded input: %s, %zu Newton, height err %.2e H, planar %.2e "
+              "(original triangulation: %.2e, %.2e)\n", fr.flips, RF::status_name(b.status), b.iterations, eb.height, eb.planar, ea.height, ea.planar);
+  RF_CHECK(ea.height <= 1e-8 && ea.planar <= 1e-8);
+  // (the Delaunay edges are geodesics over the ridges, not straight: the cap's own edges are checked)
+  RF_CHECK_MSG(eb.height <= 1e-8 && eb.planar <= 1e-8 && b.max_relative_length_error <= 1e-10,
+               "sharp pyramid: reconstructed from the self-folded triangulation");
+}
+
 static void test_warm_start_and_gradient_ascent()
 {
   const Cap_mesh c = make_paraboloid_cap(120, 1.2, 1.0, 0.6, 21);
@@ -944,6 +986,7 @@ int main()
   run_reconstruction("ellipse 10k", 10000, 1.5, 1.0, 0.8, 6, 30);
   test_start_raise();
   test_scrambled_triangulation();
+  test_self_folded_input();
   test_warm_start_and_gradient_ascent();
   test_refusals();
   test_overhang();

@@ -708,7 +708,13 @@ The input is not modified; the flips are done on a copy, returned in `Cap_result
 \param settings the parameters
 */
 inline Cap_result convex_cap_embedding(const Intrinsic_triangulation& itr, const std::vector<double>& lengths,
-                                       const Cap_settings& settings = Cap_settings())
+                                       const Cap_settings& settings = Cap_settings());
+
+namespace internal {
+
+/// `convex_cap_embedding()` on a triangulation without self-folded faces
+inline Cap_result convex_cap_embedding_impl(const Intrinsic_triangulation& itr, const std::vector<double>& lengths,
+                                            const Cap_settings& settings)
 {
   typedef Intrinsic_triangulation Itr;
   typedef Itr::Index Index;
@@ -1012,6 +1018,43 @@ inline Cap_result convex_cap_embedding(const Intrinsic_triangulation& itr, const
   } catch(const std::bad_alloc&) {
     return fail(Status::OUT_OF_MEMORY, "");
   }
+}
+
+} // namespace internal
+
+/// A self-folded face (a vertex of degree 1 inside a loop, which a flow with
+/// `Flow_settings::self_folded_triangles` may leave) cannot be a face of a cap: the two corners at
+/// the loop's base would be one point in space. Such faces are first unfolded by a Euclidean flip
+/// of their loop (the metric is kept), on the copy that the embedding flips anyway, and the
+/// embedding's own flips make no new ones. `Status::INVALID_PARAMETER` if a loop's quad is not
+/// convex, so that it cannot flip.
+inline Cap_result convex_cap_embedding(const Intrinsic_triangulation& itr, const std::vector<double>& lengths,
+                                       const Cap_settings& settings)
+{
+  typedef Intrinsic_triangulation::Index Index;
+  bool valid = lengths.size() == itr.number_of_edges();
+  for(std::size_t e = 0; valid && e < lengths.size(); ++e) valid = lengths[e] > 0 && std::isfinite(lengths[e]);
+  if(!valid || (!itr.self_folded_triangles() && itr.number_of_self_folded_faces() == 0))
+    return internal::convex_cap_embedding_impl(itr, lengths, settings); // (which refuses invalid lengths)
+  Intrinsic_triangulation tri = itr;
+  tri.set_self_folded_triangles(false);
+  std::vector<double> len = lengths;
+  for(Index f = 0; f < Index(tri.number_of_faces()); ++f) {
+    if(!tri.is_self_folded_face(f)) continue;
+    Index loop = Intrinsic_triangulation::null();
+    for(int k = 0; k < 3; ++k) {
+      const Index h = 3 * f + Index(k), t = tri.twin(h);
+      if(t == Intrinsic_triangulation::null() || Intrinsic_triangulation::face(t) != f) loop = tri.edge(h);
+    }
+    if(loop == Intrinsic_triangulation::null() || tri.is_boundary_edge(loop) || !flip_edge(tri, len, loop, Flip_rule::EUCLIDEAN)) {
+      Cap_result r;
+      r.status = Status::INVALID_PARAMETER;
+      r.message = std::string(status_message(r.status)) + " (face " + std::to_string(f) +
+                  " is self-folded, a vertex of degree 1 inside a loop, and its loop cannot be flipped away: the quad of the loop is not convex)";
+      return r;
+    }
+  }
+  return internal::convex_cap_embedding_impl(tri, len, settings);
 }
 
 /*!
