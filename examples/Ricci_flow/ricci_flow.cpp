@@ -136,7 +136,7 @@ const char* const usage_text =
   "                         Delaunay triangulation of a sharp cone (angle below 180 degrees)\n"
   "                         needs (default on; off refuses them, and such a flow can stop on a\n"
   "                         non-Delaunay edge). The report gives self_folded_faces (in the final\n"
-  "                         intrinsic triangulation)\n"
+  "                         intrinsic triangulation) and self_folded_flips (the flips that made one)\n"
   "  --mollify EPS          intrinsic mollification of a degenerate input (zero-length edges,\n"
   "                         collinear triangles, which are refused otherwise): every edge length\n"
   "                         grows by the smallest delta that gives every triangle inequality a\n"
@@ -655,6 +655,7 @@ std::string report_text(const Run_state& s)
   o.set("stuck_edges", s.stuck_edges);
   o.set("self_folded_triangles", s.options.self_folded);
   o.set("self_folded_faces", s.self_folded_faces);
+  o.set("self_folded_flips", s.flow.self_folded_flips);
   o.set("mollified_edges", s.flow.mollified_edges);
   o.set("mollification_delta", s.flow.mollification_delta);
   o.set("max_curvature_error", s.flow.max_curvature_error); // NaN (not computed) -> null

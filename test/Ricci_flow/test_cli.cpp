@@ -1116,7 +1116,7 @@ void test_cones(const Mesh& nef)
       const Json* sf = js.get("self_folded_triangles");
       const Json* inj = js.get("layout_injective");
       RF_CHECK_MSG(sf && sf->type == Json::BOOL && sf->boolean && num_of(js, "self_folded_faces") == 1 && inj && inj->type == Json::BOOL &&
-                   inj->boolean && num_of(js, "max_curvature_error") <= 1e-10 && num_of(js, "input_faces_flipped") == 0,
+                   inj->boolean && num_of(js, "max_curvature_error") <= 1e-10 && num_of(js, "input_faces_flipped") == 0 && num_of(js, "self_folded_flips") >= 1,
                    "sharp cone: OK with one self-folded face, injective, no input face folds");
     }
     const Obj o = read_obj(tmp("sharp/map.obj"));

@@ -901,8 +901,8 @@ static void check_flipped_result(const std::string& tag, const Itr& input, const
   }
   RF_CHECK_MSG(corners, tag + ": input corners take their vertex's position in the intrinsic layout");
   RF_CHECK_MSG(p.input_faces_flipped <= input.number_of_faces(), tag + ": input_faces_flipped counted");
-  std::printf("  %s: OK, %zu Newton, %zu flips, error %.2e, %.3f s, %zu input faces fold\n", tag.c_str(), p.flow.iterations,
-              p.flow.flips, p.flow.max_curvature_error, p.flow.seconds, p.input_faces_flipped);
+  std::printf("  %s: OK, %zu Newton, %zu flips (%zu made a self-folded triangle), error %.2e, %.3f s, %zu input faces fold\n", tag.c_str(), p.flow.iterations,
+              p.flow.flips, p.flow.self_folded_flips, p.flow.max_curvature_error, p.flow.seconds, p.input_faces_flipped);
 }
 
 static RF::Parameterization_result run_with_flips(const Itr& itr, const RF::Flow_target& t, bool flips, std::size_t& events)
@@ -971,7 +971,8 @@ static void test_flow_with_flips()
       std::size_t events = 0;
       const RF::Parameterization_result p = run_with_flips(itr, t, true, events);
       RF_CHECK_MSG(p.status == Status::OK, tag + ": " + p.message);
-      RF_CHECK_MSG(p.triangulation.number_of_self_folded_faces() >= 1, tag + ": the final triangulation has a self-folded face");
+      RF_CHECK_MSG(p.triangulation.number_of_self_folded_faces() >= 1 && p.flow.self_folded_flips >= 1 && refused.flow.self_folded_flips == 0,
+                   tag + ": the final triangulation has a self-folded face, " + std::to_string(p.flow.self_folded_flips) + " flips made one");
       RF_CHECK_MSG(p.cones.size() == 1 && !p.layout.per_vertex && p.layout.cut_edges >= 1, tag + ": the cone is cut");
       if(p) check_flipped_result(tag, itr, t, p, events);
     }

@@ -43,6 +43,9 @@ struct Flow_result
   /// intrinsic Delaunay triangulation of the input metric, then the Ptolemy flips to the Delaunay
   /// triangulation of the metric at every evaluation, line-search trial points included
   std::size_t flips = 0;
+  /// the flips among `flips` that made a self-folded triangle (`Flow_settings::self_folded_triangles`;
+  /// a vertex of degree 1 inside a loop), line-search trial points included
+  std::size_t self_folded_flips = 0;
   std::size_t mollified_edges = 0;     ///< edges whose length the intrinsic mollification changed (`Flow_settings::mollification`)
   double mollification_delta = 0;      ///< the length added to every edge by the mollification (0: none)
   /// Thurston's circle packing: the edges whose intersection angle Phi, from the cosine law of the

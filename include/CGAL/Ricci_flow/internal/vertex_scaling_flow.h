@@ -366,6 +366,12 @@ private:
   {
     ever_flipped_[e] = 1;
     ++flips_;
+    if(W_.self_folded_triangles()) {
+      const Index h = W_.edge_halfedge(e);
+      if(W_.origin(h) == W_.target(h) && (W_.is_self_folded_face(Intrinsic_triangulation::face(h)) ||
+                                          W_.is_self_folded_face(Intrinsic_triangulation::face(W_.twin(h)))))
+        ++self_folded_flips_;
+    }
     if(settings_.record_flips) (doubled_ ? double_log_ : flip_log_).push_back(e);
     if(may_double_ && !doubled_) disk_flips_.push_back(e);
     report_flip(W_, e, euclidean);
@@ -1110,6 +1116,7 @@ private:
                      "may: Flow_settings::symmetric_double, --boundary-flips on)";
     }
     r.flips = flips_;
+    r.self_folded_flips = self_folded_flips_;
     // the Delaunay metric of a double with stuck edges, before W goes back to its symmetric connectivity
     final_stuck_flips_ = stuck_flips_;
     final_delaunay_lengths_.clear();
@@ -1227,6 +1234,7 @@ private:
   std::vector<Index> stuck_edges_;        // the edges of W that the last symmetric flips left stuck
   std::vector<Index> pattern_origins_;    // W's halfedge origins when the pattern was built
   std::string flip_message_;
+  std::size_t self_folded_flips_ = 0;       // flips that made a self-folded triangle
   Eval last_eval_ = Eval::OK;
   Flow_result* r_ = nullptr;
   Flow_geometry geometry_;
