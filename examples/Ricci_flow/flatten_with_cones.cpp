@@ -10,9 +10,14 @@
 // The cones are chosen deterministically: the interior vertices nearest to the four points at
 // 30 % and 70 % of the bounding box along its two longest axes (at mid-height of the third).
 //
+// Then a sharp cone: the first cone alone, of curvature 6 (an angle of 16 degrees), with intrinsic
+// Delaunay flips. The Delaunay triangulation of that metric holds the cone in a self-folded
+// triangle (its single edge inside a loop), which the flips make (Flow_settings::
+// self_folded_triangles, on by default); without them the flow stops on a non-Delaunay edge.
+//
 // Usage: flatten_with_cones [mesh.off]      (default: data/nefertiti.off)
-// Output: flatten_with_cones.obj in the current directory (per-corner uvs: f v/vt with one vt
-//         per face corner).
+// Output: flatten_with_cones.obj and flatten_with_sharp_cone.obj in the current directory
+//         (per-corner uvs: f v/vt with one vt per face corner).
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -110,32 +115,53 @@ int main(int argc, char* argv[])
             << (result.layout.per_vertex ? "yes" : "no") << std::endl;
 
   // Per-corner OBJ: one vt per face corner, corner h being target(h) in face(h).
-  std::vector<std::array<double, 3> > points;
-  for(vertex_descriptor v : vertices(mesh))
-    points.push_back({{ mesh.point(v).x(), mesh.point(v).y(), mesh.point(v).z() }});
-  std::vector<std::array<double, 2> > uvs;
-  std::vector<std::array<std::size_t, 3> > triangles, triangle_uvs;
-  for(Mesh::Face_index f : faces(mesh))
-  {
-    std::array<std::size_t, 3> t, tuv;
-    std::size_t k = 0;
-    for(halfedge_descriptor h : halfedges_around_face(halfedge(f, mesh), mesh))
+  auto write_obj = [&](const std::string& out, const std::string& comment) {
+    std::vector<std::array<double, 3> > points;
+    for(vertex_descriptor v : vertices(mesh))
+      points.push_back({{ mesh.point(v).x(), mesh.point(v).y(), mesh.point(v).z() }});
+    std::vector<std::array<double, 2> > uvs;
+    std::vector<std::array<std::size_t, 3> > triangles, triangle_uvs;
+    for(Mesh::Face_index f : faces(mesh))
     {
-      t[k] = std::size_t(target(h, mesh));
-      tuv[k] = uvs.size();
-      uvs.push_back({{ get(corner_uv, h).x(), get(corner_uv, h).y() }});
-      ++k;
+      std::array<std::size_t, 3> t, tuv;
+      std::size_t k = 0;
+      for(halfedge_descriptor h : halfedges_around_face(halfedge(f, mesh), mesh))
+      {
+        t[k] = std::size_t(target(h, mesh));
+        tuv[k] = uvs.size();
+        uvs.push_back({{ get(corner_uv, h).x(), get(corner_uv, h).y() }});
+        ++k;
+      }
+      triangles.push_back(t);
+      triangle_uvs.push_back(tuv);
     }
-    triangles.push_back(t);
-    triangle_uvs.push_back(tuv);
-  }
-  const std::string out = "flatten_with_cones.obj";
-  if(RF::IO::write_textured_obj(out, points, triangles, uvs, triangle_uvs,
-                                "flat conformal map with four cones (pi/2) of " + filename) != RF::Status::OK)
-  {
-    std::cerr << "Error: cannot write " << out << std::endl;
+    if(RF::IO::write_textured_obj(out, points, triangles, uvs, triangle_uvs, comment + " of " + filename) != RF::Status::OK)
+    {
+      std::cerr << "Error: cannot write " << out << std::endl;
+      return false;
+    }
+    std::cout << "wrote " << out << std::endl;
+    return true;
+  };
+  if(!write_obj("flatten_with_cones.obj", "flat conformal map with four cones (pi/2)"))
     return 1;
-  }
-  std::cout << "wrote " << out << std::endl;
+
+  // A sharp cone: the first cone only, curvature 6 (angle 2 pi - 6, 16 degrees), with flips.
+  for(std::size_t c = 1; c < cones.size(); ++c)
+    put(k_target, cones[c], 0.);
+  put(k_target, cones[0], 6.0);
+  const RF::Parameterization_result sharp =
+    RF::ricci_flow_parameterization(mesh, RF::parameters::target_curvature_map(k_target)
+                                                         .edge_flips(true)
+                                                         .halfedge_uv_map(corner_uv));
+  std::cout << "sharp cone at vertex " << std::size_t(cones[0]) << " (curvature 6): " << RF::status_name(sharp.status)
+            << ", Newton iterations: " << sharp.flow.iterations << ", flips: " << sharp.flow.flips
+            << " (" << sharp.flow.self_folded_flips << " made a self-folded triangle), self-folded faces at the end: "
+            << sharp.triangulation.number_of_self_folded_faces() << ", max |k - k_target|: " << sharp.flow.max_curvature_error
+            << ", layout injective = " << (sharp.layout.injective ? "yes" : "no") << std::endl;
+  if(!sharp)
+    return 1;
+  if(!write_obj("flatten_with_sharp_cone.obj", "flat conformal map with one sharp cone (curvature 6)"))
+    return 1;
   return 0;
 }
