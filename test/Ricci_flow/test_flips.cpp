@@ -14,6 +14,7 @@
 
 #include <CGAL/Ricci_flow/flip_to_delaunay.h>
 #include <CGAL/Ricci_flow/ricci_flow_parameterization.h>
+#include <CGAL/Ricci_flow/compute_ricci_flow.h>
 #include <CGAL/Ricci_flow/make_intrinsic_triangulation.h>
 #include <CGAL/Ricci_flow/IO/read_polygon_soup.h>
 
@@ -1003,6 +1004,64 @@ static void test_flow_with_flips()
   }
 }
 
+/// the double of a triangle (3 vertices, 2 faces, every vertex of degree 2): with cone curvatures
+/// 2 pi - 2 alpha_i the flat metric is the double of the triangle of angles alpha_i (a
+/// three-punctured sphere has one conformal structure), whatever the input lengths. With an
+/// obtuse alpha_C its Delaunay triangulation is the loop CC around A and B (twice the height on
+/// AB) and two self-folded faces; the lengths against the law of sines: BC / AC = sin alpha_A /
+/// sin alpha_B, CC / AC = 2 sin alpha_A
+static void test_flow_to_triangle_double()
+{
+  const double alpha[3] = { 0.3, 0.5, PI - 0.8 }; // A, B, C
+  std::vector<std::array<std::size_t, 3> > tris = { { { 0, 1, 2 } }, { { 0, 2, 1 } } };
+  Itr d;
+  {
+    // lengths of an acute input triangle: AB = 1.3, BC = 1, CA = 1.1 (halfedges 3f + k from corner k to k+1)
+    const double AB = 1.3, BC = 1.0, CA = 1.1;
+    std::vector<Index> origin = { 0, 1, 2, 0, 2, 1 }, twin = { 5, 4, 3, 2, 1, 0 }, iv = { 0, 1, 2 }, ifc = { 0, 1 };
+    std::vector<double> hl = { AB, BC, CA, CA, BC, AB };
+    RF_CHECK(d.assign(origin, twin, hl, iv, ifc, false) == Status::OK);
+  }
+  RF_CHECK(d.euler_characteristic() == 2 && d.number_of_boundary_loops() == 0);
+  std::vector<double> k(3);
+  for(int i = 0; i < 3; ++i) k[std::size_t(i)] = 2 * PI - 2 * alpha[i];
+  for(int sf = 0; sf < 2; ++sf) {
+    const RF::Flow_target t = RF::make_curvature_target(d, k);
+    RF::Flow_settings s;
+    s.flips = true;
+    s.self_folded_triangles = sf != 0;
+    std::vector<double> u;
+    RF::Flow_geometry g;
+    const RF::Flow_result r = RF::compute_ricci_flow(d, t, u, s, RF::Flow_callbacks(), nullptr, &g);
+    const std::string tag = std::string("triangle double, self-folded ") + (sf ? "on" : "off");
+    if(!sf) {
+      RF_CHECK_MSG(r.status != Status::OK && r.message.find("self-folded") != std::string::npos,
+                   tag + ": the flow stops, naming the refused loop: " + r.message);
+      std::printf("  %s: %s\n", tag.c_str(), r.message.c_str());
+      continue;
+    }
+    RF_CHECK_MSG(r.status == Status::OK && r.max_curvature_error <= 1e-10, tag + ": " + r.message);
+    if(r.status != Status::OK) continue;
+    const Itr& T = g.triangulation;
+    RF_CHECK_MSG(T.number_of_self_folded_faces() == 2 && RF::is_delaunay(T, g.lengths) && connectivity_ok(T, tag),
+                 tag + ": Delaunay, two self-folded faces, " + std::to_string(T.number_of_self_folded_faces()));
+    double AC = -1, BC = -1, CC = -1;
+    for(Index e = 0; e < Index(T.number_of_edges()); ++e) {
+      const Index h = T.edge_halfedge(e);
+      const Index a = std::min(T.origin(h), T.target(h)), b = std::max(T.origin(h), T.target(h));
+      if(a == 0 && b == 2) AC = g.lengths[e];
+      if(a == 1 && b == 2) BC = g.lengths[e];
+      if(a == 2 && b == 2) CC = g.lengths[e];
+    }
+    const double e1 = std::fabs(BC / AC - std::sin(alpha[0]) / std::sin(alpha[1]));
+    const double e2 = std::fabs(CC / AC - 2 * std::sin(alpha[0]));
+    RF_CHECK_MSG(AC > 0 && BC > 0 && CC > 0 && e1 < 1e-12 && e2 < 1e-12,
+                 tag + ": the law of sines, errors " + std::to_string(e1) + ", " + std::to_string(e2));
+    std::printf("  %s: %zu Newton, %zu flips (%zu self-folded), law-of-sines errors %.1e %.1e\n", tag.c_str(), r.iterations, r.flips,
+                r.self_folded_flips, e1, e2);
+  }
+}
+
 /// intrinsic mollification: a disk with a collinear face (a boundary vertex exactly at the midpoint
 /// of an edge) is refused by the input checks, breaks the flow when let through, and maps once
 /// mollified: every edge grows by delta = eps (the worst corner has l_a + l_b - l_c = 0)
@@ -1065,6 +1124,7 @@ int main()
   test_parameters();
   test_corpus();
   test_flow_with_flips();
+  test_flow_to_triangle_double();
   test_mollification();
   std::cout << "time " << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n";
   return ricci_flow_test::finish();

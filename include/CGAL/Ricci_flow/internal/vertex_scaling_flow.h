@@ -1096,6 +1096,8 @@ private:
     }
     r.status = s;
     r.message = std::string(status_message(s)) + detail;
+    if(s == Status::TRIANGLE_INEQUALITY_VIOLATED && flips_on_ && !packing_on_) // (the generic message asks for flips)
+      r.message = "the flow cannot proceed without breaking a triangle inequality, even with intrinsic Delaunay flips" + detail;
     if(s != Status::OK && s != Status::INTERRUPTED && s != Status::TIME_LIMIT_REACHED && flips_on_ && !packing_on_) {
       const Index e = needs_self_folded_triangle(W_, metric_->lengths());
       if(e != Intrinsic_triangulation::null())
