@@ -26,7 +26,7 @@
 //
 // CSV columns (see README.md): mesh, faces, method, seconds_call, seconds_total, iterations,
 // factorizations, final_error, qc_mean, qc_p95, qc_max, flipped_faces, peak_rss_mb, then status,
-// seconds_read, seconds_quality, linear_solves, flips.
+// seconds_read, seconds_quality, linear_solves, flips, self_folded_flips.
 
 #include <CGAL/Ricci_flow.h>
 #include <CGAL/Ricci_flow/IO/read_polygon_soup.h>
@@ -234,7 +234,7 @@ struct Run_result
   char status[64] = {0};
   std::size_t faces = 0;
   double seconds_read = nan_value, seconds_call = nan_value, seconds_quality = nan_value, seconds_total = nan_value;
-  long long iterations = -1, factorizations = -1, linear_solves = -1, flips = -1; // -1: not applicable
+  long long iterations = -1, factorizations = -1, linear_solves = -1, flips = -1, self_folded_flips = -1; // -1: not applicable
   double final_error = nan_value;
   int has_quality = 0;
   double qc_mean = nan_value, qc_p95 = nan_value, qc_max = nan_value;
@@ -289,6 +289,7 @@ Run_result run_method(const std::string& path, const std::string& method, std::s
     r.factorizations = (long long)pr.flow.factorizations;
     r.linear_solves = (long long)pr.flow.linear_solves;
     r.flips = (long long)pr.flow.flips;
+    r.self_folded_flips = (long long)pr.flow.self_folded_flips;
     r.final_error = pr.flow.max_curvature_error;
     const double q0 = now();
     if(pr) {
@@ -424,7 +425,7 @@ std::string csv_line(const Row& w)
                   fmt("%.3e", r.final_error) + "," + fmt("%.6f", r.qc_mean) + "," + fmt("%.6f", r.qc_p95) + "," +
                   fmt("%.6g", r.qc_max) + "," + fmt_count(r.flipped) + "," + fmt("%.1f", w.peak_mb) + "," + r.status + "," +
                   fmt("%.6f", r.seconds_read) + "," + fmt("%.6f", r.seconds_quality) + "," + fmt_count(r.linear_solves) + "," +
-                  fmt_count(r.flips);
+                  fmt_count(r.flips) + "," + fmt_count(r.self_folded_flips);
   return s;
 }
 
@@ -500,7 +501,7 @@ int main(int argc, char** argv)
   std::ofstream csv(out);
   if(!csv) { std::cerr << "cannot write " << out << "\n"; return 2; }
   csv << "mesh,faces,method,seconds_call,seconds_total,iterations,factorizations,final_error,qc_mean,qc_p95,qc_max,"
-         "flipped_faces,peak_rss_mb,status,seconds_read,seconds_quality,linear_solves,flips\n";
+         "flipped_faces,peak_rss_mb,status,seconds_read,seconds_quality,linear_solves,flips,self_folded_flips\n";
   csv.flush();
 
   // the memory a child has before it does anything (the forked image of this process)
