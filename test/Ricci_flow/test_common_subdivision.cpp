@@ -21,7 +21,9 @@
 //      (every vertex's UV against the Moebius image of two chords through it); a planar mesh
 //      flipped to Delaunay with the Moebius image of T0' as final metric (chords of circumcircles);
 //      general Ptolemy flips after the prefix (invariants, the projective maps of the pieces
-//      against the Ptolemy part's crossings); a corpus disk with a real flow (flips recorded).
+//      against the Ptolemy part's crossings); a corpus disk with a real flow (flips recorded);
+//  (f) self-folded triangles: (c) and (d) with random flips through them, and a flow with a sharp
+//      cone that ends with one (the pieces tile the input, the final faces and the cut layout).
 
 #include <CGAL/Ricci_flow/common_subdivision.h>
 #include <CGAL/Ricci_flow/flip_to_delaunay.h>
@@ -115,13 +117,18 @@ static void delaunay_flips(Itr& t, std::vector<double>& l, std::vector<Index>& s
   }
 }
 
-static std::size_t random_flips(Itr& t, std::vector<double>& l, std::vector<Index>& seq, int n, std::mt19937& rng, RF::Flip_rule rule)
+/// `n` random flip attempts; `self_folded_seen` (if given) adds up the self-folded faces after each flip
+static std::size_t random_flips(Itr& t, std::vector<double>& l, std::vector<Index>& seq, int n, std::mt19937& rng, RF::Flip_rule rule,
+                                std::size_t* self_folded_seen = nullptr)
 {
   std::uniform_int_distribution<Index> pick(0, Index(t.number_of_edges() - 1));
   std::size_t k = 0;
   for(int it = 0; it < n; ++it) {
     const Index e = pick(rng);
-    if(RF::flip_edge(t, l, e, rule)) { seq.push_back(e); ++k; }
+    if(RF::flip_edge(t, l, e, rule)) {
+      seq.push_back(e); ++k;
+      if(self_folded_seen) *self_folded_seen += t.number_of_self_folded_faces();
+    }
   }
   return k;
 }
@@ -591,20 +598,25 @@ static Itr grid_triangulation(const std::vector<P2>& pts, const std::vector<std:
   return t0;
 }
 
-static void test_ptolemy_general()
+/// with `self_folded`, the random flips go through self-folded triangles (a vertex of degree 1
+/// inside a loop), and so may the Delaunay flips
+static void test_ptolemy_general(bool self_folded = false)
 {
-  std::mt19937 rng(17);
+  std::mt19937 rng(self_folded ? 29 : 17);
   std::vector<P2> pts;
   std::vector<std::array<std::size_t, 3> > tris;
   grid(10, rng, 0.4, pts, tris);
   for(int closed = 0; closed < 2; ++closed) {
     const Itr t0 = grid_triangulation(pts, tris, 10, closed != 0);
-    const std::string name = closed ? "closed double" : "grid";
+    const std::string name = std::string(closed ? "closed double" : "grid") + (self_folded ? " with self-folded flips" : "");
     RF_CHECK(t0.euler_characteristic() == (closed ? 2 : 1));
     Itr t = t0;
+    t.set_self_folded_triangles(self_folded);
     std::vector<double> lam = t0.lengths();
     std::vector<Index> seq;
-    random_flips(t, lam, seq, 3000, rng, RF::Flip_rule::PTOLEMY);
+    std::size_t seen = 0;
+    random_flips(t, lam, seq, 3000, rng, RF::Flip_rule::PTOLEMY, &seen);
+    RF_CHECK_MSG(self_folded ? seen > 0 : seen == 0, name + ": " + std::to_string(seen) + " self-folded face-steps");
     delaunay_flips(t, lam, seq);
     RF_CHECK(RF::is_delaunay(t, lam));
     std::uniform_real_distribution<double> uu(-0.7, 0.7);
@@ -620,7 +632,8 @@ static void test_ptolemy_general()
     RF::Common_subdivision cs;
     std::string msg;
     RF_CHECK_MSG(RF::compute_common_subdivision(t0, seq, fl, cs, &msg) == Status::OK, msg);
-    std::cout << name << ": " << seq.size() << " flips, " << cs.vertices.size() << " vertices, " << cs.polygons.size() << " polygons\n";
+    std::cout << name << ": " << seq.size() << " flips (" << seen << " self-folded face-steps, " << cs.t.number_of_self_folded_faces()
+              << " at the end), " << cs.vertices.size() << " vertices, " << cs.polygons.size() << " polygons\n";
     RF_CHECK(cs.max_scale_factor_spread < 1e-12);
     check_invariants(name, t0, cs, fl, true);
     check_strips(name, t0, cs, 60, 1e-12);
@@ -1191,46 +1204,7 @@ static void test_prefix_flow(const std::string& name)
 /// its subdivision tiling the input, the final faces and the cut layout
 static void test_self_folded()
 {
-  std::mt19937 rng(29);
-  std::vector<P2> pts;
-  std::vector<std::array<std::size_t, 3> > tris;
-  grid(10, rng, 0.4, pts, tris);
-  for(int closed = 0; closed < 2; ++closed) {
-    const Itr t0 = grid_triangulation(pts, tris, 10, closed != 0);
-    const std::string name = std::string(closed ? "closed double" : "grid") + " with self-folded flips";
-    Itr t = t0;
-    t.set_self_folded_triangles(true);
-    std::vector<double> lam = t0.lengths();
-    std::vector<Index> seq;
-    std::size_t seen = 0;
-    std::uniform_int_distribution<Index> pick(0, Index(t.number_of_edges() - 1));
-    for(int it = 0; it < 3000; ++it) {
-      const Index e = pick(rng);
-      if(!RF::flip_edge(t, lam, e, RF::Flip_rule::PTOLEMY)) continue;
-      seq.push_back(e);
-      seen += t.number_of_self_folded_faces();
-    }
-    delaunay_flips(t, lam, seq);
-    RF_CHECK(RF::is_delaunay(t, lam));
-    std::uniform_real_distribution<double> uu(-0.7, 0.7);
-    std::vector<double> u(t.number_of_vertices());
-    for(double& x : u) x = uu(rng);
-    std::vector<double> fl(lam.size());
-    for(Index e = 0; e < Index(lam.size()); ++e) {
-      const Index h = t.edge_halfedge(e);
-      fl[e] = lam[e] * std::exp(0.5 * (u[t.origin(h)] + u[t.target(h)]));
-    }
-    delaunay_flips(t, fl, seq);
-    RF::Common_subdivision cs;
-    std::string msg;
-    RF_CHECK_MSG(RF::compute_common_subdivision(t0, seq, fl, cs, &msg) == Status::OK, name + ": " + msg);
-    RF_CHECK_MSG(seen > 0, name + ": the sequence goes through self-folded faces (" + std::to_string(seen) + " face-steps)");
-    std::cout << name << ": " << seq.size() << " flips, " << seen << " self-folded face-steps, " << cs.t.number_of_self_folded_faces()
-              << " at the end, " << cs.polygons.size() << " polygons\n";
-    RF_CHECK(cs.max_scale_factor_spread < 1e-12);
-    check_invariants(name, t0, cs, fl, true);
-    check_strips(name, t0, cs, 60, 1e-12);
-  }
+  test_ptolemy_general(true);
   // a flow: nefertiti with a cone of angle 2 pi - 6 (16 degrees) at input vertex 150
   RF::Polygon_soup soup;
   RF_CHECK(RF::IO::read_polygon_soup(RICCI_FLOW_DATA_DIR "/nefertiti.off", soup) == Status::OK);

@@ -10,7 +10,10 @@
 //      two flips restore the triangle set, four flips restore the arrays;
 //  (c) flip_to_delaunay: planar point sets flipped (Euclidean rule) to the Delaunay
 //      triangulation of CGAL::Delaunay_triangulation_2, metric preserved; Ptolemy rule:
-//      cyclic quads, scaling invariance, flip-order independence; corpus meshes; the flip cap.
+//      cyclic quads, scaling invariance, flip-order independence; corpus meshes; the flip cap;
+//  (d) self-folded triangles: the flip that makes one, random flips through them, Delaunay
+//      triangulations that need them (the zigzag double against the 500-digit script), flows with
+//      sharp cones, and the double of a triangle flowed to an obtuse one (the law of sines).
 
 #include <CGAL/Ricci_flow/flip_to_delaunay.h>
 #include <CGAL/Ricci_flow/ricci_flow_parameterization.h>
