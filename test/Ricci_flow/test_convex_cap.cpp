@@ -538,8 +538,10 @@ static void test_scrambled_triangulation()
 /// a sharp pyramid (apex j at height 6 over a regular octagon of radius 1; a flat vertex k on the
 /// ridge from j to b0, 5 % of the way down): the intrinsic Delaunay triangulation of its metric
 /// holds the apex in a self-folded triangle (j has angle 1.0 and k is 20 times nearer than its
-/// other neighbours). The embedding unfolds it by a Euclidean flip of the loop and reconstructs the
-/// pyramid, as from the original triangulation
+/// other neighbours). The embedding unfolds it by a Euclidean flip of the loop, makes none itself,
+/// and reconstructs the pyramid, as from the original triangulation. (Without the unfolding the
+/// iteration converges too, its weighted Delaunay flips remove the face: the Izmestiev functional
+/// is defined on any triangulation; the check is that the output is a triangulation of a cap.)
 static void test_self_folded_input()
 {
   Cap_mesh c;

@@ -1023,11 +1023,10 @@ inline Cap_result convex_cap_embedding_impl(const Intrinsic_triangulation& itr, 
 } // namespace internal
 
 /// A self-folded face (a vertex of degree 1 inside a loop, which a flow with
-/// `Flow_settings::self_folded_triangles` may leave) cannot be a face of a cap: the two corners at
-/// the loop's base would be one point in space. Such faces are first unfolded by a Euclidean flip
-/// of their loop (the metric is kept), on the copy that the embedding flips anyway, and the
-/// embedding's own flips make no new ones. `Status::INVALID_PARAMETER` if a loop's quad is not
-/// convex, so that it cannot flip.
+/// `Flow_settings::self_folded_triangles` may leave) is not a face of a cap. The embedding works on
+/// a copy that refuses self-folded flips, so that its own flips make none, and first unfolds the
+/// input's self-folded faces by Euclidean flips of their loops where the loop's quad is convex
+/// (the metric is kept); a loop that cannot flip stays, for the embedding's flips to remove.
 inline Cap_result convex_cap_embedding(const Intrinsic_triangulation& itr, const std::vector<double>& lengths,
                                        const Cap_settings& settings)
 {
@@ -1041,17 +1040,12 @@ inline Cap_result convex_cap_embedding(const Intrinsic_triangulation& itr, const
   std::vector<double> len = lengths;
   for(Index f = 0; f < Index(tri.number_of_faces()); ++f) {
     if(!tri.is_self_folded_face(f)) continue;
-    Index loop = Intrinsic_triangulation::null();
     for(int k = 0; k < 3; ++k) {
       const Index h = 3 * f + Index(k), t = tri.twin(h);
-      if(t == Intrinsic_triangulation::null() || Intrinsic_triangulation::face(t) != f) loop = tri.edge(h);
-    }
-    if(loop == Intrinsic_triangulation::null() || tri.is_boundary_edge(loop) || !flip_edge(tri, len, loop, Flip_rule::EUCLIDEAN)) {
-      Cap_result r;
-      r.status = Status::INVALID_PARAMETER;
-      r.message = std::string(status_message(r.status)) + " (face " + std::to_string(f) +
-                  " is self-folded, a vertex of degree 1 inside a loop, and its loop cannot be flipped away: the quad of the loop is not convex)";
-      return r;
+      if(t != Intrinsic_triangulation::null() && Intrinsic_triangulation::face(t) != f) { // the loop
+        flip_edge(tri, len, tri.edge(h), Flip_rule::EUCLIDEAN); // (refused, changing nothing, if its quad is not convex)
+        break;
+      }
     }
   }
   return internal::convex_cap_embedding_impl(tri, len, settings);
