@@ -43,6 +43,10 @@ find_package(Python3 COMPONENTS Interpreter QUIET)
 if(Python3_Interpreter_FOUND)
   add_test(NAME analysis_zigzag_strip_crowding
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/analysis/zigzag_strip_crowding.py --check)
+  # the hyperbolic Delaunay test of flip_to_delaunay.h against Leibon's angle condition and the
+  # hyperboloid side test
+  add_test(NAME analysis_hyperbolic_delaunay_tests
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/analysis/hyperbolic_delaunay_tests.py --check)
 endif()
 
 # The package as a user's project sees it: find_package after cmake --install, and add_subdirectory

@@ -13,7 +13,9 @@
 //      cyclic quads, scaling invariance, flip-order independence; corpus meshes; the flip cap;
 //  (d) self-folded triangles: the flip that makes one, random flips through them, Delaunay
 //      triangulations that need them (the zigzag double against the 500-digit script), flows with
-//      sharp cones, and the double of a triangle flowed to an obtuse one (the law of sines).
+//      sharp cones, and the double of a triangle flowed to an obtuse one (the law of sines);
+//  (e) hyperbolic triangles: isometric flips of points of the hyperbolic plane to the empty-circle
+//      triangulation (hyperboloid side test), Ptolemy flips on inscribed quads and with scaling.
 
 #include <CGAL/Ricci_flow/flip_to_delaunay.h>
 #include <CGAL/Ricci_flow/ricci_flow_parameterization.h>
@@ -1117,6 +1119,186 @@ static void test_mollification()
   RF_CHECK(RF::compute_ricci_flow(itr, t, u, bad).status == Status::INVALID_PARAMETER);
 }
 
+// =============================================================================================
+// (e) hyperbolic triangles (Flip_rule::HYPERBOLIC_PTOLEMY, Flip_rule::HYPERBOLIC)
+
+typedef std::array<double, 3> H3; // a point of the hyperboloid x0^2 - x1^2 - x2^2 = 1, x0 > 0
+
+static H3 from_klein(const P2& p)
+{
+  const double w = 1 / std::sqrt(1 - p[0] * p[0] - p[1] * p[1]);
+  return { { w, w * p[0], w * p[1] } };
+}
+/// hyperbolic distance, 2 asinh(|X - Y| / 2) with the (spacelike) Minkowski norm of the chord
+static double hdist(const H3& a, const H3& b)
+{
+  const double d0 = a[0] - b[0], d1 = a[1] - b[1], d2 = a[2] - b[2];
+  const double c2 = d1 * d1 + d2 * d2 - d0 * d0;
+  return 2 * std::asinh(std::sqrt(std::max(0.0, c2)) / 2);
+}
+
+/// points in the Klein disk (radius 0.9, hyperbolic radius 1.47), triangulated by the Euclidean
+/// Delaunay triangulation of their Klein coordinates (Klein geodesics are chords: a geodesic
+/// triangulation of their hyperbolic convex hull), with hyperbolic lengths.
+/// HYPERBOLIC flips to Delaunay: the metric is kept (every final edge is the geodesic between its
+/// end points, so its length is their distance) and the result is the empty-circle triangulation
+/// (independent oracle: every other point lies on the far side of the plane of each face in the
+/// hyperboloid model, decided exactly on the lifted double coordinates). HYPERBOLIC_PTOLEMY:
+/// equal to the isometric flip on quads inscribed in a hyperbolic circle, and commutes with
+/// hyperbolic vertex scaling sinh(l/2) -> e^((u_i+u_j)/2) sinh(l/2)
+static void test_hyperbolic()
+{
+  std::printf("hyperbolic flips\n");
+  std::mt19937 rng(41);
+  std::uniform_real_distribution<double> U(-1, 1);
+  std::vector<P2> klein;
+  while(klein.size() < 300) {
+    const P2 p = { { 0.9 * U(rng), 0.9 * U(rng) } };
+    if(p[0] * p[0] + p[1] * p[1] < 0.81) klein.push_back(p);
+  }
+  std::vector<std::pair<K::Point_2, std::size_t> > kp;
+  for(std::size_t i = 0; i < klein.size(); ++i) kp.emplace_back(K::Point_2(klein[i][0], klein[i][1]), i);
+  DT dt(kp.begin(), kp.end());
+  std::vector<std::array<std::size_t, 3> > tris;
+  for(auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f)
+    tris.push_back({ { f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info() } });
+  std::vector<H3> X;
+  for(const P2& p : klein) X.push_back(from_klein(p));
+  std::vector<double> hl(3 * tris.size());
+  for(std::size_t f = 0; f < tris.size(); ++f)
+    for(int k = 0; k < 3; ++k) hl[3 * f + std::size_t(k)] = hdist(X[tris[f][std::size_t(k)]], X[tris[f][std::size_t((k + 1) % 3)]]);
+  Itr t0;
+  RF_CHECK(t0.build(klein.size(), tris, hl) == Status::OK);
+  const bool euclid_delaunay = RF::is_delaunay(t0, t0.lengths());
+  const bool hyp_delaunay0 = RF::is_delaunay(t0, t0.lengths(), RF::Flip_rule::HYPERBOLIC);
+  Itr t = t0;
+  std::vector<double> l = t0.lengths();
+  const RF::Flip_result fr = RF::flip_to_delaunay(t, l, 0, RF::Flip_rule::HYPERBOLIC);
+  RF_CHECK_MSG(fr.status == Status::OK && fr.flips > 0 && RF::is_delaunay(t, l, RF::Flip_rule::HYPERBOLIC) && !hyp_delaunay0,
+               "hyperbolic: flipped to Delaunay, " + std::to_string(fr.flips) + " flips, " + fr.message);
+  RF_CHECK(connectivity_ok(t, "hyperbolic") && t.euler_characteristic() == 1);
+  double dmax = 0;
+  for(Index e = 0; e < Index(t.number_of_edges()); ++e) {
+    const Index h = t.edge_halfedge(e);
+    const double d = hdist(X[t.input_vertex(t.origin(h))], X[t.input_vertex(t.target(h))]);
+    dmax = std::max(dmax, std::fabs(l[e] - d) / d);
+  }
+  RF_CHECK_MSG(dmax < 1e-12, "hyperbolic: isometric flips keep every edge a geodesic, rel. length error " + std::to_string(dmax));
+  // the empty-circle oracle in the hyperboloid model
+  typedef K::Point_3 P3;
+  std::vector<P3> lift;
+  for(const H3& x : X) lift.emplace_back(x[0], x[1], x[2]);
+  const P3 origin(0, 0, 0);
+  std::size_t violations = 0, checked = 0;
+  for(Index f = 0; f < Index(t.number_of_faces()); ++f) {
+    const P3& a = lift[t.input_vertex(t.origin(3 * f))];
+    const P3& b = lift[t.input_vertex(t.origin(3 * f + 1))];
+    const P3& c = lift[t.input_vertex(t.origin(3 * f + 2))];
+    const CGAL::Orientation o = CGAL::orientation(a, b, c, origin);
+    for(std::size_t v = 0; v < lift.size(); ++v) {
+      const Index w = Index(v);
+      if(w == t.input_vertex(t.origin(3 * f)) || w == t.input_vertex(t.origin(3 * f + 1)) || w == t.input_vertex(t.origin(3 * f + 2))) continue;
+      ++checked;
+      if(CGAL::orientation(a, b, c, lift[v]) == o) ++violations; // on the origin's side: inside the circumdisk
+    }
+  }
+  // the Euclidean Delaunay triangulation of the Klein coordinates is not the hyperbolic one
+  // (Klein circles are ellipses), and the Euclidean test on hyperbolic lengths is not the hyperbolic test
+  Itr te = t0;
+  std::vector<double> le = t0.lengths();
+  RF::flip_to_delaunay(te, le, 0, RF::Flip_rule::EUCLIDEAN);
+  std::size_t differ = 0;
+  for(const auto& x : edge_set(t)) differ += edge_set(te).count(x) ? 0 : 1;
+  RF_CHECK_MSG(violations == 0 && checked > 0, "hyperbolic: every face's circumdisk is empty (hyperboloid side test), " +
+               std::to_string(violations) + " of " + std::to_string(checked));
+  RF_CHECK_MSG(differ > 0, "hyperbolic: the hyperbolic Delaunay triangulation differs from the Euclidean one of the same lengths");
+  std::printf("  %zu points: %zu hyperbolic flips from the Klein Delaunay triangulation (Euclidean test there: %s), "
+              "length error %.1e, %zu empty-circle checks, %zu edges differ from the Euclidean test's triangulation\n",
+              klein.size(), fr.flips, euclid_delaunay ? "Delaunay" : "not Delaunay", dmax, checked, differ);
+
+  // HYPERBOLIC_PTOLEMY on cyclic quads: four points on a hyperbolic circle (centre c, radius r)
+  double cyc = 0;
+  for(int trial = 0; trial < 200; ++trial) {
+    const double r = 0.2 + 1.5 * (0.5 + 0.5 * U(rng));
+    double ang[4] = { 0, 0, 0, 0 };
+    for(double& a : ang) a = 3.14159265358979 * (1 + U(rng));
+    std::sort(ang, ang + 4);
+    // the circle about the hyperboloid's apex (every circle is one, up to an isometry)
+    std::vector<H3> c4;
+    for(double a : ang) c4.push_back({ { std::cosh(r), std::sinh(r) * std::cos(a), std::sinh(r) * std::sin(a) } });
+    // quad (i, l, j, k) counter-clockwise: i = c4[0], l = c4[1], j = c4[2], k = c4[3]
+    const H3 &I = c4[0], &L = c4[1], &J = c4[2], &Kp = c4[3];
+    std::vector<std::array<std::size_t, 3> > qt = { { { 0, 1, 2 } }, { { 1, 0, 3 } } }; // (i, j, k), (j, i, l)
+    const H3* P[4] = { &I, &J, &Kp, &L };
+    std::vector<double> ql(6);
+    for(std::size_t f = 0; f < 2; ++f)
+      for(int k = 0; k < 3; ++k) ql[3 * f + std::size_t(k)] = hdist(*P[qt[f][std::size_t(k)]], *P[qt[f][std::size_t((k + 1) % 3)]]);
+    Itr q;
+    if(q.build(4, qt, ql) != Status::OK) { RF_CHECK(false); break; }
+    const Index e = [&]() { for(Index x = 0; x < 5; ++x) if(!q.is_boundary_edge(x)) return x; return Index(0); }();
+    Itr q1 = q, q2 = q;
+    std::vector<double> l1 = q.lengths(), l2 = q.lengths();
+    if(!RF::flip_edge(q1, l1, e, RF::Flip_rule::HYPERBOLIC_PTOLEMY) || !RF::flip_edge(q2, l2, e, RF::Flip_rule::HYPERBOLIC)) { RF_CHECK(false); break; }
+    const double exact = hdist(Kp, L);
+    cyc = std::max(cyc, std::max(std::fabs(l1[e] - exact), std::fabs(l2[e] - exact)) / exact);
+  }
+  RF_CHECK_MSG(cyc < 1e-11, "hyperbolic: on inscribed quads the Ptolemy and isometric flips agree with the distance, " + std::to_string(cyc));
+  // HYPERBOLIC_PTOLEMY commutes with hyperbolic vertex scaling
+  {
+    Itr a = t0, b = t0;
+    std::vector<double> la = t0.lengths();
+    std::vector<double> u(t0.number_of_vertices());
+    for(double& x : u) x = 0.5 * U(rng);
+    auto scaled = [&](const Itr& tr, const std::vector<double>& len) {
+      std::vector<double> out(len.size());
+      for(Index e = 0; e < Index(len.size()); ++e) {
+        const Index h = tr.edge_halfedge(e);
+        out[e] = 2 * std::asinh(std::exp(0.5 * (u[tr.origin(h)] + u[tr.target(h)])) * std::sinh(0.5 * len[e]));
+      }
+      return out;
+    };
+    std::vector<double> lb = scaled(b, b.lengths());
+    std::uniform_int_distribution<Index> pick(0, Index(t0.number_of_edges() - 1));
+    std::size_t done = 0;
+    for(int it = 0; it < 2000; ++it) {
+      const Index e = pick(rng);
+      Itr a2 = a;
+      std::vector<double> la2 = la;
+      if(!RF::flip_edge(a2, la2, e, RF::Flip_rule::HYPERBOLIC_PTOLEMY)) continue;
+      RF_CHECK(RF::flip_edge(b, lb, e, RF::Flip_rule::HYPERBOLIC_PTOLEMY));
+      a = a2; la = la2; ++done;
+    }
+    const std::vector<double> la_scaled = scaled(a, la);
+    double d = 0;
+    for(Index e = 0; e < Index(la.size()); ++e) d = std::max(d, std::fabs(la_scaled[e] - lb[e]) / lb[e]);
+    RF_CHECK_MSG(done > 500 && d < 1e-11, "hyperbolic Ptolemy flips commute with hyperbolic vertex scaling, " + std::to_string(d) +
+                 " after " + std::to_string(done) + " flips");
+    std::printf("  inscribed quads: Ptolemy = isometric = distance to %.1e; %zu Ptolemy flips commute with vertex scaling to %.1e\n", cyc, done, d);
+  }
+  // the isometric flips refuse a quad that is not convex (reflex at j: kl passes beyond j), in the
+  // plane and in the hyperbolic plane (the same quad in the Klein disk, scaled by 0.3)
+  for(int hyp = 0; hyp < 2; ++hyp) {
+    const double sc = hyp ? 0.3 : 1.0;
+    const std::vector<P2> pts = { { { 0, 0 } }, { { sc, 0 } }, { { 1.5 * sc, sc } }, { { 1.5 * sc, -0.2 * sc } } }; // i, j, k, l
+    const std::vector<std::array<std::size_t, 3> > qt = { { { 0, 1, 2 } }, { { 1, 0, 3 } } };
+    std::vector<double> ql(6);
+    for(std::size_t f = 0; f < 2; ++f)
+      for(int k = 0; k < 3; ++k) {
+        const P2 &a = pts[qt[f][std::size_t(k)]], &b = pts[qt[f][std::size_t((k + 1) % 3)]];
+        ql[3 * f + std::size_t(k)] = hyp ? hdist(from_klein(a), from_klein(b)) : dist(a, b);
+      }
+    Itr q;
+    RF_CHECK(q.build(4, qt, ql) == Status::OK);
+    Index e = 0;
+    while(q.is_boundary_edge(e)) ++e;
+    std::vector<double> lq = q.lengths();
+    const std::vector<double> before = lq;
+    const RF::Flip_rule rule = hyp ? RF::Flip_rule::HYPERBOLIC : RF::Flip_rule::EUCLIDEAN;
+    RF_CHECK_MSG(!RF::flip_edge(q, lq, e, rule) && lq == before && !q.has_flips(),
+                 std::string(hyp ? "hyperbolic" : "Euclidean") + " isometric flip of a reflex quad is refused");
+  }
+}
+
 int main()
 {
   const auto t0 = std::chrono::steady_clock::now();
@@ -1128,6 +1310,7 @@ int main()
   test_corpus();
   test_flow_with_flips();
   test_flow_to_triangle_double();
+  test_hyperbolic();
   test_mollification();
   std::cout << "time " << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n";
   return ricci_flow_test::finish();

@@ -8,7 +8,7 @@
 
 /// \file flip_to_delaunay.h
 /// Intrinsic Delaunay flips: the exact Delaunay test of an edge, and flipping to Delaunay with
-/// Ptolemy (conformal) or Euclidean (isometric) flips.
+/// Ptolemy (conformal) or isometric flips, of Euclidean or hyperbolic triangles.
 
 #include <CGAL/Ricci_flow/Intrinsic_triangulation.h>
 #include <CGAL/Ricci_flow/Status.h>
@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstddef>
 #include <deque>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -36,8 +37,22 @@ enum class Flip_rule
   PTOLEMY,
   /// the distance of k and l in the planar layout of the two triangles: keeps the metric (angle
   /// sums, curvature); needs valid triangles and a convex quad (true for a non-Delaunay edge)
-  EUCLIDEAN
+  EUCLIDEAN,
+  /// the lengths are those of hyperbolic triangles (curvature -1): Ptolemy's relation on
+  /// sinh(l/2), `sinh(l_kl/2) = (sinh(l_ik/2) sinh(l_jl/2) + sinh(l_il/2) sinh(l_jk/2)) / sinh(l_ij/2)`.
+  /// It keeps the hyperbolic discrete conformal class and commutes with hyperbolic vertex scaling
+  /// `sinh(l/2) = e^((u_i+u_j)/2) sinh(l0/2)` (Bobenko, Pinkall, Springborn 2015); it equals the
+  /// hyperbolic isometric flip on a quad inscribed in a circle
+  HYPERBOLIC_PTOLEMY,
+  /// hyperbolic triangles: the hyperbolic distance of k and l when the two triangles are laid out
+  /// in the hyperbolic plane on either side of ij; keeps the hyperbolic metric; needs valid
+  /// triangles and a convex quad
+  HYPERBOLIC
 };
+
+/// \ingroup PkgRicciFlowRef
+/// true for the rules whose lengths are those of hyperbolic triangles
+inline bool is_hyperbolic(Flip_rule rule) { return rule == Flip_rule::HYPERBOLIC_PTOLEMY || rule == Flip_rule::HYPERBOLIC; }
 
 /// \ingroup PkgRicciFlowRef
 /// The outcome of `flip_to_delaunay()`.
@@ -74,7 +89,8 @@ inline double four_area(double a, double b, double c)
 }
 
 /// distance of k and l after laying out (i, j, k) above and (j, i, l) below the segment ij;
-/// a negative value if a face is not a valid triangle
+/// a negative value if a face is not a valid triangle or the quad is not strictly convex (kl
+/// does not cross ij between i and j: the flip would change the angle sums)
 inline double euclidean_flip_length(const double q[5])
 {
   const double l_ik = q[0], l_jk = q[1], l_il = q[2], l_jl = q[3], l_ij = q[4];
@@ -83,7 +99,45 @@ inline double euclidean_flip_length(const double q[5])
   const double yk = four_area(l_ij, l_jk, l_ik) / (2 * l_ij);
   const double xl = (l_ij * l_ij + l_il * l_il - l_jl * l_jl) / (2 * l_ij);
   const double yl = four_area(l_ij, l_jl, l_il) / (2 * l_ij);
+  const double cross = (xk * yl + xl * yk) / (yk + yl); // where kl meets the line ij
+  if(!(cross > 0 && cross < l_ij)) return -1;
   return std::hypot(xk - xl, yk + yl);
+}
+
+/// the angle at the first corner a of a hyperbolic triangle with sides b, c at a and a opposite
+/// (half-angle form, tan^2(theta/2) = sinh(s-b) sinh(s-c) / (sinh s sinh(s-a)), stable for thin
+/// triangles); NaN if not a triangle
+inline double hyperbolic_angle(double opposite, double b, double c)
+{
+  const double s = 0.5 * (opposite + b + c);
+  const double num = std::sinh(s - b) * std::sinh(s - c), den = std::sinh(s) * std::sinh(s - opposite);
+  if(!(num > 0) || !(den > 0)) return std::numeric_limits<double>::quiet_NaN();
+  return 2 * std::atan(std::sqrt(num / den));
+}
+
+/// the hyperbolic distance of k and l after laying out the hyperbolic triangles (i, j, k) and
+/// (j, i, l) on either side of ij: the cosine law at i with the angle alpha + beta, in the form
+/// sinh^2(d/2) = sinh^2((a - b)/2) + sinh a sinh b sin^2(theta/2); a negative value if a face is
+/// not a valid triangle or the quad is not strictly convex (its angle at i or at j reaches pi)
+inline double hyperbolic_flip_length(const double q[5])
+{
+  const double l_ik = q[0], l_jk = q[1], l_il = q[2], l_jl = q[3], l_ij = q[4];
+  if(!is_valid_euclidean_triangle(l_ij, l_jk, l_ik) || !is_valid_euclidean_triangle(l_ij, l_jl, l_il)) return -1;
+  const double pi = 3.14159265358979323846;
+  const double theta = hyperbolic_angle(l_jk, l_ij, l_ik) + hyperbolic_angle(l_jl, l_ij, l_il);   // at i
+  const double theta_j = hyperbolic_angle(l_ik, l_ij, l_jk) + hyperbolic_angle(l_il, l_ij, l_jl); // at j
+  if(!(theta > 0 && theta < pi) || !(theta_j > 0 && theta_j < pi)) return -1;
+  const double sh = std::sinh(0.5 * (l_ik - l_il)), sn = std::sin(0.5 * theta);
+  const double x = sh * sh + std::sinh(l_ik) * std::sinh(l_il) * sn * sn;
+  return x > 0 && std::isfinite(x) ? 2 * std::asinh(std::sqrt(x)) : -1;
+}
+
+/// the quad of e as the test sees it: the lengths, or sinh(l/2) of them for hyperbolic triangles
+inline void delaunay_quad(const Intrinsic_triangulation& itr, const std::vector<double>& lengths,
+                          Intrinsic_triangulation::Index e, bool hyperbolic, double q[5])
+{
+  quad_lengths(itr, lengths, e, q);
+  if(hyperbolic) for(int k = 0; k < 5; ++k) q[k] = std::sinh(0.5 * q[k]);
 }
 
 } // namespace internal
@@ -109,12 +163,31 @@ inline bool is_delaunay_edge(const Intrinsic_triangulation& itr, const std::vect
   return internal::delaunay_sign(q[0], q[1], q[2], q[3], q[4]) != CGAL::NEGATIVE;
 }
 
+/*!
+\ingroup PkgRicciFlowRef
+`is_delaunay_edge()` for the triangles of `rule`: with `Flip_rule::HYPERBOLIC_PTOLEMY` or
+`Flip_rule::HYPERBOLIC` the lengths are hyperbolic, and the test is the same exact test on
+sinh(l/2) (each rounded once to a double). For hyperbolic triangles it is the condition
+alpha_k + alpha_l <= (the four angles of the two faces at i and j), the empty circumdisk (the
+other apex lies on the far side of the plane of a face in the hyperboloid model), and the
+Delaunay test of the decorated ideal triangulation whose lambda-lengths are sinh(l/2).
+*/
+inline bool is_delaunay_edge(const Intrinsic_triangulation& itr, const std::vector<double>& lengths,
+                             Intrinsic_triangulation::Index e, Flip_rule rule)
+{
+  if(itr.is_boundary_edge(e)) return true;
+  double q[5];
+  internal::delaunay_quad(itr, lengths, e, is_hyperbolic(rule), q);
+  return internal::delaunay_sign(q[0], q[1], q[2], q[3], q[4]) != CGAL::NEGATIVE;
+}
+
 /// \ingroup PkgRicciFlowRef
-/// true iff every edge is Delaunay (`is_delaunay_edge()`)
-inline bool is_delaunay(const Intrinsic_triangulation& itr, const std::vector<double>& lengths)
+/// true iff every edge is Delaunay (`is_delaunay_edge()`; with `rule`, for its triangles)
+inline bool is_delaunay(const Intrinsic_triangulation& itr, const std::vector<double>& lengths,
+                        Flip_rule rule = Flip_rule::PTOLEMY)
 {
   for(Intrinsic_triangulation::Index e = 0; e < Intrinsic_triangulation::Index(itr.number_of_edges()); ++e)
-    if(!is_delaunay_edge(itr, lengths, e)) return false;
+    if(!is_delaunay_edge(itr, lengths, e, rule)) return false;
   return true;
 }
 
@@ -122,8 +195,8 @@ inline bool is_delaunay(const Intrinsic_triangulation& itr, const std::vector<do
 \ingroup PkgRicciFlowRef
 flips the interior edge `e` (`Intrinsic_triangulation::flip_edge()`) and sets `lengths[e]` to the
 length of the new diagonal by `rule`. Returns false, changing nothing, if the triangulation
-refuses the flip, or, for `Flip_rule::EUCLIDEAN`, if a face of the quad or of the result is not
-a valid triangle (a non-convex quad).
+refuses the flip, or, for `Flip_rule::EUCLIDEAN` and `Flip_rule::HYPERBOLIC`, if a face of the
+quad or of the result is not a valid triangle (a non-convex quad).
 */
 inline bool flip_edge(Intrinsic_triangulation& itr, std::vector<double>& lengths,
                       Intrinsic_triangulation::Index e, Flip_rule rule = Flip_rule::PTOLEMY)
@@ -134,8 +207,12 @@ inline bool flip_edge(Intrinsic_triangulation& itr, std::vector<double>& lengths
   double l_kl;
   if(rule == Flip_rule::PTOLEMY) {
     l_kl = (q[0] * q[3] + q[2] * q[1]) / q[4];
+  } else if(rule == Flip_rule::HYPERBOLIC_PTOLEMY) {
+    double s[5];
+    for(int k = 0; k < 5; ++k) s[k] = std::sinh(0.5 * q[k]);
+    l_kl = 2 * std::asinh((s[0] * s[3] + s[2] * s[1]) / s[4]);
   } else {
-    l_kl = internal::euclidean_flip_length(q);
+    l_kl = rule == Flip_rule::HYPERBOLIC ? internal::hyperbolic_flip_length(q) : internal::euclidean_flip_length(q);
     // the new faces (k, l, j) and (l, k, i) must be triangles
     if(!(l_kl > 0) || !internal::is_valid_euclidean_triangle(l_kl, q[3], q[1]) ||
        !internal::is_valid_euclidean_triangle(l_kl, q[0], q[2])) return false;
@@ -202,7 +279,7 @@ Flip_result flip_to_delaunay_impl(Intrinsic_triangulation& itr, std::vector<doub
     }
   const std::size_t cap = max_flips_per_pass > 0 ? max_flips_per_pass : 10 * ne;
   const int max_passes = 16;
-  auto delaunay = [&](Index e) { return is_constrained(e) || is_delaunay_edge(itr, lengths, e); };
+  auto delaunay = [&](Index e) { return is_constrained(e) || is_delaunay_edge(itr, lengths, e, rule); };
 
   std::vector<char> queued(ne, 0), touched(seed ? ne : 0, 0);
   std::vector<Index> seen; // with a seed: the edges queued so far
@@ -245,8 +322,9 @@ Flip_result flip_to_delaunay_impl(Intrinsic_triangulation& itr, std::vector<doub
     if(flips_in_pass == 0) {
       r.status = Status::NOT_CONVERGED;
       r.message = "edge " + std::to_string(first_bad) + " is not Delaunay and cannot be flipped" +
-                  std::string(rule == Flip_rule::EUCLIDEAN ? " (an end point of degree 2 with self-folded triangles off, or a non-convex quad)"
-                                                           : " (an end point of degree 2, with self-folded triangles off)");
+                  std::string(rule == Flip_rule::EUCLIDEAN || rule == Flip_rule::HYPERBOLIC
+                                ? " (an end point of degree 2 with self-folded triangles off, or a non-convex quad)"
+                                : " (an end point of degree 2, with self-folded triangles off)");
       return r;
     }
   }
