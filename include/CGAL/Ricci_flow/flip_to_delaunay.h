@@ -338,7 +338,8 @@ Flip_result flip_to_delaunay_impl(Intrinsic_triangulation& itr, std::vector<doub
 /*!
 \ingroup PkgRicciFlowRef
 flips `itr` to an intrinsic Delaunay triangulation of the per-edge `lengths` (indexed like the
-edges of `itr`, updated in place), with the exact test of `is_delaunay_edge()`: only strict
+edges of `itr`, updated in place), with the exact test of `is_delaunay_edge()` (for the
+hyperbolic rules, on sinh(l/2): `is_delaunay_edge(itr, lengths, e, rule)`): only strict
 violations are flipped.
 
 <b>Algorithm.</b> A pass starts from a queue of edges (all interior edges in the first pass),
@@ -353,13 +354,14 @@ against cycles caused by rounded lengths); and there are at most 16 passes. Reac
 returns `Status::NOT_CONVERGED` with a message starting "flip cap reached"; the triangulation is
 then valid but not Delaunay.
 
-\return `Flip_result::status`: `OK` iff `is_delaunay(itr, lengths)` holds at the end;
+\return `Flip_result::status`: `OK` iff `is_delaunay(itr, lengths, rule)` holds at the end;
 `INVALID_PARAMETER` if `lengths` has the wrong size or a length is not positive and finite
 (nothing is flipped); `NOT_CONVERGED` at the flip cap, or if a non-Delaunay edge cannot be flipped
-(an end point of degree 2 while `itr.self_folded_triangles()` is false, or for
-`Flip_rule::EUCLIDEAN` a face that is not a triangle). With self-folded triangles allowed, Ptolemy
-flips reach the Delaunay triangulation of every metric (Indermitte et al. 2001; Bobenko and
-Springborn 2007).
+(an end point of degree 2 while `itr.self_folded_triangles()` is false, or for the isometric
+rules a face that is not a triangle). With self-folded triangles allowed, the flips reach a
+Delaunay triangulation in exact arithmetic: the isometric flips of a Euclidean metric (Indermitte
+et al. 2001; Bobenko and Springborn 2007), and the Ptolemy flips of lambda-lengths (the
+Epstein-Penner convex hull; Gillespie, Springborn and Crane 2021).
 `Flip_result::flips` counts the flips done.
 
 After a flip, `itr.input_face()` is meaningless (`itr.has_flips()`), and `itr.length()` is not
