@@ -8,7 +8,8 @@ set(RICCI_FLOW_EXAMPLES
   riemann_map
   convex_cap
   circle_packing
-  deformation_sequence)
+  deformation_sequence
+  hyperbolic_flips)
 foreach(ex ${RICCI_FLOW_EXAMPLES})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${ex}.cpp)
     add_executable(${ex} ${ex}.cpp)
