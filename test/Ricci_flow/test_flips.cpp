@@ -18,6 +18,7 @@
 //      triangulation (hyperboloid side test), Ptolemy flips on inscribed quads and with scaling.
 
 #include <CGAL/Ricci_flow/flip_to_delaunay.h>
+#include <CGAL/Ricci_flow/internal/Symmetric_double.h>
 #include <CGAL/Ricci_flow/ricci_flow_parameterization.h>
 #include <CGAL/Ricci_flow/compute_ricci_flow.h>
 #include <CGAL/Ricci_flow/make_intrinsic_triangulation.h>
@@ -536,25 +537,10 @@ static Itr zigzag_double(double h, std::vector<P2>& pts)
   const std::size_t n = 42;
   for(std::size_t i = 0; i < n; ++i) pts.push_back({ { 0.025 * double(i), (i % 2) ? h : 0.0 } });
   for(std::size_t i = 0; i + 2 < n; ++i) tris.push_back(i % 2 == 0 ? std::array<std::size_t, 3>{ { i, i + 2, i + 1 } } : std::array<std::size_t, 3>{ { i, i + 1, i + 2 } });
-  // the strip, then its mirror (faces reversed) glued to it along the boundary
   const Itr strip = build(n, tris, pts);
-  const Index nh = Index(strip.number_of_halfedges());
-  std::vector<Index> origin(2 * nh), twin(2 * nh), input_vertex(n), input_face(2 * strip.number_of_faces());
-  std::vector<double> hl(2 * nh);
-  // mirror face f = (c, b, a) of (a, b, c): its halfedge 3f+k runs backwards along the strip's 3f+(1-k) mod 3
-  auto mirror = [nh](Index h) { const Index f = h / 3, k = h % 3; return nh + 3 * f + (3 + 1 - k) % 3; };
-  for(Index h = 0; h < nh; ++h) {
-    origin[h] = strip.origin(h); origin[mirror(h)] = strip.target(h);
-    hl[h] = hl[mirror(h)] = strip.length(strip.edge(h));
-    const Index t = strip.twin(h);
-    if(t == Itr::null()) { twin[h] = mirror(h); twin[mirror(h)] = h; }
-    else { twin[h] = t; twin[mirror(h)] = mirror(t); }
-  }
-  for(std::size_t v = 0; v < n; ++v) input_vertex[v] = Index(v);
-  for(std::size_t f = 0; f < input_face.size(); ++f) input_face[f] = Index(f % strip.number_of_faces());
-  Itr d;
-  RF_CHECK(d.assign(origin, twin, hl, input_vertex, input_face, false) == Status::OK);
-  return d;
+  RF::internal::Symmetric_double sd; // the strip and its mirror glued along the boundary (every vertex is on it)
+  RF_CHECK(RF::internal::make_symmetric_double(strip, sd) == Status::OK && sd.D.number_of_vertices() == n);
+  return sd.D;
 }
 
 /// Delaunay triangulations that need self-folded triangles: the double of an obtuse zigzag strip,

@@ -1031,10 +1031,10 @@ inline Cap_result convex_cap_embedding(const Intrinsic_triangulation& itr, const
                                        const Cap_settings& settings)
 {
   typedef Intrinsic_triangulation::Index Index;
-  bool valid = lengths.size() == itr.number_of_edges();
-  for(std::size_t e = 0; valid && e < lengths.size(); ++e) valid = lengths[e] > 0 && std::isfinite(lengths[e]);
-  if(!valid || (!itr.self_folded_triangles() && itr.number_of_self_folded_faces() == 0))
-    return internal::convex_cap_embedding_impl(itr, lengths, settings); // (which refuses invalid lengths)
+  // (invalid lengths are refused by the embedding; a flip never uses them: flip_edge() refuses a
+  // quad whose faces are not triangles)
+  if(lengths.size() != itr.number_of_edges() || (!itr.self_folded_triangles() && itr.number_of_self_folded_faces() == 0))
+    return internal::convex_cap_embedding_impl(itr, lengths, settings);
   Intrinsic_triangulation tri = itr;
   tri.set_self_folded_triangles(false);
   std::vector<double> len = lengths;

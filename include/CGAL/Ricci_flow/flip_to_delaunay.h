@@ -142,6 +142,25 @@ inline void delaunay_quad(const Intrinsic_triangulation& itr, const std::vector<
 
 } // namespace internal
 
+
+/*!
+\ingroup PkgRicciFlowRef
+`is_delaunay_edge()` (below) for the triangles of `rule`: with `Flip_rule::HYPERBOLIC_PTOLEMY` or
+`Flip_rule::HYPERBOLIC` the lengths are hyperbolic, and the test is the same exact test on
+sinh(l/2) (each rounded once to a double). For hyperbolic triangles it is the condition
+alpha_k + alpha_l <= (the four angles of the two faces at i and j), the empty circumdisk (the
+other apex lies on the far side of the plane of a face in the hyperboloid model), and the
+Delaunay test of the decorated ideal triangulation whose lambda-lengths are sinh(l/2).
+*/
+inline bool is_delaunay_edge(const Intrinsic_triangulation& itr, const std::vector<double>& lengths,
+                             Intrinsic_triangulation::Index e, Flip_rule rule)
+{
+  if(itr.is_boundary_edge(e)) return true;
+  double q[5];
+  internal::delaunay_quad(itr, lengths, e, is_hyperbolic(rule), q);
+  return internal::delaunay_sign(q[0], q[1], q[2], q[3], q[4]) != CGAL::NEGATIVE;
+}
+
 /*!
 \ingroup PkgRicciFlowRef
 true iff the edge `e` is Delaunay for the per-edge `lengths` (indexed like the edges of `itr`):
@@ -157,28 +176,7 @@ a cyclic quad) count as Delaunay.
 inline bool is_delaunay_edge(const Intrinsic_triangulation& itr, const std::vector<double>& lengths,
                              Intrinsic_triangulation::Index e)
 {
-  if(itr.is_boundary_edge(e)) return true;
-  double q[5];
-  internal::quad_lengths(itr, lengths, e, q);
-  return internal::delaunay_sign(q[0], q[1], q[2], q[3], q[4]) != CGAL::NEGATIVE;
-}
-
-/*!
-\ingroup PkgRicciFlowRef
-`is_delaunay_edge()` for the triangles of `rule`: with `Flip_rule::HYPERBOLIC_PTOLEMY` or
-`Flip_rule::HYPERBOLIC` the lengths are hyperbolic, and the test is the same exact test on
-sinh(l/2) (each rounded once to a double). For hyperbolic triangles it is the condition
-alpha_k + alpha_l <= (the four angles of the two faces at i and j), the empty circumdisk (the
-other apex lies on the far side of the plane of a face in the hyperboloid model), and the
-Delaunay test of the decorated ideal triangulation whose lambda-lengths are sinh(l/2).
-*/
-inline bool is_delaunay_edge(const Intrinsic_triangulation& itr, const std::vector<double>& lengths,
-                             Intrinsic_triangulation::Index e, Flip_rule rule)
-{
-  if(itr.is_boundary_edge(e)) return true;
-  double q[5];
-  internal::delaunay_quad(itr, lengths, e, is_hyperbolic(rule), q);
-  return internal::delaunay_sign(q[0], q[1], q[2], q[3], q[4]) != CGAL::NEGATIVE;
+  return is_delaunay_edge(itr, lengths, e, Flip_rule::PTOLEMY);
 }
 
 /// \ingroup PkgRicciFlowRef
