@@ -137,6 +137,17 @@ const char* const usage_text =
   "                         needs (default on; off refuses them, and such a flow can stop on a\n"
   "                         non-Delaunay edge). The report gives self_folded_faces (in the final\n"
   "                         intrinsic triangulation) and self_folded_flips (the flips that made one)\n"
+  "  --precision double|quad\n"
+  "                         the number type of the flow and the layout (default double). quad:\n"
+  "                         IEEE binary128 in software (113-bit significand, about 100 times\n"
+  "                         slower), with exact predicates on its values, for maps that double\n"
+  "                         precision cannot hold, such as the Riemann map of a long thin strip\n"
+  "                         (whole faces within 1e-14 of each other on the circle). The OBJ's vt\n"
+  "                         values then carry 36 significant digits where they need more than a\n"
+  "                         double (a reader in double gets the nearest double, which may fold);\n"
+  "                         layout_injective refers to the written values. Vertex scaling with\n"
+  "                         Newton only: --boundary-flips on, --mollify, --solver gradient and the\n"
+  "                         circle-packing schemes are refused (INVALID_PARAMETER)\n"
   "  --mollify EPS          intrinsic mollification of a degenerate input (zero-length edges,\n"
   "                         collinear triangles, which are refused otherwise): every edge length\n"
   "                         grows by the smallest delta that gives every triangle inequality a\n"
@@ -173,7 +184,7 @@ const char* const short_usage =
   "                  [--scale FILE] [--cones FILE]\n"
   "                  [--scheme vertex-scaling|thurston|tangential|inversive|virtual] [--solver newton|gradient]\n"
   "                  [--tolerance T] [--max-iterations N] [--time-step DT] [--max-seconds S]\n"
-  "                  [--flips on|off] [--boundary-flips on|off] [--self-folded on|off] [--dynamic-flips] [--subdivision] [--mollify EPS] [--repair]\n"
+  "                  [--flips on|off] [--boundary-flips on|off] [--self-folded on|off] [--precision double|quad] [--dynamic-flips] [--subdivision] [--mollify EPS] [--repair]\n"
   "                  [--reject-unreferenced] [-o OUT.obj]\n"
   "                  [--report REPORT.json] [--quiet]\n"
   "       ricci_flow cap INPUT [--flow [EPS]] [-o OUT.obj] [--report R.json]\n"
@@ -205,6 +216,7 @@ struct Options
   bool dynamic_flips = false;          // --dynamic-flips (inversive, virtual)
   bool boundary_flips = false;
   bool self_folded = true;             // --self-folded on|off
+  std::string precision = "double";    // --precision double|quad
   double mollify = 0;
   bool repair = false;
   bool reject_unreferenced = false;
@@ -303,6 +315,11 @@ bool parse_command_line(int argc, char** argv, Options& o)
       const std::string v = value();
       if(v != "on" && v != "off") throw Usage_error{"unknown --boundary-flips '" + v + "' (use on or off)"};
       o.boundary_flips = v == "on";
+    }
+    else if(name == "--precision") {
+      const std::string v = value();
+      if(v != "double" && v != "quad") throw Usage_error{"unknown --precision '" + v + "' (use double or quad)"};
+      o.precision = v;
     }
     else if(name == "--self-folded") {
       const std::string v = value();
@@ -656,6 +673,7 @@ std::string report_text(const Run_state& s)
   o.set("self_folded_triangles", s.options.self_folded);
   o.set("self_folded_faces", s.self_folded_faces);
   o.set("self_folded_flips", s.flow.self_folded_flips);
+  o.set("precision", s.options.precision);
   o.set("mollified_edges", s.flow.mollified_edges);
   o.set("mollification_delta", s.flow.mollification_delta);
   o.set("max_curvature_error", s.flow.max_curvature_error); // NaN (not computed) -> null
@@ -867,6 +885,7 @@ int run_disk(Run_state& s)
   settings.mollification = o.mollify;
   settings.symmetric_double = o.boundary_flips;
   settings.self_folded_triangles = o.self_folded;
+  settings.precision = o.precision == "quad" ? RF::Precision::QUAD : RF::Precision::DOUBLE;
   settings.time_step = o.time_step;
   RF::Flow_callbacks callbacks;
   bool printed_progress = false;
@@ -948,17 +967,22 @@ int run_disk(Run_state& s)
   const std::string header = std::string("ricci_flow ") + program_version + ": flat conformal map (vertex-scaling Ricci flow, " +
                              o.solver + ")\ninput: " + o.input;
   RF::Status ws;
+  const bool low = pr.input_corner_uv_low.size() == pr.input_corner_uv.size(); // --precision quad: the second doubles
   if(pr.layout.per_vertex) {
     std::vector<std::array<double, 2> > vertex_uv(soup.points.size(), std::array<double, 2>{{0.0, 0.0}});
-    for(Index c = 0; c < Index(itr.number_of_halfedges()); ++c)
+    std::vector<std::array<double, 2> > vertex_uv_low(low ? soup.points.size() : 0, std::array<double, 2>{{0.0, 0.0}});
+    for(Index c = 0; c < Index(itr.number_of_halfedges()); ++c) {
       vertex_uv[itr.input_vertex(itr.origin(c))] = pr.input_corner_uv[c];
-    ws = RF::IO::write_textured_obj(s.output_path, soup.points, triangles, vertex_uv, header);
+      if(low) vertex_uv_low[itr.input_vertex(itr.origin(c))] = pr.input_corner_uv_low[c];
+    }
+    ws = RF::IO::write_textured_obj(s.output_path, soup.points, triangles, vertex_uv, header, low ? &vertex_uv_low : nullptr);
   } else {
     std::vector<std::array<std::size_t, 3> > uv_index(soup.polygons.size());
     for(Index f = 0; f < Index(itr.number_of_faces()); ++f)
       for(int k = 0; k < 3; ++k) uv_index[itr.input_face(f)][std::size_t(k)] = std::size_t(3 * f + Index(k));
     // intrinsic corner 3f+k is corner k of input face input_face(f)
-    ws = RF::IO::write_textured_obj(s.output_path, soup.points, triangles, pr.input_corner_uv, uv_index, header);
+    ws = RF::IO::write_textured_obj(s.output_path, soup.points, triangles, pr.input_corner_uv, uv_index, header,
+                                    low ? &pr.input_corner_uv_low : nullptr);
   }
   if(ws != RF::Status::OK)
     return fail(s, ws, std::string(RF::status_message(ws)) + " (" + s.output_path + ")");

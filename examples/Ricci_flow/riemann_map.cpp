@@ -9,12 +9,16 @@
 // modulus of the quadrilateral. Last, the Riemann map again with intrinsic Delaunay flips that may
 // cross the boundary (through the symmetric double of the disk): on data/nefertiti.off edges
 // cross the boundary in the solution, and the boundary rule measures the boundary through them.
-// Finally an elongated strip built here (20 quads of 0.05 x 0.1, no interior vertex), on which
+// Then an elongated strip built here (20 quads of 0.05 x 0.1, no interior vertex), on which
 // Newton's method from u = 0 fails: the warm start's fixed-point rounds bring it close enough.
+// Finally the same strip 1e-7 high (robustness/synthetic_sliver_strip), whose Riemann map puts
+// whole faces within 1e-14 of each other on the circle: double precision cannot hold it, binary128
+// (Precision::QUAD) can, and its layout is written with the digits it needs.
 //
 // Usage: riemann_map [mesh.off]      (default: data/mushroom.off)
 // Output: riemann_map.obj, rectangle_map.obj, riemann_map_flips.obj (and its common subdivision with
-// the input, riemann_map_flips_subdivision.obj) and riemann_map_strip.obj in the current directory.
+// the input, riemann_map_flips_subdivision.obj), riemann_map_strip.obj and riemann_map_thin_strip.obj
+// in the current directory.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -200,5 +204,55 @@ int main(int argc, char* argv[])
             << (elongated.layout.injective ? "yes" : "no") << std::endl;
   if(!write_obj(strip, suv, "riemann_map_strip.obj", "discrete Riemann map of a zigzag strip")) return 1;
   std::cout << "wrote riemann_map_strip.obj" << std::endl;
+
+  // 5. The strip 1e-7 high. In double the flow fails, and says that the boundary is crowded; in
+  //    binary128 it converges, and the layout comes as pairs of doubles (corner_uv +
+  //    corner_uv_low), which the injectivity checks test and the OBJ writes in 36 digits
+  Mesh thin;
+  std::vector<vertex_descriptor> tv;
+  for(int i = 0; i < 42; ++i) tv.push_back(thin.add_vertex(Point_3(0.025 * i, i % 2 ? 1e-7 : 0.0, 0)));
+  for(std::size_t i = 0; i < 40; ++i) {
+    if(i % 2 == 0) thin.add_face(tv[i], tv[i + 2], tv[i + 1]);
+    else thin.add_face(tv[i], tv[i + 1], tv[i + 2]);
+  }
+  const RF::Parameterization_result in_double =
+    RF::ricci_flow_parameterization(thin, RF::parameters::boundary_condition(RF::Boundary_condition::CIRCLE));
+  std::cout << "Riemann map of a strip 1e-7 high, in double: " << RF::status_name(in_double.status) << std::endl;
+  const RF::Parameterization_result in_quad =
+    RF::ricci_flow_parameterization(thin, RF::parameters::boundary_condition(RF::Boundary_condition::CIRCLE)
+                                                        .precision(RF::Precision::QUAD));
+  std::cout << "  in binary128: " << RF::status_name(in_quad.status) << " (" << in_quad.message << ")" << std::endl;
+  if(!in_quad) return 1;
+  const RF::Intrinsic_triangulation& T = in_quad.triangulation;
+  std::size_t folded_if_rounded = 0;
+  for(std::size_t f = 0; f < T.number_of_faces(); ++f) {
+    const std::array<double, 2>& a = in_quad.corner_uv[3 * f];
+    const std::array<double, 2>& b = in_quad.corner_uv[3 * f + 1];
+    const std::array<double, 2>& c = in_quad.corner_uv[3 * f + 2];
+    if(CGAL::orientation(Point_2(a[0], a[1]), Point_2(b[0], b[1]), Point_2(c[0], c[1])) != CGAL::LEFT_TURN) ++folded_if_rounded;
+  }
+  std::cout << "  warm start: " << in_quad.flow.warm_start_rounds << " rounds (" << in_quad.flow.warm_start_iterations
+            << " Newton steps), then " << in_quad.flow.iterations << " Newton steps to max |k - k_target| "
+            << in_quad.flow.max_curvature_error << "; injective in binary128: " << (in_quad.layout.injective ? "yes" : "no")
+            << "; faces that fold if the layout is rounded to doubles: " << folded_if_rounded << std::endl;
+  std::vector<std::array<double, 3> > points;
+  for(vertex_descriptor v : vertices(thin)) points.push_back({{ thin.point(v).x(), thin.point(v).y(), thin.point(v).z() }});
+  std::vector<std::array<double, 2> > thin_uv(points.size()), uv_low(points.size());
+  for(RF::Intrinsic_triangulation::Index c = 0; c < RF::Intrinsic_triangulation::Index(T.number_of_halfedges()); ++c) {
+    thin_uv[T.input_vertex(T.origin(c))] = in_quad.corner_uv[c];
+    uv_low[T.input_vertex(T.origin(c))] = in_quad.corner_uv_low[c];
+  }
+  std::vector<std::array<std::size_t, 3> > triangles;
+  for(Mesh::Face_index f : faces(thin)) {
+    std::array<std::size_t, 3> t;
+    std::size_t k = 0;
+    for(vertex_descriptor v : vertices_around_face(halfedge(f, thin), thin)) t[k++] = std::size_t(v);
+    triangles.push_back(t);
+  }
+  if(RF::IO::write_textured_obj("riemann_map_thin_strip.obj", points, triangles, thin_uv,
+                                "discrete Riemann map of a zigzag strip 1e-7 high, in binary128 (36-digit texture coordinates)",
+                                &uv_low) != RF::Status::OK)
+    return 1;
+  std::cout << "wrote riemann_map_thin_strip.obj" << std::endl;
   return 0;
 }

@@ -21,6 +21,8 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include <boost/multiprecision/cpp_bin_float.hpp>
+
 #ifdef CGAL_RICCI_FLOW_HAS_ZLIB
 #include <zlib.h>
 #endif
@@ -1878,6 +1880,83 @@ void test_flips(const Mesh& nef)
 // ------------------------------------------------------------------------------------------------
 // --scheme: the circle-packing schemes through the program
 
+// ------------------------------------------------------------------------------------------------
+// --precision quad: the Riemann map of a zigzag strip of height 1e-7 (robustness/synthetic_sliver_strip,
+// rebuilt here), which double precision cannot hold (test_riemann_map, sections 8 and 9)
+
+void test_precision()
+{
+  typedef boost::multiprecision::cpp_bin_float_100 Big;
+  std::string off = "OFF\n42 40 0\n";
+  for(int i = 0; i < 42; ++i) off += num(0.025 * i) + (i % 2 ? " 1e-07 0\n" : " 0 0\n");
+  for(int i = 0; i + 2 < 42; ++i)
+    off += i % 2 == 0 ? "3 " + std::to_string(i) + " " + std::to_string(i + 2) + " " + std::to_string(i + 1) + "\n"
+                      : "3 " + std::to_string(i) + " " + std::to_string(i + 1) + " " + std::to_string(i + 2) + "\n";
+  write_bytes(tmp("strip.off"), off);
+  // double: a clear failure that names the crowding
+  const Run rd = run({"disk", tmp("strip.off"), "--boundary", "circle", "--flips", "off", "--quiet", "-o", tmp("strip_double/map.obj")});
+  RF_CHECK_MSG(rd.exited && rd.code == 1, "strip in double: exit 1, " + describe(rd));
+  bool ok = false;
+  const Json jd = load_report(tmp("strip_double/map_report.json"), ok, "strip in double");
+  if(ok) RF_CHECK_MSG(str_of(jd, "precision") == "double" && str_of(jd, "message").find("crowded") != std::string::npos,
+                      "strip in double: the message names the crowding: " + str_of(jd, "message"));
+  for(const char* flips : {"off", "on"}) {
+    const std::string dir = tmp(std::string("strip_quad_flips_") + flips);
+    const Run rq = run({"disk", tmp("strip.off"), "--boundary", "circle", "--precision", "quad", "--flips", flips, "--quiet", "-o", dir + "/map.obj"});
+    const std::string what = std::string("strip, --precision quad --flips ") + flips;
+    RF_CHECK_MSG(rq.exited && rq.code == 0, what + ": " + describe(rq));
+    const Json j = load_report(dir + "/map_report.json", ok, what);
+    if(!ok) continue;
+    const Json* inj = j.get("layout_injective");
+    RF_CHECK_MSG(str_of(j, "status") == "OK" && str_of(j, "precision") == "quad" && inj && inj->type == Json::BOOL && inj->boolean &&
+                 num_of(j, "max_curvature_error") <= 1e-10 && num_of(j, "iterations") <= 20,
+                 what + ": OK, injective, curvature reached in at most 20 Newton steps: " + str_of(j, "message"));
+    if(std::string(flips) == "on") continue; // (flips: the OBJ keeps the input faces, which may fold)
+    // the OBJ's vt values, read in 100 digits (exact for what binary128 writes) and in double
+    std::ifstream in((dir + "/map.obj").c_str());
+    std::string line;
+    std::vector<std::array<Big, 2> > vt;
+    std::vector<std::array<std::size_t, 3> > faces;
+    std::size_t long_values = 0;
+    while(std::getline(in, line)) {
+      std::istringstream ls(line);
+      std::string key, a, b, c;
+      ls >> key;
+      if(key == "vt" && (ls >> a >> b)) {
+        vt.push_back({{Big(a), Big(b)}});
+        long_values += (a.size() > 30) + (b.size() > 30);
+      } else if(key == "f" && (ls >> a >> b >> c)) {
+        faces.push_back({{std::size_t(std::strtoul(a.c_str() + a.find('/') + 1, nullptr, 10) - 1),
+                          std::size_t(std::strtoul(b.c_str() + b.find('/') + 1, nullptr, 10) - 1),
+                          std::size_t(std::strtoul(c.c_str() + c.find('/') + 1, nullptr, 10) - 1)}});
+      }
+    }
+    RF_CHECK_MSG(vt.size() == 42 && faces.size() == 40, what + ": 42 vt, 40 faces");
+    std::size_t folded = 0, folded_double = 0;
+    for(const auto& f : faces) {
+      if(f[0] >= vt.size() || f[1] >= vt.size() || f[2] >= vt.size()) { ++folded; continue; }
+      const auto &p = vt[f[0]], &q = vt[f[1]], &r = vt[f[2]];
+      if(!((q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]) > 0)) ++folded;
+      typedef CGAL::Exact_predicates_inexact_constructions_kernel::Point_2 Pt;
+      auto d = [](const std::array<Big, 2>& x) { return Pt(static_cast<double>(x[0]), static_cast<double>(x[1])); };
+      if(CGAL::orientation(d(p), d(q), d(r)) != CGAL::LEFT_TURN) ++folded_double;
+    }
+    RF_CHECK_MSG(folded == 0, what + ": every face of the OBJ positively oriented in its written digits, " + std::to_string(folded) + " not");
+    RF_CHECK_MSG(long_values > 0 && folded_double > 0,
+                 what + ": the extra digits are needed (" + std::to_string(long_values) + " long values; read as doubles, " +
+                 std::to_string(folded_double) + " faces fold)");
+  }
+  // what quad refuses, and usage errors
+  const Run rb = run({"disk", tmp("strip.off"), "--boundary", "circle", "--precision", "quad", "--flips", "on", "--boundary-flips", "on",
+                      "--quiet", "-o", tmp("strip_quad_double/map.obj")});
+  RF_CHECK_MSG(rb.exited && rb.code == 1, "--precision quad --boundary-flips on: exit 1, " + describe(rb));
+  const Json jb = load_report(tmp("strip_quad_double/map_report.json"), ok, "quad with the double");
+  if(ok) RF_CHECK_MSG(str_of(jb, "status") == "INVALID_PARAMETER" && str_of(jb, "message").find("Precision::QUAD") != std::string::npos,
+                      "--precision quad --boundary-flips on: refused, and the message says why: " + str_of(jb, "message"));
+  const Run ru = run({"disk", tmp("strip.off"), "--precision", "triple"});
+  RF_CHECK_MSG(ru.exited && ru.code == 2, "--precision triple: a usage error, " + describe(ru));
+}
+
 void test_schemes()
 {
   make_dir(tmp("schemes"));
@@ -1961,6 +2040,7 @@ int main()
     {"robustness meshes", [] { test_robustness(); }},
     {"flips", [&] { test_flips(nef); }},
     {"schemes", [] { test_schemes(); }},
+    {"precision", [] { test_precision(); }},
   };
   for(const Step& s : steps) {
     const auto t0 = std::chrono::steady_clock::now();

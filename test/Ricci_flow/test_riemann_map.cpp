@@ -1345,6 +1345,152 @@ static void test_limit_of_double_precision()
   }
 }
 
+// 9. Past the limit: the same maps in binary128 (Flow_settings::precision = Precision::QUAD). The
+// flow, the layout and the checks run in binary128 and the layout comes as pairs of doubles
+// (corner_uv + corner_uv_low, 106 bits). Checked independently of the library, in 100-digit
+// arithmetic on the delivered pairs (exact for sums of two doubles and their 2x2 determinants):
+// every face positively oriented, every vertex on the unit circle, and the layout's cross-ratios
+// equal to those of the development on the real line (section 8). The rounded doubles alone fold
+// (a mutation check of the pairs), and where double precision holds the map, binary128 gives
+// the double flow's map.
+
+/// 100-digit position of corner h of a binary128 result
+static std::array<Big, 2> delivered(const RF::Parameterization_result& p, Index h)
+{
+  return {{Big(p.corner_uv[h][0]) + Big(p.corner_uv_low[h][0]), Big(p.corner_uv[h][1]) + Big(p.corner_uv_low[h][1])}};
+}
+
+static void test_binary128()
+{
+  std::printf("9. past the limit: the same Riemann maps in binary128 (Precision::QUAD)\n");
+#if defined(__SANITIZE_ADDRESS__)
+  // binary128 in software under the sanitizers is slow: the sliver strip's height, fixed triangulation
+  const bool sanitized = true;
+  const std::vector<double> heights = { 1e-7 };
+#else
+  const bool sanitized = false;
+  const std::vector<double> heights = { 0.1, 0.03, 1e-7 };
+#endif
+  std::vector<std::pair<std::string, RF::Polygon_soup> > soups;
+  for(double h : heights) soups.push_back(std::make_pair("zigzag strip " + sci(h), zigzag_strip(h)));
+  const std::string shared = ricci_flow_test::shared_meshes();
+  if(!shared.empty() && !sanitized) {
+    RF::Polygon_soup s;
+    std::string detail;
+    const std::string sliver = shared + "/robustness/synthetic_sliver_strip.off";
+    RF_CHECK_MSG(RF::IO::read_polygon_soup(sliver, s, &detail) == Status::OK, "read " + sliver + ": " + detail);
+    soups.push_back(std::make_pair(std::string("synthetic_sliver_strip.off"), s));
+  } else ricci_flow_test::skip("robustness/synthetic_sliver_strip.off in binary128 (no shared meshes)");
+  for(const auto& named : soups) {
+    const Crowding c = riemann_map_crowding(named.second);
+    const bool representable = !(c.bound < 1e-7);
+    const Itr itr = soup_to_itr(named.second);
+    const RF::Flow_target target = RF::make_riemann_map_target(itr);
+    for(int flips = 0; flips < (sanitized ? 1 : 2); ++flips) {
+      RF::Flow_settings settings;
+      settings.flips = flips != 0;
+      settings.max_seconds = sanitized ? 600 : 10;
+      settings.precision = RF::Precision::QUAD;
+      const RF::Parameterization_result p = RF::ricci_flow_parameterization(itr, target, settings);
+      const std::string what = named.first + (flips ? ", interior flips" : ", fixed triangulation") + ", binary128";
+      RF_CHECK_MSG(p.status == Status::OK, what + ": " + p.message);
+      if(p.status != Status::OK) continue;
+      RF_CHECK_MSG(p.flow.max_curvature_error <= 1e-10, what + ": max |k - psi| " + sci(p.flow.max_curvature_error));
+      RF_CHECK_MSG(p.layout.injective && p.corner_uv_low.size() == p.corner_uv.size(), what + ": the library's exact checks");
+      const Itr& T = p.triangulation;
+      // the independent checks, on the delivered pairs
+      std::size_t folded = 0, folded_rounded = 0;
+      Big min_height = -1;
+      for(Index f = 0; f < Index(T.number_of_faces()); ++f) {
+        std::array<Big, 2> q[3];
+        for(int k = 0; k < 3; ++k) q[k] = delivered(p, 3 * f + Index(k));
+        const Big det = (q[1][0] - q[0][0]) * (q[2][1] - q[0][1]) - (q[1][1] - q[0][1]) * (q[2][0] - q[0][0]);
+        if(!(det > 0)) ++folded;
+        Big longest = 0;
+        for(int k = 0; k < 3; ++k) {
+          const Big dx = q[(k + 1) % 3][0] - q[k][0], dy = q[(k + 1) % 3][1] - q[k][1];
+          longest = (std::max)(longest, Big(sqrt(dx * dx + dy * dy)));
+        }
+        const Big height = det / longest;
+        if(min_height < 0 || height < min_height) min_height = height;
+        const auto& a = p.corner_uv[3 * f]; const auto& b = p.corner_uv[3 * f + 1]; const auto& cc = p.corner_uv[3 * f + 2];
+        if(CGAL::orientation(Point_2(a[0], a[1]), Point_2(b[0], b[1]), Point_2(cc[0], cc[1])) != CGAL::LEFT_TURN) ++folded_rounded;
+      }
+      Big off_circle = 0;
+      std::vector<std::array<Big, 2> > z(itr.number_of_vertices());
+      for(Index h = 0; h < Index(T.number_of_halfedges()); ++h) {
+        z[T.origin(h)] = delivered(p, h);
+        off_circle = (std::max)(off_circle, Big(abs(Big(sqrt(z[T.origin(h)][0] * z[T.origin(h)][0] + z[T.origin(h)][1] * z[T.origin(h)][1])) - 1)));
+      }
+      auto dist = [&z](std::size_t a, std::size_t b) {
+        const Big dx = z[a][0] - z[b][0], dy = z[a][1] - z[b][1];
+        return Big(sqrt(dx * dx + dy * dy));
+      };
+      const std::size_t n = z.size();
+      Big worst = 0;
+      for(std::size_t a = 1; a + 2 < n; ++a)
+        for(std::size_t b = a + 2; b < n; ++b) {
+          const Big layout = dist(0, a) * dist(a + 1, b) / (dist(0, a + 1) * dist(a, b));
+          const Big line = abs((c.x[0] - c.x[a]) * (c.x[a + 1] - c.x[b]) / ((c.x[0] - c.x[a + 1]) * (c.x[a] - c.x[b])));
+          worst = (std::max)(worst, Big(abs(layout - line) / line));
+        }
+      std::printf("  %-50s %s, %zu Newton steps (warm start: %zu rounds, %zu steps), %zu flips, max |k - psi| %s, %.2f s\n"
+                  "  %-50s min face height %s, off the circle %s, cross-ratios vs the development %s; rounded to doubles: %zu folded faces\n",
+                  what.c_str(), RF::status_name(p.status), p.flow.iterations, p.flow.warm_start_rounds, p.flow.warm_start_iterations,
+                  p.flow.flips, sci(p.flow.max_curvature_error).c_str(), p.flow.seconds, "",
+                  sci(static_cast<double>(min_height)).c_str(), sci(static_cast<double>(off_circle)).c_str(),
+                  sci(static_cast<double>(worst)).c_str(), folded_rounded);
+      RF_CHECK_MSG(folded == 0 && min_height > 0, what + ": every face positively oriented (100 digits, delivered pairs)");
+      // (on the circle up to the flow's accuracy: the boundary is concyclic when k = psi)
+      RF_CHECK_MSG(off_circle < Big(1e-9), what + ": every vertex on the unit circle, " + sci(static_cast<double>(off_circle)));
+      RF_CHECK_MSG(worst <= Big(1e-9), what + ": the map is the developed ideal polygon, " + sci(static_cast<double>(worst)));
+      RF_CHECK_MSG(p.flow.iterations <= 20, what + ": Newton in at most 20 steps");
+      RF_CHECK_MSG(sanitized || p.flow.seconds < 10, what + ": within 10 s");
+      if(!representable) {
+        // the map needs the second double: rounded to the first, faces fold
+        RF_CHECK_MSG(folded_rounded > 0, what + ": the rounded doubles alone fold (the pairs are needed)");
+        RF_CHECK_MSG(min_height < Big(1e-17), what + ": a face is thinner than double precision resolves");
+      } else {
+        // binary128 gives the double flow's map
+        RF::Flow_settings ds = settings;
+        ds.precision = RF::Precision::DOUBLE;
+        const RF::Parameterization_result d = RF::ricci_flow_parameterization(itr, target, ds);
+        RF_CHECK_MSG(d.status == Status::OK, what + ", in double: " + d.message);
+        // up to a disk automorphism (the two runs pin other vertices, and without an interior
+        // vertex the normalisation is a similarity): the cross-ratios of the two layouts
+        std::vector<Cx> w(itr.number_of_vertices());
+        for(Index h = 0; d.status == Status::OK && h < Index(d.triangulation.number_of_halfedges()); ++h)
+          w[d.triangulation.origin(h)] = Cx(d.corner_uv[h][0], d.corner_uv[h][1]);
+        double dcr = 0;
+        for(std::size_t a = 1; d.status == Status::OK && a + 2 < n; ++a)
+          for(std::size_t b = a + 2; b < n; ++b) {
+            const double in_double = std::abs((w[0] - w[a]) * (w[a + 1] - w[b]) / ((w[0] - w[a + 1]) * (w[a] - w[b])));
+            const double in_quad = static_cast<double>(Big(dist(0, a) * dist(a + 1, b) / (dist(0, a + 1) * dist(a, b))));
+            dcr = (std::max)(dcr, std::abs(in_double - in_quad) / in_quad);
+          }
+        std::printf("  %-50s the double flow's map: cross-ratios within %s\n", "", sci(dcr).c_str());
+        RF_CHECK_MSG(d.status != Status::OK || (d.layout.per_vertex && p.layout.per_vertex && dcr < 1e-8),
+                     what + ": the same map as in double, " + sci(dcr));
+      }
+    }
+  }
+  // what binary128 refuses, with a clear status
+  const Itr itr = soup_to_itr(zigzag_strip(0.3));
+  struct Refusal { const char* name; RF::Flow_settings s; };
+  std::vector<Refusal> refusals(5);
+  refusals[0].name = "the gradient flow"; refusals[0].s.method = RF::Flow_method::GRADIENT_FLOW;
+  refusals[1].name = "a circle packing"; refusals[1].s.scheme = RF::Conformal_scheme::INVERSIVE_DISTANCE;
+  refusals[2].name = "the symmetric double"; refusals[2].s.flips = refusals[2].s.symmetric_double = true;
+  refusals[3].name = "the mollification"; refusals[3].s.mollification = 1e-3;
+  refusals[4].name = "an unknown precision";
+  for(Refusal& r : refusals) {
+    r.s.precision = r.name == std::string("an unknown precision") ? RF::Precision(7) : RF::Precision::QUAD;
+    const RF::Parameterization_result p = RF::ricci_flow_parameterization(itr, RF::make_riemann_map_target(itr), r.s);
+    RF_CHECK_MSG(p.status == Status::INVALID_PARAMETER && p.message.find(r.s.precision == RF::Precision::QUAD ? "Precision::QUAD" : "precision") != std::string::npos,
+                 std::string("binary128 refuses ") + r.name + ": " + p.message);
+  }
+}
+
 // =============================================================================================
 
 int main()
@@ -1365,6 +1511,7 @@ int main()
   section("first-order rule", test_first_order_rule);
   section("warm start", test_warm_start);
   section("limit of double precision", test_limit_of_double_precision);
+  section("binary128", test_binary128);
   std::printf("total %.1f s\n", seconds_since(t0));
   return ricci_flow_test::finish();
 }

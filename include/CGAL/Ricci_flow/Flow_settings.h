@@ -32,6 +32,23 @@ enum class Flow_method
 
 /*!
 \ingroup PkgRicciFlowRef
+The number type of a flow: u, the lengths, the angles, the curvature, the Newton solve and the
+layout.
+*/
+enum class Precision
+{
+  DOUBLE, ///< IEEE double (default)
+  /// IEEE binary128 in software (113-bit significand, machine epsilon 1.9e-34;
+  /// `boost::multiprecision::cpp_bin_float_quad`), with exact predicates on its values: for maps
+  /// that double precision cannot hold, such as the discrete Riemann map of a long thin disk, whose
+  /// boundary crowds whole faces within 1e-14 of each other on the circle. Vertex scaling on the
+  /// surface only (Newton, flips, cones, free, prescribed or cyclic boundary); about 100 times
+  /// slower than `DOUBLE`
+  QUAD
+};
+
+/*!
+\ingroup PkgRicciFlowRef
 Settings of a flow. The named parameters of `compute_ricci_flow()` fill this struct; the
 mesh-independent overload takes it directly.
 */
@@ -104,6 +121,13 @@ struct Flow_settings
   /// the flow goes, depending on the path (line-search trial points included): the result is not
   /// the packing of the input's conformal class. Named parameter `dynamic_flips`.
   bool dynamic_flips = false;
+  /// the number type (`Precision`; named parameter `precision`). With `Precision::QUAD` the flow
+  /// (internal/Extended_precision_flow.h) and the layout run in binary128; `compute_ricci_flow()`
+  /// returns u and the lengths rounded to double, and `ricci_flow_parameterization()` the layout
+  /// as pairs of doubles (`Parameterization_result::corner_uv_low`), whose exact sum is the
+  /// layout that the injectivity checks test. Refused (`Status::INVALID_PARAMETER`) with the
+  /// gradient flow, a circle-packing scheme, `symmetric_double`, `mollification` and `solver`.
+  Precision precision = Precision::DOUBLE;
   /// effective iteration cap
   std::size_t iteration_cap() const
   { return max_iterations != 0 ? max_iterations : (method == Flow_method::NEWTON ? 100 : 100000); }

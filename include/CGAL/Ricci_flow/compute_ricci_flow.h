@@ -19,6 +19,7 @@
 #include <CGAL/Ricci_flow/make_intrinsic_triangulation.h>
 #include <CGAL/Ricci_flow/parameters.h>
 #include <CGAL/Ricci_flow/internal/Cyclic_boundary.h>
+#include <CGAL/Ricci_flow/internal/Extended_precision_flow.h>
 #include <CGAL/Ricci_flow/internal/vertex_scaling_flow.h>
 
 #include <cmath>
@@ -34,6 +35,246 @@
 
 namespace CGAL {
 namespace Ricci_flow {
+
+namespace internal {
+
+/// `compute_ricci_flow()`; with `Precision::QUAD`, `extended` (if given) receives u and the
+/// final lengths in binary128
+inline Flow_result compute_ricci_flow_impl(const Intrinsic_triangulation& itr, const Flow_target& target,
+                                           std::vector<double>& u, const Flow_settings& settings,
+                                           const Flow_callbacks& callbacks, std::vector<double>* final_lengths,
+                                           Flow_geometry* geometry, Extended_flow_output<Quad>* extended)
+{
+  Flow_result r;
+  std::string msg;
+  if(!(settings.accuracy > 0) || !std::isfinite(settings.accuracy) || !(settings.max_seconds > 0)) {
+    r.status = Status::INVALID_PARAMETER;
+    r.message = std::string(status_message(r.status)) + " (the accuracy must be positive and finite, the time limit positive)";
+    return r;
+  }
+  if(!(settings.mollification >= 0) || !(settings.mollification < 1)) {
+    r.status = Status::INVALID_PARAMETER;
+    r.message = std::string(status_message(r.status)) + " (the mollification must be in [0, 1))";
+    return r;
+  }
+  if(settings.method == Flow_method::GRADIENT_FLOW && !(settings.time_step > 0 && std::isfinite(settings.time_step))) {
+    r.status = Status::INVALID_PARAMETER;
+    r.message = std::string(status_message(r.status)) + " (the time step must be positive and finite)";
+    return r;
+  }
+  if(settings.precision != Precision::DOUBLE) {
+    const std::string refusal = extended_precision_refusal(settings);
+    if(!refusal.empty()) {
+      r.status = Status::INVALID_PARAMETER;
+      r.message = std::string(status_message(r.status)) + refusal;
+      return r;
+    }
+  }
+  if(settings.dynamic_flips && settings.scheme == Conformal_scheme::VERTEX_SCALING) {
+    r.status = Status::INVALID_PARAMETER;
+    r.message = std::string(status_message(r.status)) + " (dynamic flips are for inversive distance and virtual radius; "
+                "vertex scaling flips with Flow_settings::flips)";
+    return r;
+  }
+  if(settings.scheme != Conformal_scheme::VERTEX_SCALING) {
+    auto invalid = [&r](const char* detail) {
+      r.status = Status::INVALID_PARAMETER;
+      r.message = std::string(status_message(r.status)) + detail;
+      return r;
+    };
+    if(!is_thurston_type(settings.scheme) && settings.scheme != Conformal_scheme::INVERSIVE_DISTANCE &&
+       settings.scheme != Conformal_scheme::VIRTUAL_RADIUS)
+      return invalid(" (unknown conformal scheme)");
+    if(settings.scheme == Conformal_scheme::THURSTON &&
+       !(settings.thurston_radius_factor >= 1 && settings.thurston_radius_factor <= 1.4142135623730951))
+      return invalid(" (the Thurston radius factor must be in [1, sqrt 2])");
+    if(settings.flips)
+      return invalid(" (edge flips are implemented for vertex scaling only: the circle-packing schemes run on the fixed "
+                     "input triangulation; Thurston's and the tangential packing need none)");
+    if(settings.dynamic_flips && is_thurston_type(settings.scheme))
+      return invalid(" (dynamic flips are for inversive distance and virtual radius: Thurston's and the tangential packing "
+                     "keep every triangle valid)");
+    if(target.has_cyclic_boundary())
+      return invalid(" (the discrete Riemann map with a circle packing is the maximal packing, which needs hyperbolic "
+                     "geometry, not implemented yet: use vertex scaling for --boundary circle)");
+  }
+  const Status ts = check_target(itr, target, 0.5 * settings.accuracy, &msg);
+  if(ts != Status::OK) { r.status = ts; r.message = msg; return r; }
+  if(settings.precision == Precision::QUAD) {
+    try {
+      return compute_ricci_flow_extended(itr, target, u, settings, callbacks, final_lengths, geometry, extended);
+    } catch(const std::bad_alloc&) {
+      r = Flow_result();
+      r.status = Status::OUT_OF_MEMORY;
+      r.message = status_message(Status::OUT_OF_MEMORY);
+      return r;
+    }
+  }
+  try {
+    // the Riemann map with Newton's method may restart (below): its visitor hears of the end once
+    const bool may_restart = target.has_cyclic_boundary() && settings.method == Flow_method::NEWTON;
+    Flow_callbacks first = callbacks;
+    if(may_restart) first.on_finish = nullptr;
+    const std::vector<double> u_start = u;
+    Flow_geometry g1;
+    {
+      Vertex_scaling_flow flow(itr, target, settings, first);
+      r = flow.run(u);
+      if(!flow.started()) return r;
+      g1 = std::move(flow.geometry());
+    } // (the first flow's memory is released before a restart)
+    // the failures of Newton's method that the warm start answers
+    auto newton_failed = [](Status s) {
+      return s == Status::LINE_SEARCH_FAILED || s == Status::TRIANGLE_INEQUALITY_VIOLATED || s == Status::SOLVER_FAILED ||
+             s == Status::NOT_CONVERGED;
+    };
+    const bool restart = may_restart && newton_failed(r.status);
+    if(!restart) {
+      if(may_restart && callbacks.on_finish) callbacks.on_finish(r);
+      if(final_lengths) *final_lengths = g1.lengths;
+      if(geometry) *geometry = std::move(g1);
+      return r;
+    }
+    // Warm start: Newton's method on the cyclic rule is not globally convergent (the problem is
+    // not convex away from its solution), and fails from u = 0 on elongated disks (strips,
+    // rectangles). Fixed-point rounds replace the cyclic rule by prescribed boundary curvatures,
+    // a convex problem: the first round prescribes equal curvature (2 pi minus the interior
+    // targets, over the boundary vertices), every later one the cyclic rule psi measured at the
+    // previous round's solution. Once psi moves by at most 1e-3 the Riemann map restarts from the
+    // last solution; if that fails, the rounds go on to the accuracy itself.
+    Flow_target fixed = target;
+    double interior = 0;
+    std::size_t m = 0;
+    for(Intrinsic_triangulation::Index v = 0; v < Intrinsic_triangulation::Index(itr.number_of_vertices()); ++v) {
+      if(target.kind[v] == Flow_target::Kind::CYCLIC) ++m;
+      else if(target.kind[v] == Flow_target::Kind::CURVATURE) interior += target.value[v];
+    }
+    for(Intrinsic_triangulation::Index v = 0; v < Intrinsic_triangulation::Index(itr.number_of_vertices()); ++v)
+      if(target.kind[v] == Flow_target::Kind::CYCLIC) { fixed.kind[v] = Flow_target::Kind::CURVATURE; fixed.value[v] = (2 * pi - interior) / double(m); }
+    Flow_settings later = settings; // (its max_seconds: what `spent` leaves of the time limit)
+    Flow_callbacks quiet = first;
+    quiet.on_start = nullptr;
+    std::vector<double> ue = u_start;
+    std::size_t warm_iterations = r.iterations, rounds = 0;
+    double spent = r.seconds, gap = std::numeric_limits<double>::infinity(), best_gap = gap, crowding = 1;
+    std::string round_failure;
+    Status round_status = Status::OK; // the status of the last round that failed
+    Cyclic_boundary cyc;
+    // one round at `accuracy`: solves `fixed` from ue, measures psi there (gap = max |psi - fixed|)
+    // and prescribes it for the next round; false (round_failure says why) if the round failed
+    auto one_round = [&](double accuracy) -> bool {
+      later.max_seconds = settings.max_seconds - spent;
+      if(!(later.max_seconds > 0)) { round_status = Status::TIME_LIMIT_REACHED; round_failure = "the time limit was reached"; return false; }
+      std::string why;
+      if(check_target(itr, fixed, 0.5 * accuracy, &why) != Status::OK) { round_failure = why; return false; }
+      Flow_settings st = later;
+      st.accuracy = accuracy;
+      Flow_result rr;
+      Flow_geometry g;
+      {
+        Vertex_scaling_flow f(itr, fixed, st, quiet);
+        rr = f.run(ue);
+        g = std::move(f.geometry());
+      }
+      spent += rr.seconds;
+      warm_iterations += rr.iterations;
+      ++rounds;
+      if(rr.status != Status::OK) { round_status = rr.status; round_failure = rr.message; return false; }
+      cyc.init(g.triangulation);
+      std::vector<double> segment(cyc.size());
+      double shortest = std::numeric_limits<double>::infinity(), longest = 0;
+      for(std::size_t j = 0; j < cyc.size(); ++j) {
+        segment[j] = g.lengths[cyc.edge(j)];
+        shortest = (std::min)(shortest, segment[j]);
+        longest = (std::max)(longest, segment[j]);
+      }
+      crowding = shortest / longest;
+      if(cyc.size() != m || !cyc.update(segment)) { round_failure = "the boundary polygon has no circumscribed circle with its centre inside"; return false; }
+      gap = 0;
+      for(std::size_t j = 0; j < m; ++j) {
+        const Intrinsic_triangulation::Index v = cyc.vertex(j);
+        gap = (std::max)(gap, std::abs(cyc.psi(j) - fixed.value[v]));
+        fixed.value[v] = cyc.psi(j);
+      }
+      best_gap = (std::min)(best_gap, gap);
+      return true;
+    };
+    // rounds until psi moves by at most `until`; false if a round failed, the rounds diverge or
+    // their cap is reached
+    const std::size_t max_rounds = 200;
+    auto rounds_until = [&](double until, double accuracy) -> bool {
+      while(gap > until) {
+        if(rounds >= max_rounds) { round_failure = "the fixed-point rounds reached their cap"; return false; }
+        if(!one_round(accuracy)) return false;
+        if(rounds > 5 && gap > 4 * best_gap) { round_failure = "the fixed-point rounds diverge"; return false; }
+      }
+      return true;
+    };
+    auto fail = [&](Flow_result& rf) -> Flow_result { // the first failure stands, with what the warm start met
+      if(round_status == Status::INTERRUPTED || round_status == Status::TIME_LIMIT_REACHED) {
+        // unless the visitor or the time limit stopped the warm start
+        rf.message = std::string(status_message(round_status)) + " (in the warm start of the Riemann map, after: " + rf.message + ")";
+        rf.status = round_status;
+      }
+      char buf[200];
+      if(best_gap < std::numeric_limits<double>::infinity())
+        std::snprintf(buf, sizeof buf, " (the warm start failed too, in round %zu, after max |psi - k| %.3g and a shortest/longest "
+                      "boundary segment of %.3g: ", rounds, gap, crowding);
+      else std::snprintf(buf, sizeof buf, " (the warm start failed too, in round %zu: ", rounds);
+      rf.message += buf + round_failure + ")";
+      if(crowding < 1e-6) // (the strips of test_riemann_map, section 8, that cannot be held: below 1e-7)
+        rf.message += " (the boundary is crowded: the Riemann map may put whole faces closer together on the circle than double "
+                      "precision resolves)";
+      rf.warm_start = true;
+      rf.warm_start_iterations = warm_iterations;
+      rf.warm_start_rounds = rounds;
+      rf.seconds = spent;
+      if(callbacks.on_finish) callbacks.on_finish(rf);
+      if(final_lengths) *final_lengths = g1.lengths;
+      if(geometry) *geometry = std::move(g1);
+      return rf;
+    };
+    if(!rounds_until(1e-3, settings.accuracy)) return fail(r);
+    Flow_callbacks last = quiet;
+    last.on_start = callbacks.on_start; // the visitor sees the Riemann map start again
+    auto cyclic = [&](std::unique_ptr<Vertex_scaling_flow>& flow, std::vector<double>& uc) {
+      later.max_seconds = settings.max_seconds - spent;
+      flow.reset(new Vertex_scaling_flow(itr, target, later, last));
+      Flow_result rc = flow->run(uc);
+      spent += rc.seconds;
+      rc.seconds = spent;
+      return rc;
+    };
+    std::unique_ptr<Vertex_scaling_flow> again;
+    std::vector<double> uc = ue;
+    Flow_result rc = cyclic(again, uc);
+    if(newton_failed(rc.status)) {
+      // Newton failed close to the solution: the rounds go on to the accuracy, and the Riemann map
+      // is measured at their solution
+      again.reset();
+      round_failure.clear();
+      if(!rounds_until(0.25 * settings.accuracy, 0.25 * settings.accuracy)) return fail(r);
+      uc = ue;
+      rc = cyclic(again, uc);
+    }
+    g1 = Flow_geometry();
+    r = rc;
+    r.warm_start = true;
+    r.warm_start_iterations = warm_iterations;
+    r.warm_start_rounds = rounds;
+    if(callbacks.on_finish) callbacks.on_finish(r);
+    u = uc;
+    if(final_lengths) *final_lengths = again->geometry().lengths;
+    if(geometry) *geometry = std::move(again->geometry());
+  } catch(const std::bad_alloc&) {
+    r = Flow_result();
+    r.status = Status::OUT_OF_MEMORY;
+    r.message = status_message(Status::OUT_OF_MEMORY);
+  }
+  return r;
+}
+
+} // namespace internal
 
 /*!
 \ingroup PkgRicciFlowRef
@@ -127,215 +368,7 @@ inline Flow_result compute_ricci_flow(const Intrinsic_triangulation& itr, const 
                                       std::vector<double>* final_lengths = nullptr,
                                       Flow_geometry* geometry = nullptr)
 {
-  Flow_result r;
-  std::string msg;
-  if(!(settings.accuracy > 0) || !std::isfinite(settings.accuracy) || !(settings.max_seconds > 0)) {
-    r.status = Status::INVALID_PARAMETER;
-    r.message = std::string(status_message(r.status)) + " (the accuracy must be positive and finite, the time limit positive)";
-    return r;
-  }
-  if(!(settings.mollification >= 0) || !(settings.mollification < 1)) {
-    r.status = Status::INVALID_PARAMETER;
-    r.message = std::string(status_message(r.status)) + " (the mollification must be in [0, 1))";
-    return r;
-  }
-  if(settings.method == Flow_method::GRADIENT_FLOW && !(settings.time_step > 0 && std::isfinite(settings.time_step))) {
-    r.status = Status::INVALID_PARAMETER;
-    r.message = std::string(status_message(r.status)) + " (the time step must be positive and finite)";
-    return r;
-  }
-  if(settings.dynamic_flips && settings.scheme == Conformal_scheme::VERTEX_SCALING) {
-    r.status = Status::INVALID_PARAMETER;
-    r.message = std::string(status_message(r.status)) + " (dynamic flips are for inversive distance and virtual radius; "
-                "vertex scaling flips with Flow_settings::flips)";
-    return r;
-  }
-  if(settings.scheme != Conformal_scheme::VERTEX_SCALING) {
-    auto invalid = [&r](const char* detail) {
-      r.status = Status::INVALID_PARAMETER;
-      r.message = std::string(status_message(r.status)) + detail;
-      return r;
-    };
-    if(!is_thurston_type(settings.scheme) && settings.scheme != Conformal_scheme::INVERSIVE_DISTANCE &&
-       settings.scheme != Conformal_scheme::VIRTUAL_RADIUS)
-      return invalid(" (unknown conformal scheme)");
-    if(settings.scheme == Conformal_scheme::THURSTON &&
-       !(settings.thurston_radius_factor >= 1 && settings.thurston_radius_factor <= 1.4142135623730951))
-      return invalid(" (the Thurston radius factor must be in [1, sqrt 2])");
-    if(settings.flips)
-      return invalid(" (edge flips are implemented for vertex scaling only: the circle-packing schemes run on the fixed "
-                     "input triangulation; Thurston's and the tangential packing need none)");
-    if(settings.dynamic_flips && is_thurston_type(settings.scheme))
-      return invalid(" (dynamic flips are for inversive distance and virtual radius: Thurston's and the tangential packing "
-                     "keep every triangle valid)");
-    if(target.has_cyclic_boundary())
-      return invalid(" (the discrete Riemann map with a circle packing is the maximal packing, which needs hyperbolic "
-                     "geometry, not implemented yet: use vertex scaling for --boundary circle)");
-  }
-  const Status ts = check_target(itr, target, 0.5 * settings.accuracy, &msg);
-  if(ts != Status::OK) { r.status = ts; r.message = msg; return r; }
-  try {
-    // the Riemann map with Newton's method may restart (below): its visitor hears of the end once
-    const bool may_restart = target.has_cyclic_boundary() && settings.method == Flow_method::NEWTON;
-    Flow_callbacks first = callbacks;
-    if(may_restart) first.on_finish = nullptr;
-    const std::vector<double> u_start = u;
-    Flow_geometry g1;
-    {
-      internal::Vertex_scaling_flow flow(itr, target, settings, first);
-      r = flow.run(u);
-      if(!flow.started()) return r;
-      g1 = std::move(flow.geometry());
-    } // (the first flow's memory is released before a restart)
-    // the failures of Newton's method that the warm start answers
-    auto newton_failed = [](Status s) {
-      return s == Status::LINE_SEARCH_FAILED || s == Status::TRIANGLE_INEQUALITY_VIOLATED || s == Status::SOLVER_FAILED ||
-             s == Status::NOT_CONVERGED;
-    };
-    const bool restart = may_restart && newton_failed(r.status);
-    if(!restart) {
-      if(may_restart && callbacks.on_finish) callbacks.on_finish(r);
-      if(final_lengths) *final_lengths = g1.lengths;
-      if(geometry) *geometry = std::move(g1);
-      return r;
-    }
-    // Warm start: Newton's method on the cyclic rule is not globally convergent (the problem is
-    // not convex away from its solution), and fails from u = 0 on elongated disks (strips,
-    // rectangles). Fixed-point rounds replace the cyclic rule by prescribed boundary curvatures,
-    // a convex problem: the first round prescribes equal curvature (2 pi minus the interior
-    // targets, over the boundary vertices), every later one the cyclic rule psi measured at the
-    // previous round's solution. Once psi moves by at most 1e-3 the Riemann map restarts from the
-    // last solution; if that fails, the rounds go on to the accuracy itself.
-    Flow_target fixed = target;
-    double interior = 0;
-    std::size_t m = 0;
-    for(Intrinsic_triangulation::Index v = 0; v < Intrinsic_triangulation::Index(itr.number_of_vertices()); ++v) {
-      if(target.kind[v] == Flow_target::Kind::CYCLIC) ++m;
-      else if(target.kind[v] == Flow_target::Kind::CURVATURE) interior += target.value[v];
-    }
-    for(Intrinsic_triangulation::Index v = 0; v < Intrinsic_triangulation::Index(itr.number_of_vertices()); ++v)
-      if(target.kind[v] == Flow_target::Kind::CYCLIC) { fixed.kind[v] = Flow_target::Kind::CURVATURE; fixed.value[v] = (2 * internal::pi - interior) / double(m); }
-    Flow_settings later = settings; // (its max_seconds: what `spent` leaves of the time limit)
-    Flow_callbacks quiet = first;
-    quiet.on_start = nullptr;
-    std::vector<double> ue = u_start;
-    std::size_t warm_iterations = r.iterations, rounds = 0;
-    double spent = r.seconds, gap = std::numeric_limits<double>::infinity(), best_gap = gap, crowding = 1;
-    std::string round_failure;
-    Status round_status = Status::OK; // the status of the last round that failed
-    internal::Cyclic_boundary cyc;
-    // one round at `accuracy`: solves `fixed` from ue, measures psi there (gap = max |psi - fixed|)
-    // and prescribes it for the next round; false (round_failure says why) if the round failed
-    auto one_round = [&](double accuracy) -> bool {
-      later.max_seconds = settings.max_seconds - spent;
-      if(!(later.max_seconds > 0)) { round_status = Status::TIME_LIMIT_REACHED; round_failure = "the time limit was reached"; return false; }
-      std::string why;
-      if(check_target(itr, fixed, 0.5 * accuracy, &why) != Status::OK) { round_failure = why; return false; }
-      Flow_settings st = later;
-      st.accuracy = accuracy;
-      Flow_result rr;
-      Flow_geometry g;
-      {
-        internal::Vertex_scaling_flow f(itr, fixed, st, quiet);
-        rr = f.run(ue);
-        g = std::move(f.geometry());
-      }
-      spent += rr.seconds;
-      warm_iterations += rr.iterations;
-      ++rounds;
-      if(rr.status != Status::OK) { round_status = rr.status; round_failure = rr.message; return false; }
-      cyc.init(g.triangulation);
-      std::vector<double> segment(cyc.size());
-      double shortest = std::numeric_limits<double>::infinity(), longest = 0;
-      for(std::size_t j = 0; j < cyc.size(); ++j) {
-        segment[j] = g.lengths[cyc.edge(j)];
-        shortest = (std::min)(shortest, segment[j]);
-        longest = (std::max)(longest, segment[j]);
-      }
-      crowding = shortest / longest;
-      if(cyc.size() != m || !cyc.update(segment)) { round_failure = "the boundary polygon has no circumscribed circle with its centre inside"; return false; }
-      gap = 0;
-      for(std::size_t j = 0; j < m; ++j) {
-        const Intrinsic_triangulation::Index v = cyc.vertex(j);
-        gap = (std::max)(gap, std::abs(cyc.psi(j) - fixed.value[v]));
-        fixed.value[v] = cyc.psi(j);
-      }
-      best_gap = (std::min)(best_gap, gap);
-      return true;
-    };
-    // rounds until psi moves by at most `until`; false if a round failed, the rounds diverge or
-    // their cap is reached
-    const std::size_t max_rounds = 200;
-    auto rounds_until = [&](double until, double accuracy) -> bool {
-      while(gap > until) {
-        if(rounds >= max_rounds) { round_failure = "the fixed-point rounds reached their cap"; return false; }
-        if(!one_round(accuracy)) return false;
-        if(rounds > 5 && gap > 4 * best_gap) { round_failure = "the fixed-point rounds diverge"; return false; }
-      }
-      return true;
-    };
-    auto fail = [&](Flow_result& rf) -> Flow_result { // the first failure stands, with what the warm start met
-      if(round_status == Status::INTERRUPTED || round_status == Status::TIME_LIMIT_REACHED) {
-        // unless the visitor or the time limit stopped the warm start
-        rf.message = std::string(status_message(round_status)) + " (in the warm start of the Riemann map, after: " + rf.message + ")";
-        rf.status = round_status;
-      }
-      char buf[200];
-      if(best_gap < std::numeric_limits<double>::infinity())
-        std::snprintf(buf, sizeof buf, " (the warm start failed too, in round %zu, after max |psi - k| %.3g and a shortest/longest "
-                      "boundary segment of %.3g: ", rounds, gap, crowding);
-      else std::snprintf(buf, sizeof buf, " (the warm start failed too, in round %zu: ", rounds);
-      rf.message += buf + round_failure + ")";
-      if(crowding < 1e-6) // (the strips of test_riemann_map, section 8, that cannot be held: below 1e-7)
-        rf.message += " (the boundary is crowded: the Riemann map may put whole faces closer together on the circle than double "
-                      "precision resolves)";
-      rf.warm_start = true;
-      rf.warm_start_iterations = warm_iterations;
-      rf.warm_start_rounds = rounds;
-      rf.seconds = spent;
-      if(callbacks.on_finish) callbacks.on_finish(rf);
-      if(final_lengths) *final_lengths = g1.lengths;
-      if(geometry) *geometry = std::move(g1);
-      return rf;
-    };
-    if(!rounds_until(1e-3, settings.accuracy)) return fail(r);
-    Flow_callbacks last = quiet;
-    last.on_start = callbacks.on_start; // the visitor sees the Riemann map start again
-    auto cyclic = [&](std::unique_ptr<internal::Vertex_scaling_flow>& flow, std::vector<double>& uc) {
-      later.max_seconds = settings.max_seconds - spent;
-      flow.reset(new internal::Vertex_scaling_flow(itr, target, later, last));
-      Flow_result rc = flow->run(uc);
-      spent += rc.seconds;
-      rc.seconds = spent;
-      return rc;
-    };
-    std::unique_ptr<internal::Vertex_scaling_flow> again;
-    std::vector<double> uc = ue;
-    Flow_result rc = cyclic(again, uc);
-    if(newton_failed(rc.status)) {
-      // Newton failed close to the solution: the rounds go on to the accuracy, and the Riemann map
-      // is measured at their solution
-      again.reset();
-      round_failure.clear();
-      if(!rounds_until(0.25 * settings.accuracy, 0.25 * settings.accuracy)) return fail(r);
-      uc = ue;
-      rc = cyclic(again, uc);
-    }
-    g1 = Flow_geometry();
-    r = rc;
-    r.warm_start = true;
-    r.warm_start_iterations = warm_iterations;
-    r.warm_start_rounds = rounds;
-    if(callbacks.on_finish) callbacks.on_finish(r);
-    u = uc;
-    if(final_lengths) *final_lengths = again->geometry().lengths;
-    if(geometry) *geometry = std::move(again->geometry());
-  } catch(const std::bad_alloc&) {
-    r = Flow_result();
-    r.status = Status::OUT_OF_MEMORY;
-    r.message = status_message(Status::OUT_OF_MEMORY);
-  }
-  return r;
+  return internal::compute_ricci_flow_impl(itr, target, u, settings, callbacks, final_lengths, geometry, nullptr);
 }
 
 namespace internal {
@@ -384,6 +417,7 @@ Flow_settings flow_settings_from(const NamedParameters& np)
   s.dynamic_flips = choose_parameter(get_parameter(np, Ricci_flow::internal_np::dynamic_flips), false);
   s.record_flips = choose_parameter(get_parameter(np, Ricci_flow::internal_np::record_flips), false);
   s.self_folded_triangles = choose_parameter(get_parameter(np, Ricci_flow::internal_np::self_folded_triangles), true);
+  s.precision = choose_parameter(get_parameter(np, Ricci_flow::internal_np::precision), Precision::DOUBLE);
   return s;
 }
 
@@ -526,6 +560,7 @@ satisfy Gauss-Bonnet.
   \cgalParamNBegin{dynamic_flips} \cgalParamDescription{`bool`: experimental, with `INVERSIVE_DISTANCE` or `VIRTUAL_RADIUS`: Delaunay flips at every evaluation with the new edge's eta from its current length (path-dependent, changes the conformal structure; `Flow_settings::dynamic_flips`)} \cgalParamDefault{`false`} \cgalParamNEnd
   \cgalParamNBegin{record_flips} \cgalParamDescription{`bool`: with `edge_flips`, record the flips (`Flow_settings::record_flips`) in the `Parameterization_result`, for its common subdivision with the input: `compute_common_subdivision(t0, result)` with `t0` rebuilt by `make_intrinsic_triangulation(tm, t0, corr, np)`} \cgalParamDefault{`false`} \cgalParamNEnd
   \cgalParamNBegin{self_folded_triangles} \cgalParamDescription{`bool`: with `edge_flips` and without `symmetric_double`, the flips may make self-folded triangles, which the Delaunay triangulation of a metric with a sharp cone needs (`Flow_settings::self_folded_triangles`)} \cgalParamDefault{`true`} \cgalParamNEnd
+  \cgalParamNBegin{precision} \cgalParamDescription{`Precision::DOUBLE` or `QUAD`: the number type of the flow and the layout (`Flow_settings::precision`); `QUAD` for maps that double precision cannot hold} \cgalParamDefault{`DOUBLE`} \cgalParamNEnd
   \cgalParamNBegin{thurston_radius_factor} \cgalParamDescription{`double` in [1, sqrt 2]: with `THURSTON`, the factor s of the initial radii (`Flow_settings::thurston_radius_factor`)} \cgalParamDefault{1} \cgalParamNEnd
   \cgalParamNBegin{mollification} \cgalParamDescription{`double` in [0, 1): intrinsic mollification relative to the mean edge length (`Flow_settings::mollification`)} \cgalParamDefault{0 (off)} \cgalParamNEnd
   \cgalParamNBegin{sparse_solver} \cgalParamDescription{a pointer to a `Sparse_symmetric_solver` (not owned) that factors the flow's matrices} \cgalParamDefault{a `Sparse_cholesky_solver` of the flow's own} \cgalParamNEnd

@@ -117,30 +117,18 @@ inline std::vector<char> cut_cones_to_boundary(const Intrinsic_triangulation& it
   return cut;
 }
 
-/*!
-\ingroup PkgRicciFlowRef
+namespace internal {
 
-lays out the metric `lengths` (per edge) of a disk in the plane, per corner: `corner_uv[c]` is the
-position of corner `c` (vertex `itr.origin(c)` in face `c/3`). The surface is cut along
-`cut_edges` (one flag per edge; empty = no cut) and along nothing else.
-
-Faces are placed by growing from a central face (the one farthest from the boundary in the dual
-graph). A face is entered across the edge that minimises the accumulated error amplification
-(Dijkstra on the dual graph with cost log(1 + lever/shared edge) per crossing: entering a needle
-through its short side would multiply the error by its aspect ratio); its new vertex is placed
-rigidly from the face's angle at the shared edge's end with the shorter lever. Corners of one vertex that are not separated by a cut share one position.
-
-Then two exact tests (on the double coordinates): every face positively oriented, and the
-boundary polygon of the cut layout simple. The layout is injective iff both pass; otherwise the
-status says which failed (`corner_uv` is filled anyway).
-
-The metric must be flat at every vertex that is not on the boundary or on the cut (up to the
-flow's accuracy); the layout does not check this.
-*/
-inline Layout_result layout_planar(const Intrinsic_triangulation& itr, const std::vector<double>& lengths,
-                                   std::vector<std::array<double, 2> >& corner_uv,
-                                   const std::vector<char>& cut_edges = std::vector<char>())
+/// `layout_planar()` in the number type `FT` of the lengths and positions (`double`, or an
+/// extended-precision type of internal/extended_precision.h)
+template <class FT>
+Layout_result layout_planar_t(const Intrinsic_triangulation& itr, const std::vector<FT>& lengths,
+                              std::vector<std::array<FT, 2> >& corner_uv, const std::vector<char>& cut_edges)
 {
+  using std::cos;
+  using std::sin;
+  using std::abs;
+  using std::hypot;
   typedef Intrinsic_triangulation::Index Index;
   const Index null = Intrinsic_triangulation::null();
   Layout_result r;
@@ -155,9 +143,9 @@ inline Layout_result layout_planar(const Intrinsic_triangulation& itr, const std
     r.cut_edges = ncut;
   }
   // corner angles
-  std::vector<internal::Euclidean_triangle_angles> tri(nf);
+  std::vector<internal::Euclidean_triangle_angles_t<FT> > tri(nf);
   for(Index f = 0; f < Index(nf); ++f) {
-    double l[3];
+    FT l[3];
     for(int k = 0; k < 3; ++k) l[k] = lengths[itr.edge(Intrinsic_triangulation::next(3 * f + Index(k)))];
     if(!internal::is_valid_euclidean_triangle(l[0], l[1], l[2]) || !internal::euclidean_triangle_angles(l, tri[f]))
       return fail(Status::TRIANGLE_INEQUALITY_VIOLATED, " (face " + std::to_string(itr.input_face(f)) + ")");
@@ -192,23 +180,23 @@ inline Layout_result layout_planar(const Intrinsic_triangulation& itr, const std
   Index root = 0;
   for(Index f = 0; f < Index(nf); ++f) if(depth[f] > depth[root]) root = f;
   // face growing
-  std::vector<std::array<double, 2> > wpos(nh);
+  std::vector<std::array<FT, 2> > wpos(nh);
   std::vector<char> wset(nh, 0), placed(nf, 0);
-  auto set_w = [&](Index c, double x, double y) { Index w = wedge[c]; if(!wset[w]) { wset[w] = 1; wpos[w] = {{x, y}}; } };
+  auto set_w = [&](Index c, const FT& x, const FT& y) { Index w = wedge[c]; if(!wset[w]) { wset[w] = 1; wpos[w] = {{x, y}}; } };
   // Directions of the laid-out halfedges are propagated as angles (sums of corner angles), never
   // recomputed from positions: recomputing them from the placed end points amplifies position
   // errors by (lever / shared edge) at every face, which compounds over long placement paths
   // (measured: relative length errors of 1e-8 at 150k faces and O(1) at 1M faces on a planar
   // disk); with angles the errors only add up.
-  const double two_pi = 6.283185307179586476925;
-  const double pi_ = 3.141592653589793238462643;
-  std::vector<double> phi(nh, 0.0); // direction of halfedge h in the layout of its face
-  auto wrap = [&](double a) { return std::remainder(a, two_pi); };
+  const FT pi_ = internal::pi_of<FT>();
+  const FT two_pi = 2 * pi_;
+  std::vector<FT> phi(nh, FT(0)); // direction of halfedge h in the layout of its face
+  auto wrap = [&](const FT& a) -> FT { using std::remainder; return remainder(a, two_pi); };
   {
     const Index c0 = 3 * root, c1 = c0 + 1, c2 = c0 + 2;
-    const double l01 = lengths[itr.edge(c0)], l02 = lengths[itr.edge(c2)];
-    const double a0 = tri[root].angle[0];
-    set_w(c0, 0, 0); set_w(c1, l01, 0); set_w(c2, l02 * std::cos(a0), l02 * std::sin(a0));
+    const FT l01 = lengths[itr.edge(c0)], l02 = lengths[itr.edge(c2)];
+    const FT a0 = tri[root].angle[0];
+    set_w(c0, FT(0), FT(0)); set_w(c1, l01, FT(0)); set_w(c2, l02 * cos(a0), l02 * sin(a0));
     phi[c0] = 0; phi[c1] = wrap(pi_ - tri[root].angle[1]); phi[c2] = wrap(a0 + pi_);
     placed[root] = 1;
   }
@@ -226,10 +214,10 @@ inline Layout_result layout_planar(const Intrinsic_triangulation& itr, const std
       if(is_cut(h)) continue;
       const Index t = itr.twin(h), g = Intrinsic_triangulation::face(t);
       if(placed[g]) continue;
-      const double shared = lengths[itr.edge(t)];
-      const double lever = (std::min)(lengths[itr.edge(Intrinsic_triangulation::prev(t))],
+      const FT shared = lengths[itr.edge(t)];
+      const FT lever = (std::min)(lengths[itr.edge(Intrinsic_triangulation::prev(t))],
                                       lengths[itr.edge(Intrinsic_triangulation::next(t))]);
-      const double c = cost[f] + std::log1p(lever / shared) + 1e-3;
+      const double c = cost[f] + std::log1p(static_cast<double>(lever / shared)) + 1e-3;
       if(c < cost[g]) { cost[g] = c; pq.emplace(c, t); }
     }
   };
@@ -242,18 +230,18 @@ inline Layout_result layout_planar(const Intrinsic_triangulation& itr, const std
     const Index ca = t, cb = Intrinsic_triangulation::next(t), cc = Intrinsic_triangulation::prev(t);
     const auto A = wpos[wedge[ca]];
     const auto B = wpos[wedge[cb]];
-    const double lac = lengths[itr.edge(cc)], lbc = lengths[itr.edge(cb)];
+    const FT lac = lengths[itr.edge(cc)], lbc = lengths[itr.edge(cb)];
     // directions in g: t (A->B) is opposite to its placed twin; B->C turns by pi - angle at B;
     // C->A continues A->C (angle at A from A->B) reversed
     phi[ca] = wrap(phi[itr.twin(t)] + pi_);
     phi[cb] = wrap(phi[ca] + pi_ - tri[g].angle[cb % 3]);
     phi[cc] = wrap(phi[ca] + tri[g].angle[ca % 3] + pi_);
-    double x, y;
+    FT x, y;
     if(lac <= lbc) { // from A along A->C
-      const double d = phi[ca] + tri[g].angle[ca % 3];
-      x = A[0] + lac * std::cos(d); y = A[1] + lac * std::sin(d);
+      const FT d = phi[ca] + tri[g].angle[ca % 3];
+      x = A[0] + lac * cos(d); y = A[1] + lac * sin(d);
     } else {         // from B along B->C
-      x = B[0] + lbc * std::cos(phi[cb]); y = B[1] + lbc * std::sin(phi[cb]);
+      x = B[0] + lbc * cos(phi[cb]); y = B[1] + lbc * sin(phi[cb]);
     }
     set_w(cc, x, y);
     placed[g] = 1;
@@ -275,9 +263,9 @@ inline Layout_result layout_planar(const Intrinsic_triangulation& itr, const std
   for(Index h = 0; h < Index(nh); ++h) {
     const auto& p = corner_uv[h];
     const auto& q = corner_uv[Intrinsic_triangulation::next(h)];
-    const double l = lengths[itr.edge(h)];
-    const double e = std::abs(std::hypot(q[0] - p[0], q[1] - p[1]) - l) / l;
-    if(!(e <= r.max_relative_length_error)) r.max_relative_length_error = e;
+    const FT l = lengths[itr.edge(h)];
+    const FT e = abs(FT(hypot(FT(q[0] - p[0]), FT(q[1] - p[1])) - l)) / l;
+    if(!(e <= r.max_relative_length_error)) r.max_relative_length_error = static_cast<double>(e);
   }
   // exact checks
   r.flipped_faces = internal::count_non_positive_faces(corner_uv, nf);
@@ -300,7 +288,7 @@ inline Layout_result layout_planar(const Intrinsic_triangulation& itr, const std
       return fail(Status::WRONG_TOPOLOGY, " (the cut surface has several boundary loops: not a disk)");
   }
   r.boundary_corners = loop;
-  std::vector<std::array<double, 2> > poly;
+  std::vector<std::array<FT, 2> > poly;
   poly.reserve(loop.size());
   for(Index h : loop) poly.push_back(corner_uv[h]);
   r.boundary_intersections = internal::count_boundary_self_intersections(poly);
@@ -312,6 +300,35 @@ inline Layout_result layout_planar(const Intrinsic_triangulation& itr, const std
   r.status = Status::OK;
   r.message = status_message(Status::OK);
   return r;
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgRicciFlowRef
+
+lays out the metric `lengths` (per edge) of a disk in the plane, per corner: `corner_uv[c]` is the
+position of corner `c` (vertex `itr.origin(c)` in face `c/3`). The surface is cut along
+`cut_edges` (one flag per edge; empty = no cut) and along nothing else.
+
+Faces are placed by growing from a central face (the one farthest from the boundary in the dual
+graph). A face is entered across the edge that minimises the accumulated error amplification
+(Dijkstra on the dual graph with cost log(1 + lever/shared edge) per crossing: entering a needle
+through its short side would multiply the error by its aspect ratio); its new vertex is placed
+rigidly from the face's angle at the shared edge's end with the shorter lever. Corners of one vertex that are not separated by a cut share one position.
+
+Then two exact tests (on the double coordinates): every face positively oriented, and the
+boundary polygon of the cut layout simple. The layout is injective iff both pass; otherwise the
+status says which failed (`corner_uv` is filled anyway).
+
+The metric must be flat at every vertex that is not on the boundary or on the cut (up to the
+flow's accuracy); the layout does not check this.
+*/
+inline Layout_result layout_planar(const Intrinsic_triangulation& itr, const std::vector<double>& lengths,
+                                   std::vector<std::array<double, 2> >& corner_uv,
+                                   const std::vector<char>& cut_edges = std::vector<char>())
+{
+  return internal::layout_planar_t<double>(itr, lengths, corner_uv, cut_edges);
 }
 
 } // namespace Ricci_flow

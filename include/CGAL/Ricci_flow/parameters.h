@@ -62,6 +62,7 @@ enum thurston_radius_factor_t { thurston_radius_factor };
 enum dynamic_flips_t { dynamic_flips };
 enum record_flips_t { record_flips };
 enum self_folded_triangles_t { self_folded_triangles };
+enum precision_t { precision };
 } // namespace internal_np
 /// \endcond
 

@@ -47,6 +47,14 @@ struct Parameterization_result
   /// per corner of the input triangulation: the position of its vertex, on the side of the cut that
   /// the input corner lies on (input vertices keep their positions in the intrinsic layout)
   std::vector<std::array<double, 2> > input_corner_uv;
+  /// with `Flow_settings::precision` = `Precision::QUAD`: per corner of `triangulation`, what the
+  /// binary128 layout adds to `corner_uv` (the nearest doubles): the exact sums `corner_uv[c] +
+  /// corner_uv_low[c]` hold the layout to 106 bits, and they are what the layout's injectivity
+  /// checks test (`corner_uv` alone may fold where the map crowds below double precision); empty
+  /// with `Precision::DOUBLE`. `u` and `lengths` are rounded to double.
+  std::vector<std::array<double, 2> > corner_uv_low;
+  /// with `Precision::QUAD`: the same for `input_corner_uv`, which `input_faces_flipped` tests with it
+  std::vector<std::array<double, 2> > input_corner_uv_low;
   /// input faces that are not positively oriented when drawn with `input_corner_uv` (exact test);
   /// 0 whenever there were no flips and the layout is injective. Injectivity (`layout`) refers to
   /// `triangulation`; input faces drawn straight between their vertices' positions may fold where
@@ -105,12 +113,13 @@ inline Intrinsic_triangulation::Index default_anchor_vertex(const Intrinsic_tria
 }
 
 /// circumcentre of three points
-inline std::array<double, 2> circumcenter(const std::array<double, 2>& a, const std::array<double, 2>& b, const std::array<double, 2>& c)
+template <class FT>
+std::array<FT, 2> circumcenter(const std::array<FT, 2>& a, const std::array<FT, 2>& b, const std::array<FT, 2>& c)
 {
-  const double bx = b[0] - a[0], by = b[1] - a[1], cx = c[0] - a[0], cy = c[1] - a[1];
-  const double d = 2 * (bx * cy - by * cx);
-  const double b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
-  return {{a[0] + (cy * b2 - by * c2) / d, a[1] + (bx * c2 - cx * b2) / d}};
+  const FT bx = b[0] - a[0], by = b[1] - a[1], cx = c[0] - a[0], cy = c[1] - a[1];
+  const FT d = 2 * (bx * cy - by * cx);
+  const FT b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
+  return {{FT(a[0] + (cy * b2 - by * c2) / d), FT(a[1] + (bx * c2 - cx * b2) / d)}};
 }
 
 /*
@@ -120,15 +129,16 @@ edges: the cut uses only edges that were never flipped) split the corners into s
 rotational order in both triangulations, and an input corner takes the position of T's corners of
 its sector. Returns false if a sector of the input is not found in T.
 */
-inline bool input_corner_positions(const Intrinsic_triangulation& in, const Intrinsic_triangulation& T,
-                                   const std::vector<Intrinsic_triangulation::Index>& input_edge,
-                                   const std::vector<char>& cut, const std::vector<std::array<double, 2> >& corner_uv,
-                                   std::vector<std::array<double, 2> >& out)
+template <class FT>
+bool input_corner_positions(const Intrinsic_triangulation& in, const Intrinsic_triangulation& T,
+                            const std::vector<Intrinsic_triangulation::Index>& input_edge,
+                            const std::vector<char>& cut, const std::vector<std::array<FT, 2> >& corner_uv,
+                            std::vector<std::array<FT, 2> >& out)
 {
   typedef Intrinsic_triangulation Itr;
   typedef Itr::Index Index;
   const Index null = Itr::null();
-  out.assign(in.number_of_halfedges(), std::array<double, 2>{{0.0, 0.0}});
+  out.assign(in.number_of_halfedges(), std::array<FT, 2>{{FT(0), FT(0)}});
   if(!T.has_flips()) { out = corner_uv; return out.size() == in.number_of_halfedges(); }
   std::vector<char> input_cut(in.number_of_edges(), 0);
   for(Index e = 0; e < Index(T.number_of_edges()); ++e)
@@ -192,7 +202,9 @@ void normalise_riemann_map(const Intrinsic_triangulation& itr, const Flow_target
                            const std::vector<char>& cut, Result& r)
 {
   typedef Intrinsic_triangulation::Index Index;
-  typedef std::array<double, 2> P;
+  typedef typename std::decay<decltype(r.lengths)>::type::value_type FT; // the number type (or Quad)
+  typedef std::array<FT, 2> P;
+  using std::hypot; using std::log; using std::sqrt; using std::atan2; using std::cos; using std::sin;
   const Index null = Intrinsic_triangulation::null();
   const std::vector<Index> loop = itr.boundary_loops()[0];
   const std::size_t m = loop.size();
@@ -204,35 +216,35 @@ void normalise_riemann_map(const Intrinsic_triangulation& itr, const Flow_target
   };
   // 1. unit circle and (without cones) the automorphism sending the centre to 0
   const P c = circle_center();
-  const double R = std::hypot(r.corner_uv[loop[0]][0] - c[0], r.corner_uv[loop[0]][1] - c[1]);
-  double ax = 0, ay = 0;
+  const FT R = hypot(FT(r.corner_uv[loop[0]][0] - c[0]), FT(r.corner_uv[loop[0]][1] - c[1]));
+  FT ax = 0, ay = 0;
   const bool moebius = r.cones.empty() && center != null;
   if(moebius) { const P z = position(center); ax = (z[0] - c[0]) / R; ay = (z[1] - c[1]) / R; }
   const std::size_t nv = itr.number_of_vertices();
-  std::vector<double> scale(nv, 1.0 / R);
+  std::vector<FT> scale(nv, FT(1) / R);
   if(moebius)
     for(Index v = 0; v < Index(nv); ++v) {
       const P z = position(v);
-      const double zx = (z[0] - c[0]) / R, zy = (z[1] - c[1]) / R;
+      const FT zx = (z[0] - c[0]) / R, zy = (z[1] - c[1]) / R;
       // |f'(z)| = (1 - |a|^2) / |1 - conj(a) z|^2 for f(z) = (z - a) / (1 - conj(a) z)
-      const double dx = 1 - (ax * zx + ay * zy), dy = -(ax * zy - ay * zx);
+      const FT dx = 1 - (ax * zx + ay * zy), dy = -(ax * zy - ay * zx);
       scale[v] = (1 - ax * ax - ay * ay) / (dx * dx + dy * dy) / R;
     }
-  for(Index v = 0; v < Index(nv); ++v) r.u[v] += std::log(scale[v]);
+  for(Index v = 0; v < Index(nv); ++v) r.u[v] += log(scale[v]);
   for(Index e = 0; e < Index(itr.number_of_edges()); ++e) {
     const Index h = itr.edge_halfedge(e);
-    r.lengths[e] *= std::sqrt(scale[itr.origin(h)] * scale[itr.target(h)]);
+    r.lengths[e] *= sqrt(FT(scale[itr.origin(h)] * scale[itr.target(h)]));
   }
-  r.layout = layout_planar(itr, r.lengths, r.corner_uv, cut);
+  r.layout = layout_planar_t<FT>(itr, r.lengths, r.corner_uv, cut);
   if(!r.layout) return;
   // 2. rigid motion: centre (or the circle's centre) at 0, anchor at angle 0
   const P o = moebius ? position(center) : circle_center();
   const P a = position(anchor);
-  const double theta = std::atan2(a[1] - o[1], a[0] - o[0]);
-  const double cs = std::cos(theta), sn = std::sin(theta);
+  const FT theta = atan2(FT(a[1] - o[1]), FT(a[0] - o[0]));
+  const FT cs = cos(theta), sn = sin(theta);
   for(P& p : r.corner_uv) {
-    const double x = p[0] - o[0], y = p[1] - o[1];
-    p = P{{cs * x + sn * y, -sn * x + cs * y}};
+    const FT x = p[0] - o[0], y = p[1] - o[1];
+    p = P{{FT(cs * x + sn * y), FT(-sn * x + cs * y)}};
   }
   // 3. the exact checks again, on the final coordinates
   r.layout.flipped_faces = count_non_positive_faces(r.corner_uv, itr.number_of_faces());
@@ -248,6 +260,79 @@ void normalise_riemann_map(const Intrinsic_triangulation& itr, const Flow_target
     r.layout.status = Status::LAYOUT_BOUNDARY_NOT_SIMPLE;
     r.layout.message = std::string(status_message(Status::LAYOUT_BOUNDARY_NOT_SIMPLE)) + " (after the normalisation of the disk map)";
   }
+}
+
+/// the binary128 state of a layout (normalise_riemann_map() runs on it as on a result)
+template <class FT>
+struct Extended_layout
+{
+  std::vector<FT> u, lengths;
+  std::vector<std::array<FT, 2> > corner_uv;
+  std::vector<Intrinsic_triangulation::Index> cones;
+  Layout_result layout;
+};
+
+/// positions rounded to the pairs (nearest double, remainder) that the result delivers, and the
+/// binary128 values of those pairs (exact: 106 bits)
+inline void split_positions(const std::vector<std::array<Quad, 2> >& p, std::vector<std::array<double, 2> >& hi,
+                            std::vector<std::array<double, 2> >& lo, std::vector<std::array<Quad, 2> >& delivered)
+{
+  hi.resize(p.size()); lo.resize(p.size()); delivered.resize(p.size());
+  for(std::size_t c = 0; c < p.size(); ++c)
+    for(int k = 0; k < 2; ++k) {
+      split(p[c][k], hi[c][k], lo[c][k]);
+      delivered[c][k] = Quad(hi[c][k]) + Quad(lo[c][k]);
+    }
+}
+
+/// the layout stage of ricci_flow_parameterization() in binary128: the layout of the flow's
+/// binary128 metric `ext` on `r.triangulation`, the Riemann map's normalisation, the positions
+/// as pairs of doubles, and the exact checks on those pairs; false if the input corners could
+/// not be matched to the sides of the cut
+inline bool extended_layout(const Intrinsic_triangulation& itr, const Flow_target& target, const std::vector<char>& cut,
+                            const Extended_flow_output<Quad>& ext, Parameterization_result& r)
+{
+  const Intrinsic_triangulation& T = r.triangulation;
+  Extended_layout<Quad> x;
+  x.u = ext.u;
+  x.lengths = ext.lengths;
+  x.cones = r.cones;
+  x.layout = layout_planar_t<Quad>(T, x.lengths, x.corner_uv, cut);
+  if(x.layout && target.has_cyclic_boundary()) normalise_riemann_map(T, target, cut, x);
+  r.layout = x.layout;
+  for(std::size_t v = 0; v < x.u.size(); ++v) r.u[v] = to_double(x.u[v]);
+  for(std::size_t e = 0; e < x.lengths.size(); ++e) r.lengths[e] = to_double(x.lengths[e]);
+  std::vector<std::array<Quad, 2> > delivered, input_delivered, input_q;
+  split_positions(x.corner_uv, r.corner_uv, r.corner_uv_low, delivered);
+  if(r.layout.status == Status::OK || r.layout.status == Status::LAYOUT_NOT_INJECTIVE ||
+     r.layout.status == Status::LAYOUT_BOUNDARY_NOT_SIMPLE) {
+    // the checks again, on what is delivered
+    r.layout.flipped_faces = count_non_positive_faces(delivered, T.number_of_faces());
+    std::vector<std::array<Quad, 2> > poly;
+    for(Intrinsic_triangulation::Index h : r.layout.boundary_corners) poly.push_back(delivered[h]);
+    r.layout.boundary_intersections = count_boundary_self_intersections(poly);
+    r.layout.injective = r.layout.flipped_faces == 0 && r.layout.boundary_intersections == 0;
+    if(r.layout.flipped_faces > 0) {
+      r.layout.status = Status::LAYOUT_NOT_INJECTIVE;
+      r.layout.message = std::string(status_message(Status::LAYOUT_NOT_INJECTIVE)) + " (" + std::to_string(r.layout.flipped_faces) +
+                         " faces not positively oriented, in binary128)";
+    } else if(r.layout.boundary_intersections > 0) {
+      r.layout.status = Status::LAYOUT_BOUNDARY_NOT_SIMPLE;
+      r.layout.message = std::string(status_message(Status::LAYOUT_BOUNDARY_NOT_SIMPLE)) + " (" +
+                         std::to_string(r.layout.boundary_intersections) + " intersecting boundary segment pairs, in binary128)";
+    } else {
+      r.layout.status = Status::OK;
+      r.layout.message = status_message(Status::OK);
+    }
+  }
+  if(!input_corner_positions(itr, T, r.input_edge, cut, delivered, input_q)) {
+    r.input_corner_uv.clear();
+    r.input_corner_uv_low.clear();
+    return false;
+  }
+  split_positions(input_q, r.input_corner_uv, r.input_corner_uv_low, input_delivered);
+  r.input_faces_flipped = count_non_positive_faces(input_delivered, itr.number_of_faces());
+  return true;
 }
 
 } // namespace internal
@@ -286,7 +371,8 @@ inline Parameterization_result ricci_flow_parameterization(const Intrinsic_trian
                             : " (a disk map needs genus 0 and exactly one boundary loop; found " + std::to_string(loops) +
                               " boundary loops and Euler characteristic " + std::to_string(itr.euler_characteristic()) + ")"));
   Flow_geometry g;
-  r.flow = compute_ricci_flow(itr, target, r.u, settings, callbacks, nullptr, &g);
+  internal::Extended_flow_output<internal::Quad> ext;
+  r.flow = internal::compute_ricci_flow_impl(itr, target, r.u, settings, callbacks, nullptr, &g, &ext);
   if(!r.flow) return fail(r.flow.status, r.flow.message);
   r.triangulation = std::move(g.triangulation);
   r.lengths = std::move(g.lengths);
@@ -314,6 +400,15 @@ inline Parameterization_result ricci_flow_parameterization(const Intrinsic_trian
       for(std::size_t e = 0; e < allowed.size(); ++e) allowed[e] = r.input_edge[e] != Intrinsic_triangulation::null();
     }
     if(!r.cones.empty()) cut = cut_cones_to_boundary(T, r.lengths, r.cones, allowed);
+    if(settings.precision == Precision::QUAD) {
+      if(!internal::extended_layout(itr, target, cut, ext, r))
+        return fail(Status::INTERNAL_ERROR, std::string(status_message(Status::INTERNAL_ERROR)) +
+                                            " (the input corners could not be matched to the sides of the cut)");
+      if(!r.layout) return fail(r.layout.status, r.layout.message);
+      r.status = Status::OK;
+      r.message = status_message(Status::OK);
+      return r;
+    }
     r.layout = layout_planar(T, r.lengths, r.corner_uv, cut);
     if(r.layout && target.has_cyclic_boundary()) internal::normalise_riemann_map(T, target, cut, r);
     if(!internal::input_corner_positions(itr, T, r.input_edge, cut, r.corner_uv, r.input_corner_uv)) {

@@ -10,6 +10,7 @@
 /// Writing a triangle mesh with texture coordinates (for example a conformal map) as Wavefront OBJ.
 
 #include <CGAL/Ricci_flow/Status.h>
+#include <CGAL/Ricci_flow/internal/extended_precision.h>
 
 #include <CGAL/assertions.h>
 
@@ -143,6 +144,10 @@ never as `nan` or `inf`.
 \param uvs the texture coordinates
 \param triangle_uv_indices per triangle, 0-based indices into `uvs` for its three corners
 \param header_comment text for the comment lines at the top of the file (may contain newlines)
+\param uvs_low if given (one pair per texture coordinate): the texture coordinate is the exact
+       sum `uvs[i] + (*uvs_low)[i]` (a binary128 layout, `Parameterization_result::corner_uv_low`),
+       written with 36 significant digits wherever the second double is not 0; a reader in double
+       gets the nearest double, `uvs[i]`
 
 \returns `Status::OK`, or `Status::FILE_NOT_WRITABLE` if the file cannot be created or written (an
          incomplete file is then removed).
@@ -152,8 +157,10 @@ inline Status write_textured_obj(const std::string& filename,
                                  const std::vector<std::array<std::size_t, 3> >& triangles,
                                  const std::vector<std::array<double, 2> >& uvs,
                                  const std::vector<std::array<std::size_t, 3> >& triangle_uv_indices,
-                                 const std::string& header_comment = "")
+                                 const std::string& header_comment = "",
+                                 const std::vector<std::array<double, 2> >* uvs_low = nullptr)
 {
+  CGAL_precondition(uvs_low == nullptr || uvs_low->size() == uvs.size());
   CGAL_precondition(triangle_uv_indices.empty() || triangle_uv_indices.size() == triangles.size());
 
   internal::Obj_output out(filename);
@@ -191,12 +198,19 @@ inline Status write_textured_obj(const std::string& filename,
     out.put_double(p[2]);
     out.put('\n');
   }
-  for(const std::array<double, 2>& t : uvs)
+  for(std::size_t i = 0; i < uvs.size(); ++i)
   {
     out.put("vt ", 3);
-    out.put_double(t[0]);
-    out.put(' ');
-    out.put_double(t[1]);
+    for(int k = 0; k < 2; ++k)
+    {
+      if(k == 1)
+        out.put(' ');
+      const double lo = uvs_low ? (*uvs_low)[i][k] : 0.0;
+      if(lo != 0 && std::isfinite(lo) && std::isfinite(uvs[i][k]))
+        out.put(Ricci_flow::internal::to_decimal_string(Ricci_flow::internal::Quad(uvs[i][k]) + Ricci_flow::internal::Quad(lo)));
+      else
+        out.put_double(uvs[i][k]);
+    }
     out.put('\n');
   }
   const bool textured = !triangle_uv_indices.empty();
@@ -230,8 +244,8 @@ inline Status write_textured_obj(const std::string& filename,
 \ingroup PkgRicciFlowRef
 
 writes a triangle mesh with one texture coordinate per vertex as a Wavefront OBJ file: the same as
-the function above with `uvs = vertex_uvs` and `triangle_uv_indices = triangles`, so faces are
-written as `f a/a b/b c/c`.
+the function above with `uvs = vertex_uvs`, `triangle_uv_indices = triangles` and `uvs_low =
+vertex_uvs_low`, so faces are written as `f a/a b/b c/c`.
 
 \pre `vertex_uvs.size() == points.size()`
 
@@ -241,10 +255,11 @@ inline Status write_textured_obj(const std::string& filename,
                                  const std::vector<std::array<double, 3> >& points,
                                  const std::vector<std::array<std::size_t, 3> >& triangles,
                                  const std::vector<std::array<double, 2> >& vertex_uvs,
-                                 const std::string& header_comment = "")
+                                 const std::string& header_comment = "",
+                                 const std::vector<std::array<double, 2> >* vertex_uvs_low = nullptr)
 {
   CGAL_precondition(vertex_uvs.size() == points.size());
-  return write_textured_obj(filename, points, triangles, vertex_uvs, triangles, header_comment);
+  return write_textured_obj(filename, points, triangles, vertex_uvs, triangles, header_comment, vertex_uvs_low);
 }
 
 } // namespace IO

@@ -28,16 +28,21 @@
 // handled; the other is reported as invalid.
 
 #include <CGAL/Ricci_flow/Intrinsic_triangulation.h>
+#include <CGAL/Ricci_flow/internal/extended_precision.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
 namespace Ricci_flow {
 namespace internal {
 
-class Cyclic_boundary
+/// The boundary rule, in the number type `FT` (`double`, or an extended-precision type of
+/// internal/extended_precision.h)
+template <class FT>
+class Cyclic_boundary_t
 {
 public:
   typedef Intrinsic_triangulation::Index Index;
@@ -59,53 +64,56 @@ public:
   /// solves for R at the boundary segment lengths `lengths` (`lengths[j]` from vertex(j) to
   /// vertex(j+1)); false if the boundary polygon has no circumscribed circle around it with its
   /// centre inside
-  bool update(const std::vector<double>& lengths)
+  bool update(const std::vector<FT>& lengths)
   {
+    using std::asin; using std::sqrt; using std::exp; using std::isfinite;
     const std::size_t m = edge_.size();
     if(m < 3 || lengths.size() != m) return false;
-    double lmax = 0, total = 0;
+    FT lmax = 0, total = 0;
     for(std::size_t j = 0; j < m; ++j) {
-      const double l = lengths[j];
-      if(!(l > 0) || !std::isfinite(l)) return false;
+      const FT l = lengths[j];
+      if(!(l > 0) || !isfinite(l)) return false;
       lmax = (std::max)(lmax, l); total += l;
     }
     if(!(lmax < 0.5 * total)) return false;
     // g(R) = sum arcsin(l_e / 2R) - pi is decreasing; g(lmax/2) >= 0 is needed (centre inside)
-    auto g = [&](double R) {
-      double s = 0;
-      for(std::size_t j = 0; j < m; ++j) s += std::asin((std::min)(1.0, lengths[j] / (2 * R)));
+    auto g = [&](FT R) {
+      FT s = 0;
+      for(std::size_t j = 0; j < m; ++j) s += asin((std::min)(FT(1), lengths[j] / (2 * R)));
       return s - pi();
     };
-    double lo = 0.5 * lmax, hi = 0.25 * total; // g(lo) >= 0 >= g(hi) (arcsin x <= pi x / 2)
+    FT lo = 0.5 * lmax, hi = 0.25 * total; // g(lo) >= 0 >= g(hi) (arcsin x <= pi x / 2)
     if(!(g(lo) >= 0)) return false;
-    // safeguarded Newton in rho = log R on [lo, hi]
-    double R = (std::max)(lo, (std::min)(hi, total / (2 * pi())));
+    // safeguarded Newton in rho = log R on [lo, hi], to 4e-16 relative in double (scaled by the
+    // machine epsilon of FT)
+    const FT tol = FT(4e-16) * (std::numeric_limits<FT>::epsilon() / std::numeric_limits<double>::epsilon());
+    FT R = (std::max)(lo, (std::min)(hi, total / (2 * pi())));
     for(int it = 0; it < 200; ++it) {
-      const double gr = g(R);
+      const FT gr = g(R);
       if(gr > 0) lo = R; else hi = R;
-      if(gr == 0 || (hi - lo) <= 4e-16 * hi) break;
-      double dg = 0; // dg/drho = - sum c_e
+      if(gr == 0 || (hi - lo) <= tol * hi) break;
+      FT dg = 0; // dg/drho = - sum c_e
       for(std::size_t j = 0; j < m; ++j) {
-        const double x = (std::min)(1.0, lengths[j] / (2 * R));
-        dg -= x / std::sqrt((std::max)(1e-300, 1 - x * x));
+        const FT x = (std::min)(FT(1), lengths[j] / (2 * R));
+        dg -= x / sqrt((std::max)(FT(1e-300), 1 - x * x));
       }
-      double next = R * std::exp(-gr / dg);
-      if(!(next > lo && next < hi) || !std::isfinite(next)) next = 0.5 * (lo + hi);
+      FT next = R * exp(-gr / dg);
+      if(!(next > lo && next < hi) || !isfinite(next)) next = 0.5 * (lo + hi);
       if(next == R) break;
       R = next;
     }
     R_ = R;
     sum_c_ = 0;
     for(std::size_t j = 0; j < m; ++j) {
-      const double x = lengths[j] / (2 * R);
+      const FT x = lengths[j] / (2 * R);
       if(!(x < 1)) return false; // the longest edge is (numerically) a diameter
       x_[j] = x;
-      beta_[j] = std::asin(x);
-      c_[j] = x / std::sqrt(1 - x * x);
+      beta_[j] = asin(x);
+      c_[j] = x / sqrt(1 - x * x);
       sum_c_ += c_[j];
     }
     for(std::size_t j = 0; j < m; ++j) psi_[j] = beta_[j] + beta_[(j + m - 1) % m];
-    return std::isfinite(sum_c_);
+    return isfinite(sum_c_);
   }
 
   std::size_t size() const { return edge_.size(); }                  ///< boundary vertices (= edges)
@@ -113,22 +121,24 @@ public:
   Index halfedge(std::size_t j) const { return halfedge_[j]; }       ///< from vertex(j) to vertex(j+1)
   Index edge(std::size_t j) const { return edge_[j]; }               ///< edge of halfedge(j)
   int position(Index v) const { return position_[v]; }               ///< j with vertex(j) == v, or -1
-  double radius() const { return R_; }                               ///< R
-  double c(std::size_t j) const { return c_[j]; }                    ///< c of edge j
-  double sum_c() const { return sum_c_; }                            ///< sum of the c_e
+  FT radius() const { return R_; }                                   ///< R
+  FT c(std::size_t j) const { return c_[j]; }                        ///< c of edge j
+  FT sum_c() const { return sum_c_; }                                ///< sum of the c_e
   /// the curvature the boundary vertex at position j must reach
-  double psi(std::size_t j) const { return psi_[j]; }
+  FT psi(std::size_t j) const { return psi_[j]; }
   /// C_v = sum of c_e over the two boundary edges at position j
-  double C(std::size_t j) const { return c_[j] + c_[(j + size() - 1) % size()]; }
+  FT C(std::size_t j) const { return c_[j] + c_[(j + size() - 1) % size()]; }
 
-  static double pi() { return 3.14159265358979323846; }
+  static FT pi() { return pi_of<FT>(); }
 
 private:
   std::vector<Index> halfedge_, edge_, vertex_;
   std::vector<int> position_;
-  std::vector<double> x_, c_, beta_, psi_;
-  double R_ = 0, sum_c_ = 0;
+  std::vector<FT> x_, c_, beta_, psi_;
+  FT R_ = 0, sum_c_ = 0;
 };
+
+typedef Cyclic_boundary_t<double> Cyclic_boundary;
 
 } // namespace internal
 } // namespace Ricci_flow

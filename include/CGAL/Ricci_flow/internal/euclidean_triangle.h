@@ -16,37 +16,42 @@ namespace CGAL {
 namespace Ricci_flow {
 namespace internal {
 
-/// Angles and cotangents of a triangle; index k refers to the corner opposite side l[k].
-struct Euclidean_triangle_angles
+/// Angles and cotangents of a triangle; index k refers to the corner opposite side l[k]. `FT` is
+/// `double` or an extended-precision type (internal/extended_precision.h).
+template <class FT>
+struct Euclidean_triangle_angles_t
 {
-  double angle[3];
-  double cot[3];
-  double four_area; // 4A = sqrt(16 A^2)
+  FT angle[3];
+  FT cot[3];
+  FT four_area; // 4A = sqrt(16 A^2)
 };
+typedef Euclidean_triangle_angles_t<double> Euclidean_triangle_angles;
 
-/// Computes the corner angles opposite the sides `l[0..2]`. Requires a valid triangle
-/// (checked exactly by the caller); returns false if the rounded factors still come out
-/// non-positive.
-inline bool euclidean_triangle_angles(const double l[3], Euclidean_triangle_angles& out)
+/// angles and cotangents of the triangle with sides `l`; false if the (rounded) Heron factors
+/// are not all positive
+template <class FT>
+bool euclidean_triangle_angles(const FT l[3], Euclidean_triangle_angles_t<FT>& out)
 {
+  using std::sqrt;
+  using std::atan2;
   // sort indices by length, descending: l[i0] >= l[i1] >= l[i2]
   int i0 = 0, i1 = 1, i2 = 2;
   if(l[i0] < l[i1]) std::swap(i0, i1);
   if(l[i1] < l[i2]) std::swap(i1, i2);
   if(l[i0] < l[i1]) std::swap(i0, i1);
-  const double x = l[i0], y = l[i1], z = l[i2];
+  const FT x = l[i0], y = l[i1], z = l[i2];
   // Kahan: each factor accurate to a few ulps
-  const double sum = x + (y + z);
-  double d[3];
+  const FT sum = x + (y + z);
+  FT d[3];
   d[i0] = z - (x - y); // y + z - x
   d[i1] = z + (x - y); // x + z - y
   d[i2] = x + (y - z); // x + y - z
   if(!(d[0] > 0 && d[1] > 0 && d[2] > 0)) return false;
-  const double prod = sum * d[0] * d[1] * d[2];
-  out.four_area = std::sqrt(prod);
+  const FT prod = sum * d[0] * d[1] * d[2];
+  out.four_area = sqrt(prod);
   for(int t = 0; t < 3; ++t) {
     const int u = (t + 1) % 3, v = (t + 2) % 3;
-    out.angle[t] = 2.0 * std::atan2(std::sqrt(d[u] * d[v]), std::sqrt(sum * d[t]));
+    out.angle[t] = FT(2) * atan2(sqrt(d[u] * d[v]), sqrt(sum * d[t]));
     out.cot[t] = (l[u] * l[u] + l[v] * l[v] - l[t] * l[t]) / out.four_area;
   }
   return true;

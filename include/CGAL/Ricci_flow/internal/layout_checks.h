@@ -8,9 +8,13 @@
 
 // Exact injectivity checks of a planar layout on its double coordinates: orientation of every
 // face and simplicity of the boundary polygon (filtered exact predicates of Epick; no
-// constructions, so no exact number type is ever needed for the result).
+// constructions, so no exact number type is ever needed for the result). On extended-precision
+// coordinates (internal/extended_precision.h) the same checks run on their exact rational values.
+
+#include <CGAL/Ricci_flow/internal/extended_precision.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Simple_cartesian.h>
 
 #include <algorithm>
 #include <array>
@@ -22,25 +26,40 @@ namespace internal {
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel Layout_kernel;
 
-/// number of faces (corners 3f, 3f+1, 3f+2) that are not strictly counter-clockwise
-inline std::size_t count_non_positive_faces(const std::vector<std::array<double, 2> >& corner_uv, std::size_t nf)
+/// the kernel of the exact checks on coordinates of type `FT`, and the conversion of a position
+template <class FT> struct Layout_check_kernel;
+template <> struct Layout_check_kernel<double>
 {
-  typedef Layout_kernel::Point_2 P;
+  typedef Layout_kernel K;
+  static K::Point_2 point(const std::array<double, 2>& p) { return K::Point_2(p[0], p[1]); }
+};
+template <> struct Layout_check_kernel<Quad>
+{
+  typedef CGAL::Simple_cartesian<CGAL::Gmpq> K; // exact values of the Quad coordinates
+  static K::Point_2 point(const std::array<Quad, 2>& p) { return K::Point_2(to_gmpq(p[0]), to_gmpq(p[1])); }
+};
+
+/// number of faces (corners 3f, 3f+1, 3f+2) that are not strictly counter-clockwise
+template <class FT>
+std::size_t count_non_positive_faces(const std::vector<std::array<FT, 2> >& corner_uv, std::size_t nf)
+{
+  typedef Layout_check_kernel<FT> C;
   std::size_t bad = 0;
-  for(std::size_t f = 0; f < nf; ++f) {
-    const auto& a = corner_uv[3 * f]; const auto& b = corner_uv[3 * f + 1]; const auto& c = corner_uv[3 * f + 2];
-    if(CGAL::orientation(P(a[0], a[1]), P(b[0], b[1]), P(c[0], c[1])) != CGAL::LEFT_TURN) ++bad;
-  }
+  for(std::size_t f = 0; f < nf; ++f)
+    if(CGAL::orientation(C::point(corner_uv[3 * f]), C::point(corner_uv[3 * f + 1]), C::point(corner_uv[3 * f + 2])) != CGAL::LEFT_TURN)
+      ++bad;
   return bad;
 }
 
 /// number of pairs of segments of the closed polygon `poly` that meet improperly: non-adjacent
 /// segments that intersect, or adjacent segments that overlap beyond their common vertex.
 /// Sweep over x with bounding boxes; exact segment predicates.
-inline std::size_t count_boundary_self_intersections(const std::vector<std::array<double, 2> >& poly)
+template <class FT>
+std::size_t count_boundary_self_intersections(const std::vector<std::array<FT, 2> >& poly)
 {
-  typedef Layout_kernel::Point_2 P;
-  typedef Layout_kernel::Segment_2 S;
+  typedef Layout_check_kernel<FT> C;
+  typedef typename C::K::Point_2 P;
+  typedef typename C::K::Segment_2 S;
   const std::size_t n = poly.size();
   if(n < 3) return 1;
   std::vector<std::size_t> order(n);
@@ -50,12 +69,12 @@ inline std::size_t count_boundary_self_intersections(const std::vector<std::arra
   auto ymin = [&](std::size_t i) { return (std::min)(poly[i][1], poly[(i + 1) % n][1]); };
   auto ymax = [&](std::size_t i) { return (std::max)(poly[i][1], poly[(i + 1) % n][1]); };
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return xmin(a) < xmin(b) || (xmin(a) == xmin(b) && a < b); });
-  auto point = [&](std::size_t i) { return P(poly[i % n][0], poly[i % n][1]); };
+  auto point = [&](std::size_t i) { return C::point(poly[i % n]); };
   std::size_t bad = 0;
   std::vector<std::size_t> active;
   for(std::size_t oi = 0; oi < n; ++oi) {
     const std::size_t i = order[oi];
-    const double x0 = xmin(i);
+    const FT x0 = xmin(i);
     active.erase(std::remove_if(active.begin(), active.end(), [&](std::size_t j) { return xmax(j) < x0; }), active.end());
     for(std::size_t j : active) {
       if(ymax(j) < ymin(i) || ymax(i) < ymin(j)) continue;

@@ -31,3 +31,4 @@ CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, thurston_radius_factor_
 CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, dynamic_flips_t, dynamic_flips)
 CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, record_flips_t, record_flips)
 CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, self_folded_triangles_t, self_folded_triangles)
+CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, precision_t, precision)
