@@ -44,23 +44,29 @@ typedef Mesh::Halfedge_index                                halfedge_descriptor;
 
 namespace RF = CGAL::Ricci_flow;
 
-static bool write_obj(const Mesh& mesh, Mesh::Property_map<vertex_descriptor, Point_2> uv, const std::string& out,
-                      const std::string& comment)
+// the positions and triangles of a mesh, as write_textured_obj() takes them
+static void mesh_arrays(const Mesh& mesh, std::vector<std::array<double, 3> >& points, std::vector<std::array<std::size_t, 3> >& triangles)
 {
-  std::vector<std::array<double, 3> > points;
-  std::vector<std::array<double, 2> > uvs;
   for(vertex_descriptor v : vertices(mesh)) {
     const Point_3& p = mesh.point(v);
     points.push_back({{ p.x(), p.y(), p.z() }});
-    uvs.push_back({{ get(uv, v).x(), get(uv, v).y() }});
   }
-  std::vector<std::array<std::size_t, 3> > triangles;
   for(Mesh::Face_index f : faces(mesh)) {
     std::array<std::size_t, 3> t;
     std::size_t k = 0;
     for(vertex_descriptor v : vertices_around_face(halfedge(f, mesh), mesh)) t[k++] = std::size_t(v);
     triangles.push_back(t);
   }
+}
+
+static bool write_obj(const Mesh& mesh, Mesh::Property_map<vertex_descriptor, Point_2> uv, const std::string& out,
+                      const std::string& comment)
+{
+  std::vector<std::array<double, 3> > points;
+  std::vector<std::array<std::size_t, 3> > triangles;
+  mesh_arrays(mesh, points, triangles);
+  std::vector<std::array<double, 2> > uvs;
+  for(vertex_descriptor v : vertices(mesh)) uvs.push_back({{ get(uv, v).x(), get(uv, v).y() }});
   return RF::IO::write_textured_obj(out, points, triangles, uvs, comment) == RF::Status::OK;
 }
 
@@ -236,18 +242,12 @@ int main(int argc, char* argv[])
             << in_quad.flow.max_curvature_error << "; injective in binary128: " << (in_quad.layout.injective ? "yes" : "no")
             << "; faces that fold if the layout is rounded to doubles: " << folded_if_rounded << std::endl;
   std::vector<std::array<double, 3> > points;
-  for(vertex_descriptor v : vertices(thin)) points.push_back({{ thin.point(v).x(), thin.point(v).y(), thin.point(v).z() }});
+  std::vector<std::array<std::size_t, 3> > triangles;
+  mesh_arrays(thin, points, triangles);
   std::vector<std::array<double, 2> > thin_uv(points.size()), uv_low(points.size());
   for(RF::Intrinsic_triangulation::Index c = 0; c < RF::Intrinsic_triangulation::Index(T.number_of_halfedges()); ++c) {
     thin_uv[T.input_vertex(T.origin(c))] = in_quad.corner_uv[c];
     uv_low[T.input_vertex(T.origin(c))] = in_quad.corner_uv_low[c];
-  }
-  std::vector<std::array<std::size_t, 3> > triangles;
-  for(Mesh::Face_index f : faces(thin)) {
-    std::array<std::size_t, 3> t;
-    std::size_t k = 0;
-    for(vertex_descriptor v : vertices_around_face(halfedge(f, thin), thin)) t[k++] = std::size_t(v);
-    triangles.push_back(t);
   }
   if(RF::IO::write_textured_obj("riemann_map_thin_strip.obj", points, triangles, thin_uv,
                                 "discrete Riemann map of a zigzag strip 1e-7 high, in binary128 (36-digit texture coordinates)",

@@ -14,6 +14,7 @@
 #include <CGAL/Ricci_flow/Status.h>
 #include <CGAL/Ricci_flow/internal/delaunay_predicate.h>
 #include <CGAL/Ricci_flow/internal/exact_predicates.h>
+#include <CGAL/Ricci_flow/internal/extended_precision.h>
 
 #include <cmath>
 #include <cstddef>
@@ -247,15 +248,47 @@ inline void undo_flip(Intrinsic_triangulation& itr, Intrinsic_triangulation::Ind
   itr.flip_edge(e); itr.flip_edge(e); itr.flip_edge(e);
 }
 
+/// the test and the flip of flip_to_delaunay_impl() on double lengths: `is_delaunay_edge()`,
+/// `flip_edge()`
+inline bool delaunay_edge_of(const Intrinsic_triangulation& itr, const std::vector<double>& lengths,
+                             Intrinsic_triangulation::Index e, Flip_rule rule)
+{ return is_delaunay_edge(itr, lengths, e, rule); }
+inline bool flip_edge_of(Intrinsic_triangulation& itr, std::vector<double>& lengths, Intrinsic_triangulation::Index e, Flip_rule rule)
+{ return flip_edge(itr, lengths, e, rule); }
+
+/// the same on binary128 lengths (Flow_settings::precision = Precision::QUAD), for
+/// `Flip_rule::PTOLEMY` only: the exact lambda-length test on the binary128 values, and the
+/// Ptolemy length; any other rule, and a new length outside the exact range, refuse the flip
+inline bool delaunay_edge_of(const Intrinsic_triangulation& itr, const std::vector<Quad>& lengths,
+                             Intrinsic_triangulation::Index e, Flip_rule rule)
+{
+  typedef Intrinsic_triangulation Itr;
+  if(itr.is_boundary_edge(e) || rule != Flip_rule::PTOLEMY) return true;
+  const Itr::Index h = itr.edge_halfedge(e), t = itr.twin(h);
+  return delaunay_sign(lengths[itr.edge(Itr::prev(h))], lengths[itr.edge(Itr::next(h))], lengths[itr.edge(Itr::next(t))],
+                       lengths[itr.edge(Itr::prev(t))], lengths[e]) != CGAL::NEGATIVE;
+}
+inline bool flip_edge_of(Intrinsic_triangulation& itr, std::vector<Quad>& lengths, Intrinsic_triangulation::Index e, Flip_rule rule)
+{
+  typedef Intrinsic_triangulation Itr;
+  if(itr.is_boundary_edge(e) || rule != Flip_rule::PTOLEMY) return false;
+  const Itr::Index h = itr.edge_halfedge(e), t = itr.twin(h);
+  const Quad l_kl = (lengths[itr.edge(Itr::prev(h))] * lengths[itr.edge(Itr::prev(t))] +
+                     lengths[itr.edge(Itr::next(t))] * lengths[itr.edge(Itr::next(h))]) / lengths[e];
+  if(!in_exact_range(l_kl) || !itr.flip_edge(e)) return false;
+  lengths[e] = l_kl;
+  return true;
+}
+
 /// `flip_to_delaunay()` with edges that are never flipped (`is_constrained(e)`, treated as
 /// Delaunay) and a callback `on_flip(e)` after each flip (the triangulation and `lengths` are
-/// already updated when it is called)
+/// already updated when it is called); `FT` is `double` or `Quad`
 ///
 /// With `seed`, the caller guarantees that every edge not in `seed` is Delaunay (or constrained):
 /// the first pass starts from `seed` alone, and the test after each pass covers only the edges
 /// that were queued (an edge's test changes only when a flip changes its quad, which queues it).
-template <class Constrained, class On_flip>
-Flip_result flip_to_delaunay_impl(Intrinsic_triangulation& itr, std::vector<double>& lengths,
+template <class FT, class Constrained, class On_flip>
+Flip_result flip_to_delaunay_impl(Intrinsic_triangulation& itr, std::vector<FT>& lengths,
                                   std::size_t max_flips_per_pass, Flip_rule rule,
                                   const Constrained& is_constrained, On_flip&& on_flip,
                                   const std::vector<Intrinsic_triangulation::Index>* seed = nullptr)
@@ -269,15 +302,16 @@ Flip_result flip_to_delaunay_impl(Intrinsic_triangulation& itr, std::vector<doub
     r.message = "flip_to_delaunay: " + std::to_string(lengths.size()) + " lengths for " + std::to_string(ne) + " edges";
     return r;
   }
+  using std::isfinite;
   for(std::size_t e = 0; e < ne; ++e)
-    if(!(lengths[e] > 0) || !std::isfinite(lengths[e])) {
+    if(!(lengths[e] > 0) || !isfinite(lengths[e])) {
       r.status = Status::INVALID_PARAMETER;
       r.message = "flip_to_delaunay: the length of edge " + std::to_string(e) + " is not positive and finite";
       return r;
     }
   const std::size_t cap = max_flips_per_pass > 0 ? max_flips_per_pass : 10 * ne;
   const int max_passes = 16;
-  auto delaunay = [&](Index e) { return is_constrained(e) || is_delaunay_edge(itr, lengths, e, rule); };
+  auto delaunay = [&](Index e) { return is_constrained(e) || delaunay_edge_of(itr, lengths, e, rule); };
 
   std::vector<char> queued(ne, 0), touched(seed ? ne : 0, 0);
   std::vector<Index> seen; // with a seed: the edges queued so far
@@ -304,7 +338,7 @@ Flip_result flip_to_delaunay_impl(Intrinsic_triangulation& itr, std::vector<doub
                     " and edges are still not Delaunay";
         return r;
       }
-      if(!flip_edge(itr, lengths, e, rule)) continue; // retried after the pass
+      if(!flip_edge_of(itr, lengths, e, rule)) continue; // retried after the pass
       ++flips_in_pass;
       ++r.flips;
       on_flip(e);

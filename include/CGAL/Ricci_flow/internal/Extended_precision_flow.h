@@ -26,8 +26,8 @@
 // The Newton matrix of the cyclic rule (internal/Cyclic_boundary.h) is the sparse
 // M0 = H - 1/2 sum_e c_e b_e b_e^T plus the rank-one w w^T, w = C / sqrt(2 sum c_e): M0 is
 // factored by a sparse LU in FT and the rank-one term is added by Sherman-Morrison. The line
-// search halves the step until the metric is valid and the residual's norm decreases
-// (Armijo, 1e-4).
+// search halves the step until the metric is valid and the residual's norm decreases (Armijo,
+// 1e-4), for every target.
 // Not here (compute_ricci_flow() refuses them with Precision::QUAD): the symmetric double, the
 // circle-packing schemes, the gradient flow, the mollification.
 
@@ -47,7 +47,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <deque>
 #include <limits>
 #include <string>
 #include <vector>
@@ -226,57 +225,20 @@ private:
     }
   }
 
-  /// Ptolemy flips of W to the Delaunay triangulation of the lengths at u (exact lambda test on
-  /// the FT lengths); the flipped edge's base length follows from its Ptolemy length
+  /// Ptolemy flips of W to the Delaunay triangulation of the lengths at u (flip_to_delaunay_impl()
+  /// on the binary128 lengths: the exact lambda test); a flipped edge's base length follows from
+  /// its Ptolemy length
   bool delaunay_flips(const std::vector<FT>& u)
   {
     using std::exp;
-    const std::size_t ne = W_.number_of_edges();
-    std::vector<char> queued(ne, 0);
-    std::deque<Index> queue;
-    auto push = [&](Index e) { if(!queued[e] && !W_.is_boundary_edge(e)) { queued[e] = 1; queue.push_back(e); } };
-    auto delaunay = [&](Index e) {
-      if(W_.is_boundary_edge(e)) return true;
-      const Index h = W_.edge_halfedge(e), t = W_.twin(h);
-      return delaunay_sign(length_[W_.edge(Intrinsic_triangulation::prev(h))], length_[W_.edge(Intrinsic_triangulation::next(h))],
-                           length_[W_.edge(Intrinsic_triangulation::next(t))], length_[W_.edge(Intrinsic_triangulation::prev(t))],
-                           length_[e]) != CGAL::NEGATIVE;
-    };
-    for(Index e = 0; e < Index(ne); ++e) push(e);
-    const std::size_t cap = 10 * ne;
-    for(int pass = 0; pass < 16; ++pass) {
-      std::size_t in_pass = 0;
-      while(!queue.empty()) {
-        const Index e = queue.front();
-        queue.pop_front();
-        queued[e] = 0;
-        if(delaunay(e)) continue;
-        if(in_pass == cap) { flip_message_ = "flip cap reached: " + std::to_string(cap) + " flips in a pass"; return false; }
-        const Index h = W_.edge_halfedge(e), t = W_.twin(h);
-        const FT l_ik = length_[W_.edge(Intrinsic_triangulation::prev(h))], l_jk = length_[W_.edge(Intrinsic_triangulation::next(h))];
-        const FT l_il = length_[W_.edge(Intrinsic_triangulation::next(t))], l_jl = length_[W_.edge(Intrinsic_triangulation::prev(t))];
-        const FT l_kl = (l_ik * l_jl + l_il * l_jk) / length_[e];
-        if(!in_exact_range(l_kl) || !W_.flip_edge(e)) continue; // retried after the pass
-        ++in_pass;
-        length_[e] = l_kl;
-        base_[e] = l_kl * exp(-FT(0.5) * (u[W_.origin(h)] + u[W_.target(h)]));
-        W_.set_length(e, to_double(base_[e]));
-        note_flip(e, false);
-        push(W_.edge(Intrinsic_triangulation::next(h))); push(W_.edge(Intrinsic_triangulation::prev(h)));
-        push(W_.edge(Intrinsic_triangulation::next(t))); push(W_.edge(Intrinsic_triangulation::prev(t)));
-      }
-      Index bad = Intrinsic_triangulation::null();
-      for(Index e = 0; e < Index(ne); ++e)
-        if(!delaunay(e)) { if(bad == Intrinsic_triangulation::null()) bad = e; push(e); }
-      if(bad == Intrinsic_triangulation::null()) return true;
-      if(in_pass == 0) {
-        flip_message_ = "edge " + std::to_string(bad) + " is not Delaunay and cannot be flipped (an end point of degree 2, with "
-                        "self-folded triangles off)";
-        return false;
-      }
-    }
-    flip_message_ = "flip cap reached: 16 passes and edges are still not Delaunay";
-    return false;
+    const Flip_result fr = flip_to_delaunay_impl(W_, length_, 0, Flip_rule::PTOLEMY, [](Index) { return false; }, [&](Index e) {
+      const Index h = W_.edge_halfedge(e);
+      base_[e] = length_[e] * exp(-FT(0.5) * (u[W_.origin(h)] + u[W_.target(h)]));
+      W_.set_length(e, to_double(base_[e]));
+      note_flip(e, false);
+    });
+    if(fr.status != Status::OK) flip_message_ = fr.message;
+    return fr.status == Status::OK;
   }
 
   /// flips (with flips on), lengths, exact validity, angles, curvature and the cyclic rule at u
@@ -334,6 +296,14 @@ private:
     b.setZero(n_free_);
     for(Index v = 0; v < Index(k_.size()); ++v)
       if(free_[v] >= 0) b[free_[v]] = goal(target, v) - k_[v];
+  }
+
+  /// out = u + t d on the free vertices
+  void add_step(const std::vector<FT>& u, const Vector& d, const FT& t, std::vector<FT>& out) const
+  {
+    out = u;
+    for(std::size_t v = 0; v < u.size(); ++v)
+      if(free_[v] >= 0) out[v] += t * d[free_[v]];
   }
 
   /// the free vertices: all but SCALE vertices and the gauge (the first curvature vertex without
@@ -458,7 +428,7 @@ private:
     const std::size_t cap = settings_.iteration_cap();
     Vector b, d, bt;
     std::vector<FT> trial(u.size());
-    int cut_steps = 0; // consecutive steps cut below 1e-3
+    int blocked = 0; // consecutive steps cut below 1e-3
     for(std::size_t it = 1; ; ++it) {
       r.max_curvature_error = to_double(err);
       if(err <= FT(accuracy)) return finish(r, Status::OK, "");
@@ -466,33 +436,38 @@ private:
       if(seconds() > settings_.max_seconds) return finish(r, Status::TIME_LIMIT_REACHED, "");
       residual(target, b);
       if(!newton_step(b, d, r)) return finish(r, Status::SOLVER_FAILED, " (the sparse LU of the Newton matrix, in extended precision)");
-      const FT m0 = b.squaredNorm();
+      // the merit is the residual |goal - k|^2 of the free vertices, halving the step (Armijo,
+      // 1e-4). (Vertex_scaling_flow uses it for the cyclic rule, which is not convex away from
+      // its solution; for the convex rounds it drives the energy's directional derivative, but
+      // in binary128 on the thin strips the residual took fewer steps: 45 against 81 on the
+      // sliver strip with interior flips.)
       FT t = 1;
-      bool accepted = false;
-      for(int halving = 0; halving < 40 && !accepted && seconds() <= settings_.max_seconds; ++halving) {
-        if(halving > 0) t /= 2;
-        trial = u;
-        for(std::size_t v = 0; v < u.size(); ++v)
-          if(free_[v] >= 0) trial[v] += t * d[free_[v]];
-        const Eval ev = evaluate(trial);
+      bool accepted = false, hit_invalid = false;
+      const FT m0 = b.squaredNorm();
+      for(int ls = 0; ls < 60 && !accepted && seconds() <= settings_.max_seconds; ++ls) {
+        if(ls > 0) t /= 2;
+        add_step(u, d, t, trial);
         ++r.evaluations;
-        if(ev != Eval::OK) continue;
+        if(evaluate(trial) != Eval::OK) { hit_invalid = true; continue; }
         residual(target, bt);
-        accepted = bt.squaredNorm() <= (FT(1) - FT(1e-4) * t) * (FT(1) - FT(1e-4) * t) * m0;
+        accepted = bt.squaredNorm() <= (FT(1) - FT(1e-4) * t) * m0;
       }
       if(!accepted) {
         evaluate(u); // back to the last iterate
         if(seconds() > settings_.max_seconds) return finish(r, Status::TIME_LIMIT_REACHED, "");
-        return finish(r, Status::LINE_SEARCH_FAILED, " (no step of the extended-precision Newton method decreased the residual)");
+        return finish(r, hit_invalid ? Status::TRIANGLE_INEQUALITY_VIOLATED : Status::LINE_SEARCH_FAILED,
+                      hit_invalid ? " (the Newton step leaves the valid metrics)" + face_detail()
+                                  : " (no step of the extended-precision Newton method was accepted)");
       }
-      // as in double: Newton steps that stay short do not lead to the solution (the Riemann map
-      // from far away; its warm start answers that)
-      cut_steps = t < FT(1e-3) ? cut_steps + 1 : 0;
-      if(cut_steps == 5) {
+      // as in double: steps that stay short do not lead to the solution (faces about to
+      // degenerate; for the Riemann map from far away, also without them: its warm start answers)
+      blocked = ((hit_invalid || rule_) && t < FT(1e-3)) ? blocked + 1 : 0;
+      if(blocked == 5) {
         u = trial;
         r.iterations = it;
         r.max_curvature_error = to_double(error(target));
-        return finish(r, Status::LINE_SEARCH_FAILED, " (5 consecutive Newton steps were cut below 1e-3)");
+        return finish(r, hit_invalid ? Status::TRIANGLE_INEQUALITY_VIOLATED : Status::LINE_SEARCH_FAILED,
+                      " (5 consecutive Newton steps were cut below 1e-3" + std::string(hit_invalid ? " by faces about to degenerate)" : ")"));
       }
       u = trial;
       err = error(target);
