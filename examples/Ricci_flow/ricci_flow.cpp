@@ -139,7 +139,7 @@ const char* const usage_text =
   "                         intrinsic triangulation) and self_folded_flips (the flips that made one)\n"
   "  --precision double|quad\n"
   "                         the number type of the flow and the layout (default double). quad:\n"
-  "                         IEEE binary128 in software (113-bit significand, about 100 times\n"
+  "                         IEEE binary128 in software (113-bit significand, about 200 times\n"
   "                         slower), with exact predicates on its values, for maps that double\n"
   "                         precision cannot hold, such as the Riemann map of a long thin strip\n"
   "                         (whole faces within 1e-14 of each other on the circle). The OBJ's vt\n"
@@ -674,6 +674,7 @@ std::string report_text(const Run_state& s)
   o.set("self_folded_faces", s.self_folded_faces);
   o.set("self_folded_flips", s.flow.self_folded_flips);
   o.set("precision", s.options.precision);
+  o.set("double_iterations", s.flow.double_iterations);
   o.set("mollified_edges", s.flow.mollified_edges);
   o.set("mollification_delta", s.flow.mollification_delta);
   o.set("max_curvature_error", s.flow.max_curvature_error); // NaN (not computed) -> null

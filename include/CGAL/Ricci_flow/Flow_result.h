@@ -68,6 +68,10 @@ struct Flow_result
   /// with `warm_start`: the fixed-point rounds (convex maps with prescribed boundary curvature)
   /// solved before the Riemann map restarted; the first one has equal boundary curvature
   std::size_t warm_start_rounds = 0;
+  /// `Flow_settings::precision` = `Precision::QUAD`: the Newton steps (warm start included) of the
+  /// double-precision flow that ran first; where it converged, binary128 started from its
+  /// solution, and the counts above are binary128's (0: not run, or binary128 started from u)
+  std::size_t double_iterations = 0;
   explicit operator bool() const { return status == Status::OK; } ///< `status == Status::OK`
 };
 

@@ -42,7 +42,7 @@ enum class Precision
   /// `boost::multiprecision::cpp_bin_float_quad`), with exact predicates on its values: for maps
   /// that double precision cannot hold, such as the discrete Riemann map of a long thin disk, whose
   /// boundary crowds whole faces within 1e-14 of each other on the circle. Vertex scaling on the
-  /// surface only (Newton, flips, cones, free, prescribed or cyclic boundary); about 100 times
+  /// surface only (Newton, flips, cones, free, prescribed or cyclic boundary); about 200 times
   /// slower than `DOUBLE`
   QUAD
 };

@@ -274,6 +274,12 @@ inline Flow_result compute_ricci_flow_impl(const Intrinsic_triangulation& itr, c
   return r;
 }
 
+inline Flow_result double_flow(const Intrinsic_triangulation& itr, const Flow_target& target, std::vector<double>& u,
+                               const Flow_settings& settings)
+{
+  return compute_ricci_flow_impl(itr, target, u, settings, Flow_callbacks(), nullptr, nullptr, nullptr);
+}
+
 } // namespace internal
 
 /*!

@@ -147,6 +147,10 @@ public:
     };
     auto warm_failure = [&]() {
       first.message += " (the warm start failed too, in round " + std::to_string(rounds) + ": " + last.message + ")";
+      if(last.status == Status::INTERRUPTED || last.status == Status::TIME_LIMIT_REACHED) { // (as in compute_ricci_flow())
+        first.message = std::string(status_message(last.status)) + " (in the warm start of the Riemann map, after: " + first.message + ")";
+        first.status = last.status;
+      }
       first.warm_start = true;
       first.warm_start_iterations = warm_iterations;
       first.warm_start_rounds = rounds;
@@ -529,6 +533,10 @@ struct Extended_flow_output
   std::vector<FT> lengths; ///< per edge of the final triangulation
 };
 
+/// compute_ricci_flow() in double, without a visitor (defined with it)
+inline Flow_result double_flow(const Intrinsic_triangulation& itr, const Flow_target& target, std::vector<double>& u,
+                               const Flow_settings& settings);
+
 /// compute_ricci_flow() with `settings.precision` = `Precision::QUAD` (the settings accepted by
 /// extended_precision_refusal()): u and the lengths are returned rounded to double, and in
 /// binary128 in `extended` (if given)
@@ -537,10 +545,26 @@ inline Flow_result compute_ricci_flow_extended(const Intrinsic_triangulation& it
                                                const Flow_callbacks& callbacks, std::vector<double>* final_lengths,
                                                Flow_geometry* geometry, Extended_flow_output<Quad>* extended)
 {
-  Extended_precision_flow<Quad> flow(itr, settings, callbacks);
+  // first in double (no visitor): where it converges, binary128 starts from its solution and
+  // needs a few quadratic steps. This matters for the Riemann map, whose Newton iteration the
+  // double flow keeps in its basin by loose early inner solves (Vertex_scaling_flow::newton());
+  // the exact LU steps of binary128 from far away drift along the near-kernel of the disk's
+  // automorphisms on large face meshes (bff_face: no convergence in 300 s). Where double fails
+  // (a map it cannot hold), binary128 starts from u.
+  std::vector<double> ud = u;
+  Flow_settings ds = settings;
+  ds.precision = Precision::DOUBLE;
+  ds.record_flips = false;
+  const Flow_result rd = double_flow(itr, target, ud, ds);
+  Flow_settings qs = settings; // what the double run left of the time limit
+  qs.max_seconds = (std::max)(settings.max_seconds - rd.seconds, 1e-3);
+  Extended_precision_flow<Quad> flow(itr, qs, callbacks);
   std::vector<Quad> uq;
-  if(u.size() == itr.number_of_vertices()) uq.assign(u.begin(), u.end());
+  const std::vector<double>& start = rd.status == Status::OK ? ud : u;
+  if(start.size() == itr.number_of_vertices()) uq.assign(start.begin(), start.end());
   Flow_result r = flow.run(target, uq);
+  if(rd.status == Status::OK) r.double_iterations = rd.iterations + rd.warm_start_iterations;
+  r.seconds += rd.seconds;
   if(!flow.started()) return r;
   u.resize(uq.size());
   for(std::size_t v = 0; v < uq.size(); ++v) u[v] = to_double(uq[v]);
