@@ -289,7 +289,10 @@ runs the Euclidean vertex-scaling flow l_ij = exp((u_i + u_j)/2) l0_ij on `itr` 
 are l0) until max |k - k_target| <= `settings.accuracy` over the vertices with a curvature target;
 or, with `settings.scheme` a circle-packing scheme (`Conformal_scheme`), the unified flow
 l_ij^2 = eps r_i^2 + eps r_j^2 + 2 eta_ij r_i r_j, r_i = r0_i exp(u_i), with the radii r0 and the
-coefficients eta built from l0 as `Conformal_scheme` documents.
+coefficients eta built from l0 as `Conformal_scheme` documents. With `settings.precision` =
+`Precision::QUAD` the vertex-scaling flow runs in binary128 (internal/Extended_precision_flow.h:
+first in double, then in binary128 from the double solution where that converged, otherwise from
+`u`), and `u`, `final_lengths` and `geometry` receive its values rounded to double.
 
 `u` is the starting point on input (resized to the number of vertices and zero-filled if its size
 differs) and the result on output; vertices with a `SCALE` target keep their prescribed value.
