@@ -85,7 +85,7 @@ public:
       const Flip_result fr = internal::flip_to_delaunay_impl(W_, l, 0, Flip_rule::EUCLIDEAN,
                                                              [](Index) { return false; },
                                                              [&](Index e) { note_flip(e, true); });
-      if(fr.status != Status::OK) return fail(r, Status::NOT_CONVERGED, " (intrinsic Delaunay flips of the input metric: " + fr.message + ")");
+      if(fr.status != Status::OK) return finish(r, Status::NOT_CONVERGED, " (intrinsic Delaunay flips of the input metric: " + fr.message + ")");
       for(Index e = 0; e < Index(l.size()); ++e) W_.set_length(e, l[e]);
     }
     base_.resize(W_.number_of_edges());
@@ -177,11 +177,7 @@ public:
   }
 
   bool started() const { return started_; }                                  ///< false if it stopped before the flow
-  const Intrinsic_triangulation& triangulation() const { return W_; }       ///< the final triangulation
   const std::vector<FT>& lengths() const { return length_; }                 ///< per edge, at the last evaluated u
-  const std::vector<FT>& curvature() const { return k_; }                    ///< per vertex, at the last evaluated u
-  /// R of the circle through the boundary at the last evaluation (cyclic boundary only)
-  FT circle_radius() const { return cyc_.radius(); }
   /// the final triangulation with its lengths rounded to double, the input edges it kept, and
   /// (with Flow_settings::record_flips) its flips
   Flow_geometry geometry() const
@@ -404,7 +400,7 @@ private:
     return s;
   }
 
-  Flow_result fail(Flow_result& r, Status s, const std::string& detail)
+  Flow_result finish(Flow_result& r, Status s, const std::string& detail)
   {
     r.status = s;
     r.message = std::string(status_message(s)) + detail;
@@ -420,10 +416,10 @@ private:
   {
     const Eval e0 = evaluate(u);
     ++r.evaluations;
-    if(e0 == Eval::FLIPS_FAILED) return fail(r, Status::NOT_CONVERGED, " (intrinsic Delaunay flips at the initial metric: " + flip_message_ + ")");
-    if(e0 == Eval::INVALID_FACE) return fail(r, Status::TRIANGLE_INEQUALITY_VIOLATED, " (at the initial metric)" + face_detail());
+    if(e0 == Eval::FLIPS_FAILED) return finish(r, Status::NOT_CONVERGED, " (intrinsic Delaunay flips at the initial metric: " + flip_message_ + ")");
+    if(e0 == Eval::INVALID_FACE) return finish(r, Status::TRIANGLE_INEQUALITY_VIOLATED, " (at the initial metric)" + face_detail());
     if(e0 == Eval::NO_CIRCLE)
-      return fail(r, Status::TARGET_CURVATURE_OUT_OF_BOUNDS, " (the concyclic boundary rule is not defined at the initial metric)");
+      return finish(r, Status::TARGET_CURVATURE_OUT_OF_BOUNDS, " (the concyclic boundary rule is not defined at the initial metric)");
     rule_ = target.has_cyclic_boundary();
     choose_free(target);
     FT err = error(target);
@@ -487,11 +483,6 @@ private:
     if(bad_face_ == Intrinsic_triangulation::null()) return "";
     if(!W_.has_flips()) return " [input face " + std::to_string(W_.input_face(bad_face_)) + "]";
     return " [intrinsic face " + std::to_string(bad_face_) + " after " + std::to_string(flips_) + " flips]";
-  }
-
-  Flow_result finish(Flow_result& r, Status s, const std::string& detail)
-  {
-    return fail(r, s, detail);
   }
 
   const Intrinsic_triangulation& itr_;

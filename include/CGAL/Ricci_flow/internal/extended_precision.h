@@ -99,22 +99,6 @@ inline CGAL::Sign delaunay_sign(const Quad& l_ik, const Quad& l_jk, const Quad& 
   return delaunay_sign_of_squares(Q(ik * ik), Q(jk * jk), Q(il * il), Q(jl * jl), Q(ij * ij));
 }
 
-/// the exact orientation of (p, q, r) in the plane, on extended-precision coordinates
-inline CGAL::Sign orientation(const Quad p[2], const Quad q[2], const Quad r[2])
-{
-  {
-    const Quad d = (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]);
-    using std::abs;
-    const Quad bound = Quad(8) * std::numeric_limits<Quad>::epsilon() *
-                       (abs(Quad((q[0] - p[0]) * (r[1] - p[1]))) + abs(Quad((q[1] - p[1]) * (r[0] - p[0]))));
-    if(d > bound) return CGAL::POSITIVE;
-    if(d < -bound) return CGAL::NEGATIVE;
-  }
-  typedef CGAL::Gmpq Q;
-  const Q px = to_gmpq(p[0]), py = to_gmpq(p[1]), qx = to_gmpq(q[0]), qy = to_gmpq(q[1]), rx = to_gmpq(r[0]), ry = to_gmpq(r[1]);
-  return sign_of(Q((qx - px) * (ry - py) - (qy - py) * (rx - px)));
-}
-
 /// `x` in decimal with every digit binary128 holds (36 significant digits: the exact value
 /// rounds back to `x`)
 inline std::string to_decimal_string(const Quad& x)

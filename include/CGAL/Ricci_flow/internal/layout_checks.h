@@ -69,7 +69,10 @@ std::size_t count_boundary_self_intersections(const std::vector<std::array<FT, 2
   auto ymin = [&](std::size_t i) { return (std::min)(poly[i][1], poly[(i + 1) % n][1]); };
   auto ymax = [&](std::size_t i) { return (std::max)(poly[i][1], poly[(i + 1) % n][1]); };
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return xmin(a) < xmin(b) || (xmin(a) == xmin(b) && a < b); });
-  auto point = [&](std::size_t i) { return C::point(poly[i % n]); };
+  std::vector<P> points; // (each converted once: for binary128 an exact rational conversion)
+  points.reserve(n);
+  for(const std::array<FT, 2>& q : poly) points.push_back(C::point(q));
+  auto point = [&](std::size_t i) -> const P& { return points[i % n]; };
   std::size_t bad = 0;
   std::vector<std::size_t> active;
   for(std::size_t oi = 0; oi < n; ++oi) {
