@@ -9,7 +9,8 @@
 // boundary lengths, a conformal (vertex-scaling) change of the metric), the REPORT.json contract
 // (parsed by a small strict JSON parser below; also on failure; no non-finite numbers), default
 // output locations, created output directories, cones, every input Status from a file, the file
-// formats, the robustness meshes of ../shared/meshes/robustness (skipped when absent),
+// formats, the robustness meshes of ../shared/meshes/robustness (free boundary and Riemann map,
+// with and without --repair, under --max-seconds 10; skipped when absent),
 // determinism and that the input file is never modified.
 //
 // The program runs in a child process (fork + exec) in a fresh directory under /tmp, with stdout
@@ -1337,17 +1338,26 @@ void test_robustness()
     std::string path = dir + "/" + name;
     if(path.compare(0, 1, "/") != 0) { char buf[4096]; if(getcwd(buf, sizeof(buf))) path = std::string(buf) + "/" + path; }
     const std::string before = read_bytes(path);
-    for(const bool repair : {false, true}) {
-      const std::string tag = name + (repair ? " --repair" : "");
-      const std::string out = tmp("robustness/" + name + (repair ? "_repair" : "") + ".obj");
-      std::vector<std::string> args = {"disk", path, "--quiet", "--max-seconds", "30", "-o", out};
+    // the free boundary and the Riemann map, each as given and with --repair; the 10 s are the
+    // library's own time cap (--max-seconds), ctest's limit is far above
+    for(int run_index = 0; run_index < 4; ++run_index) {
+      const bool repair = (run_index & 1) != 0, circle = (run_index & 2) != 0;
+      const std::string tag = name + (circle ? " --boundary circle" : "") + (repair ? " --repair" : "");
+      const std::string out = tmp("robustness/" + name + (circle ? "_circle" : "") + (repair ? "_repair" : "") + ".obj");
+      std::vector<std::string> args = {"disk", path, "--quiet", "--max-seconds", "10", "-o", out};
       if(repair) args.push_back("--repair");
+      if(circle) { args.push_back("--boundary"); args.push_back("circle"); }
       const Run r = run(args, 120);
       RF_CHECK_MSG(r.exited && (r.code == 0 || r.code == 1), tag + ": " + describe(r));
       bool ok = false;
       const Json j = load_report(without_obj(out) + "_report.json", ok, tag);
       if(!ok) continue;
       const std::string status = str_of(j, "status");
+      // the cap holds (seconds_flow is null when the input was refused before any flow)
+      const Json* flow_seconds = j.get("seconds_flow");
+      if(flow_seconds && flow_seconds->type == Json::NUMBER)
+        RF_CHECK_MSG(flow_seconds->number <= 10.5, tag + ": the flow ran " + std::to_string(flow_seconds->number) + " s");
+      RF_CHECK_MSG(r.seconds <= 20, tag + ": the program ran " + std::to_string(r.seconds) + " s");
       RF_CHECK_MSG((r.code == 0) == (status == "OK"), tag + ": exit code " + std::to_string(r.code) + " with status " + status);
       RF_CHECK_MSG(exists(out) == (status == "OK"), tag + ": OBJ written iff OK");
       if(status != "OK") RF_CHECK_MSG(r.err.find(status) != std::string::npos, tag + ": stderr names the status");
@@ -1356,6 +1366,11 @@ void test_robustness()
         Mesh m;
         const Obj o = read_obj(out);
         RF_CHECK_MSG(o.parsed && o.textured_faces, tag + ": OBJ");
+        std::size_t non_finite = 0;
+        for(const P3& p : o.v) non_finite += !(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]));
+        for(const P2& p : o.vt) non_finite += !(std::isfinite(p[0]) && std::isfinite(p[1]));
+        RF_CHECK_MSG(non_finite == 0, tag + ": NaN or infinite coordinates in the OBJ");
+        if(non_finite != 0) continue;
         std::size_t bad = 0;
         for(const Tri& t : o.ft)
           if(CGAL::orientation(K::Point_2(o.vt[t[0]][0], o.vt[t[0]][1]), K::Point_2(o.vt[t[1]][0], o.vt[t[1]][1]),
