@@ -20,6 +20,7 @@
 #include <CGAL/Ricci_flow/parameters.h>
 #include <CGAL/Ricci_flow/internal/Cyclic_boundary.h>
 #include <CGAL/Ricci_flow/internal/Extended_precision_flow.h>
+#include <CGAL/Ricci_flow/internal/Warm_start_rounds.h>
 #include <CGAL/Ricci_flow/internal/vertex_scaling_flow.h>
 
 #include <cmath>
@@ -142,21 +143,14 @@ inline Flow_result compute_ricci_flow_impl(const Intrinsic_triangulation& itr, c
     // targets, over the boundary vertices), every later one the cyclic rule psi measured at the
     // previous round's solution. Once psi moves by at most 1e-3 the Riemann map restarts from the
     // last solution; if that fails, the rounds go on to the accuracy itself.
-    Flow_target fixed = target;
-    double interior = 0;
-    std::size_t m = 0;
-    for(Intrinsic_triangulation::Index v = 0; v < Intrinsic_triangulation::Index(itr.number_of_vertices()); ++v) {
-      if(target.kind[v] == Flow_target::Kind::CYCLIC) ++m;
-      else if(target.kind[v] == Flow_target::Kind::CURVATURE) interior += target.value[v];
-    }
-    for(Intrinsic_triangulation::Index v = 0; v < Intrinsic_triangulation::Index(itr.number_of_vertices()); ++v)
-      if(target.kind[v] == Flow_target::Kind::CYCLIC) { fixed.kind[v] = Flow_target::Kind::CURVATURE; fixed.value[v] = (2 * pi - interior) / double(m); }
+    Warm_start_rounds w(target);
+    const std::size_t m = w.cyclic;
     Flow_settings later = settings; // (its max_seconds: what `spent` leaves of the time limit)
     Flow_callbacks quiet = first;
     quiet.on_start = nullptr;
     std::vector<double> ue = u_start;
-    std::size_t warm_iterations = r.iterations, rounds = 0;
-    double spent = r.seconds, gap = std::numeric_limits<double>::infinity(), best_gap = gap, crowding = 1;
+    std::size_t warm_iterations = r.iterations;
+    double spent = r.seconds, crowding = 1;
     std::string round_failure;
     Status round_status = Status::OK; // the status of the last round that failed
     Cyclic_boundary cyc;
@@ -166,19 +160,19 @@ inline Flow_result compute_ricci_flow_impl(const Intrinsic_triangulation& itr, c
       later.max_seconds = settings.max_seconds - spent;
       if(!(later.max_seconds > 0)) { round_status = Status::TIME_LIMIT_REACHED; round_failure = "the time limit was reached"; return false; }
       std::string why;
-      if(check_target(itr, fixed, 0.5 * accuracy, &why) != Status::OK) { round_failure = why; return false; }
+      if(check_target(itr, w.fixed, 0.5 * accuracy, &why) != Status::OK) { round_failure = why; return false; }
       Flow_settings st = later;
       st.accuracy = accuracy;
       Flow_result rr;
       Flow_geometry g;
       {
-        Vertex_scaling_flow f(itr, fixed, st, quiet);
+        Vertex_scaling_flow f(itr, w.fixed, st, quiet);
         rr = f.run(ue);
         g = std::move(f.geometry());
       }
       spent += rr.seconds;
       warm_iterations += rr.iterations;
-      ++rounds;
+      ++w.rounds;
       if(rr.status != Status::OK) { round_status = rr.status; round_failure = rr.message; return false; }
       cyc.init(g.triangulation);
       std::vector<double> segment(cyc.size());
@@ -190,25 +184,13 @@ inline Flow_result compute_ricci_flow_impl(const Intrinsic_triangulation& itr, c
       }
       crowding = shortest / longest;
       if(cyc.size() != m || !cyc.update(segment)) { round_failure = "the boundary polygon has no circumscribed circle with its centre inside"; return false; }
-      gap = 0;
-      for(std::size_t j = 0; j < m; ++j) {
-        const Intrinsic_triangulation::Index v = cyc.vertex(j);
-        gap = (std::max)(gap, std::abs(cyc.psi(j) - fixed.value[v]));
-        fixed.value[v] = cyc.psi(j);
-      }
-      best_gap = (std::min)(best_gap, gap);
+      w.prescribe(cyc);
       return true;
     };
     // rounds until psi moves by at most `until`; false if a round failed, the rounds diverge or
     // their cap is reached
-    const std::size_t max_rounds = 200;
     auto rounds_until = [&](double until, double accuracy) -> bool {
-      while(gap > until) {
-        if(rounds >= max_rounds) { round_failure = "the fixed-point rounds reached their cap"; return false; }
-        if(!one_round(accuracy)) return false;
-        if(rounds > 5 && gap > 4 * best_gap) { round_failure = "the fixed-point rounds diverge"; return false; }
-      }
-      return true;
+      return w.run_until(until, [&] { return one_round(accuracy); }, round_failure);
     };
     auto fail = [&](Flow_result& rf) -> Flow_result { // the first failure stands, with what the warm start met
       if(round_status == Status::INTERRUPTED || round_status == Status::TIME_LIMIT_REACHED) {
@@ -217,17 +199,17 @@ inline Flow_result compute_ricci_flow_impl(const Intrinsic_triangulation& itr, c
         rf.status = round_status;
       }
       char buf[200];
-      if(best_gap < std::numeric_limits<double>::infinity())
+      if(w.best_gap < std::numeric_limits<double>::infinity())
         std::snprintf(buf, sizeof buf, " (the warm start failed too, in round %zu, after max |psi - k| %.3g and a shortest/longest "
-                      "boundary segment of %.3g: ", rounds, gap, crowding);
-      else std::snprintf(buf, sizeof buf, " (the warm start failed too, in round %zu: ", rounds);
+                      "boundary segment of %.3g: ", w.rounds, w.gap, crowding);
+      else std::snprintf(buf, sizeof buf, " (the warm start failed too, in round %zu: ", w.rounds);
       rf.message += buf + round_failure + ")";
       if(crowding < 1e-6) // (the strips of test_riemann_map, section 8, that cannot be held: below 1e-7)
         rf.message += " (the boundary is crowded: the Riemann map may put whole faces closer together on the circle than double "
                       "precision resolves)";
       rf.warm_start = true;
       rf.warm_start_iterations = warm_iterations;
-      rf.warm_start_rounds = rounds;
+      rf.warm_start_rounds = w.rounds;
       rf.seconds = spent;
       if(callbacks.on_finish) callbacks.on_finish(rf);
       if(final_lengths) *final_lengths = g1.lengths;
@@ -261,7 +243,7 @@ inline Flow_result compute_ricci_flow_impl(const Intrinsic_triangulation& itr, c
     r = rc;
     r.warm_start = true;
     r.warm_start_iterations = warm_iterations;
-    r.warm_start_rounds = rounds;
+    r.warm_start_rounds = w.rounds;
     if(callbacks.on_finish) callbacks.on_finish(r);
     u = uc;
     if(final_lengths) *final_lengths = again->geometry().lengths;

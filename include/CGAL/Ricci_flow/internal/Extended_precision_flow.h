@@ -38,6 +38,7 @@
 #include <CGAL/Ricci_flow/Intrinsic_triangulation.h>
 #include <CGAL/Ricci_flow/flip_to_delaunay.h>
 #include <CGAL/Ricci_flow/internal/Cyclic_boundary.h>
+#include <CGAL/Ricci_flow/internal/Warm_start_rounds.h>
 #include <CGAL/Ricci_flow/internal/euclidean_triangle.h>
 #include <CGAL/Ricci_flow/internal/extended_precision.h>
 
@@ -104,56 +105,35 @@ public:
     Flow_result first = newton(r, target, u, settings_.accuracy, true);
     if(first.status == Status::OK || !newton_failed(first.status)) return first;
     // warm start (compute_ricci_flow()): rounds of convex maps with prescribed boundary curvature
-    Flow_target fixed = target;
-    double interior = 0;
-    std::size_t m = 0;
-    for(std::size_t v = 0; v < nv; ++v) {
-      if(target.kind[v] == Flow_target::Kind::CYCLIC) ++m;
-      else if(target.kind[v] == Flow_target::Kind::CURVATURE) interior += target.value[v];
-    }
-    for(std::size_t v = 0; v < nv; ++v)
-      if(target.kind[v] == Flow_target::Kind::CYCLIC) {
-        fixed.kind[v] = Flow_target::Kind::CURVATURE;
-        fixed.value[v] = (2 * pi_of<double>() - interior) / double(m);
-      }
+    Warm_start_rounds w(target);
     std::vector<FT> ue = u0;
-    std::size_t warm_iterations = first.iterations, rounds = 0;
-    const std::size_t max_rounds = 200;
-    double gap = std::numeric_limits<double>::infinity(), best_gap = gap;
+    std::size_t warm_iterations = first.iterations;
     Flow_result last;
-    auto rounds_until = [&](double until, double accuracy) -> bool {
-      while(gap > until) {
-        if(rounds >= max_rounds) { last.message = "the fixed-point rounds reached their cap"; return false; }
-        Flow_result rr;
-        rr = newton(rr, fixed, ue, accuracy, false);
-        warm_iterations += rr.iterations;
-        ++rounds;
-        if(rr.status != Status::OK) { last = rr; return false; }
-        // the cyclic rule at the round's solution
-        std::vector<FT> segment(cyc_.size());
-        for(std::size_t j = 0; j < cyc_.size(); ++j) segment[j] = length_[cyc_.edge(j)];
-        if(!cyc_.update(segment)) { last.message = "the boundary polygon has no circumscribed circle with its centre inside"; return false; }
-        gap = 0;
-        for(std::size_t j = 0; j < cyc_.size(); ++j) {
-          const Index v = cyc_.vertex(j);
-          const double psi = to_double(cyc_.psi(j));
-          gap = (std::max)(gap, std::abs(psi - fixed.value[v]));
-          fixed.value[v] = psi;
-        }
-        best_gap = (std::min)(best_gap, gap);
-        if(rounds > 5 && gap > 4 * best_gap) { last.message = "the fixed-point rounds diverge"; return false; }
-      }
+    auto one_round = [&](double accuracy) -> bool {
+      Flow_result rr;
+      rr = newton(rr, w.fixed, ue, accuracy, false);
+      warm_iterations += rr.iterations;
+      ++w.rounds;
+      if(rr.status != Status::OK) { last = rr; return false; }
+      // the cyclic rule at the round's solution
+      std::vector<FT> segment(cyc_.size());
+      for(std::size_t j = 0; j < cyc_.size(); ++j) segment[j] = length_[cyc_.edge(j)];
+      if(!cyc_.update(segment)) { last.message = "the boundary polygon has no circumscribed circle with its centre inside"; return false; }
+      w.prescribe(cyc_);
       return true;
     };
+    auto rounds_until = [&](double until, double accuracy) -> bool {
+      return w.run_until(until, [&] { return one_round(accuracy); }, last.message);
+    };
     auto warm_failure = [&]() {
-      first.message += " (the warm start failed too, in round " + std::to_string(rounds) + ": " + last.message + ")";
+      first.message += " (the warm start failed too, in round " + std::to_string(w.rounds) + ": " + last.message + ")";
       if(last.status == Status::INTERRUPTED || last.status == Status::TIME_LIMIT_REACHED) { // (as in compute_ricci_flow())
         first.message = std::string(status_message(last.status)) + " (in the warm start of the Riemann map, after: " + first.message + ")";
         first.status = last.status;
       }
       first.warm_start = true;
       first.warm_start_iterations = warm_iterations;
-      first.warm_start_rounds = rounds;
+      first.warm_start_rounds = w.rounds;
       first.seconds = seconds();
       return first;
     };
@@ -170,7 +150,7 @@ public:
     }
     rc.warm_start = true;
     rc.warm_start_iterations = warm_iterations;
-    rc.warm_start_rounds = rounds;
+    rc.warm_start_rounds = w.rounds;
     rc.seconds = seconds();
     u = uc;
     return rc;
