@@ -14,6 +14,8 @@
 //     Delaunay triangulation of the scaled metric (with self-folded triangles, which it needs):
 //     the discrete conformal class is kept, and a flip of the unscaled lengths, scaled afterwards,
 //     gives the same length as the flip of the scaled lengths.
+//  3. Constrained edges (post-processing): the input edges between points of the left part of the
+//     disk (Klein x < -0.3) are kept as they are, every other edge is flipped to Delaunay.
 //
 // Usage: hyperbolic_flips
 // Output: hyperbolic_flips.obj in the current directory: the hyperbolic Delaunay triangulation
@@ -140,6 +142,30 @@ int main()
             << " (" << conf.number_of_self_folded_faces() << " self-folded faces)"
             << "; over " << flips << " single flips, scaling then flipping = flipping then scaling to " << commute << std::endl;
   if(p.status != RF::Status::OK) return 1;
+
+  // 3. isometric flips with constrained edges: the input edges of the left part are never flipped
+  std::vector<bool> constrained(itr.number_of_edges(), false);
+  std::size_t kept = 0;
+  for(Index e = 0; e < Index(itr.number_of_edges()); ++e) {
+    const Index h = itr.edge_halfedge(e);
+    if(klein[itr.input_vertex(itr.origin(h))][0] < -0.3 && klein[itr.input_vertex(itr.target(h))][0] < -0.3) {
+      constrained[e] = true;
+      ++kept;
+    }
+  }
+  Itr cons = itr;
+  std::vector<double> lc = itr.lengths();
+  const RF::Flip_result c = RF::flip_to_delaunay(cons, lc, constrained, 0, RF::Flip_rule::HYPERBOLIC);
+  std::size_t unchanged = 0, delaunay = 0;
+  for(Index e = 0; e < Index(cons.number_of_edges()); ++e) {
+    if(constrained[e]) unchanged += cons.origin(cons.edge_halfedge(e)) == itr.origin(itr.edge_halfedge(e)) &&
+                                    cons.target(cons.edge_halfedge(e)) == itr.target(itr.edge_halfedge(e));
+    else delaunay += RF::is_delaunay_edge(cons, lc, e, RF::Flip_rule::HYPERBOLIC);
+  }
+  std::cout << "3. constrained flips: " << RF::status_name(c.status) << ", " << c.flips << " flips; " << unchanged << " of "
+            << kept << " constrained edges unchanged, " << delaunay << " of " << cons.number_of_edges() - kept
+            << " other edges Delaunay" << std::endl;
+  if(c.status != RF::Status::OK) return 1;
 
   // the hyperbolic Delaunay triangulation of step 1 in the Poincare disk
   std::vector<std::array<double, 3> > out_points;

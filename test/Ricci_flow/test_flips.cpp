@@ -10,7 +10,8 @@
 //      two flips restore the triangle set, four flips restore the arrays;
 //  (c) flip_to_delaunay: planar point sets flipped (Euclidean rule) to the Delaunay
 //      triangulation of CGAL::Delaunay_triangulation_2, metric preserved; Ptolemy rule:
-//      cyclic quads, scaling invariance, flip-order independence; corpus meshes; the flip cap;
+//      cyclic quads, scaling invariance, flip-order independence; constrained edges against
+//      CGAL::Constrained_Delaunay_triangulation_2; corpus meshes; the flip cap;
 //  (d) self-folded triangles: the flip that makes one, random flips through them, Delaunay
 //      triangulations that need them (the zigzag double against the 500-digit script), flows with
 //      sharp cones, and the double of a triangle flowed to an obtuse one (the law of sines);
@@ -25,6 +26,7 @@
 #include <CGAL/Ricci_flow/IO/read_polygon_soup.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #include <CGAL/Gmpq.h>
@@ -769,6 +771,87 @@ static void test_planar()
   }
 }
 
+/// flip_to_delaunay() with constrained edges: on a jittered grid with random input edges
+/// constrained, the Euclidean flips end in CGAL's constrained Delaunay triangulation of the points
+/// and those segments; the constrained edges keep their index, end points and length; with the
+/// Ptolemy rule every unconstrained edge ends Delaunay; a wrong-sized flag vector is refused
+static void test_constrained()
+{
+  std::mt19937 rng(11);
+  const std::vector<P2> pts = grid_points(10, rng, 0.35);
+  std::vector<double> len;
+  const Itr itr = build(pts.size(), grid_triangles(10, rng), pts, &len);
+  const Index ne = Index(itr.number_of_edges());
+  auto ends = [](const Itr& t, Index e) {
+    const Index a = t.origin(t.edge_halfedge(e)), b = t.target(t.edge_halfedge(e));
+    return std::make_pair(std::min(a, b), std::max(a, b));
+  };
+  // constrain a fifth of the interior input edges, among them ones that the Delaunay triangulation lacks
+  const auto dt_edges = delaunay_edges(pts);
+  std::vector<bool> constrained(ne, false);
+  std::bernoulli_distribution coin(0.2);
+  std::size_t n_constrained = 0, not_delaunay = 0;
+  for(Index e = 0; e < ne; ++e)
+    if(!itr.is_boundary_edge(e) && coin(rng)) {
+      constrained[e] = true;
+      ++n_constrained;
+      not_delaunay += dt_edges.count(ends(itr, e)) == 0;
+    }
+  RF_CHECK_MSG(n_constrained > 30 && not_delaunay > 5, "constrained: " + std::to_string(n_constrained) + " constraints, " +
+                                                        std::to_string(not_delaunay) + " of them not Delaunay edges");
+  // the oracle: CGAL's constrained Delaunay triangulation
+  typedef CGAL::Triangulation_vertex_base_with_info_2<std::size_t, K> CVb;
+  typedef CGAL::Constrained_triangulation_face_base_2<K> CFb;
+  typedef CGAL::Triangulation_data_structure_2<CVb, CFb> CTds;
+  typedef CGAL::Constrained_Delaunay_triangulation_2<K, CTds, CGAL::Exact_predicates_tag> CDT;
+  CDT cdt;
+  std::vector<CDT::Vertex_handle> vh;
+  for(std::size_t i = 0; i < pts.size(); ++i) {
+    vh.push_back(cdt.insert(K::Point_2(pts[i][0], pts[i][1])));
+    vh.back()->info() = i;
+  }
+  for(Index e = 0; e < ne; ++e)
+    if(constrained[e]) cdt.insert_constraint(vh[ends(itr, e).first], vh[ends(itr, e).second]);
+  std::set<std::pair<Index, Index> > cdt_edges;
+  for(auto e = cdt.finite_edges_begin(); e != cdt.finite_edges_end(); ++e) {
+    const Index a = Index(e->first->vertex(CDT::cw(e->second))->info()), b = Index(e->first->vertex(CDT::ccw(e->second))->info());
+    cdt_edges.emplace(std::min(a, b), std::max(a, b));
+  }
+  RF_CHECK(cdt_edges != dt_edges);
+
+  for(const RF::Flip_rule rule : { RF::Flip_rule::EUCLIDEAN, RF::Flip_rule::PTOLEMY }) {
+    const std::string tag = rule == RF::Flip_rule::EUCLIDEAN ? "constrained, Euclidean" : "constrained, Ptolemy";
+    Itr a = itr;
+    std::vector<double> la = len;
+    const RF::Flip_result r = RF::flip_to_delaunay(a, la, constrained, 0, rule);
+    RF_CHECK_MSG(r.status == Status::OK && r.flips > 0, tag + ": " + r.message);
+    RF_CHECK(connectivity_ok(a, tag));
+    std::size_t moved = 0, bad = 0;
+    for(Index e = 0; e < ne; ++e) {
+      if(constrained[e]) moved += ends(a, e) != ends(itr, e) || la[e] != len[e];
+      else bad += !RF::is_delaunay_edge(a, la, e);
+    }
+    RF_CHECK_MSG(moved == 0, tag + ": " + std::to_string(moved) + " constrained edges changed");
+    RF_CHECK_MSG(bad == 0, tag + ": " + std::to_string(bad) + " unconstrained edges are not Delaunay");
+    RF_CHECK_MSG(!RF::is_delaunay(a, la), tag + ": the constraints kept some non-Delaunay edge");
+    if(rule == RF::Flip_rule::EUCLIDEAN) {
+      RF_CHECK_MSG(edge_set(a) == cdt_edges, tag + ": the flipped triangulation is CGAL's constrained Delaunay triangulation");
+      double worst = 0;
+      for(Index e = 0; e < ne; ++e) {
+        const double d = dist(pts[a.input_vertex(ends(a, e).first)], pts[a.input_vertex(ends(a, e).second)]);
+        worst = std::max(worst, std::fabs(la[e] - d) / d);
+      }
+      RF_CHECK_MSG(worst <= 1e-12, tag + ": lengths are the point distances, rel. error " + std::to_string(worst));
+    }
+    std::printf("  %s: %zu constraints (%zu not Delaunay edges), %zu flips\n", tag.c_str(), n_constrained, not_delaunay, r.flips);
+  }
+  // refused: a flag vector of the wrong size, nothing flipped
+  Itr a = itr;
+  std::vector<double> la = len;
+  const RF::Flip_result r = RF::flip_to_delaunay(a, la, std::vector<bool>(ne - 1, false));
+  RF_CHECK_MSG(r.status == Status::INVALID_PARAMETER && r.flips == 0 && !a.has_flips() && la == len, "constrained: wrong size refused");
+}
+
 static void test_corpus()
 {
   const std::string dir = ricci_flow_test::shared_meshes();
@@ -1292,6 +1375,7 @@ int main()
   test_flip_edge();
   test_self_folded_delaunay();
   test_planar();
+  test_constrained();
   test_parameters();
   test_corpus();
   test_flow_with_flips();

@@ -407,6 +407,39 @@ inline Flip_result flip_to_delaunay(Intrinsic_triangulation& itr, std::vector<do
                                          [](Intrinsic_triangulation::Index) {});
 }
 
+/*!
+\ingroup PkgRicciFlowRef
+
+`flip_to_delaunay()` with constrained edges, for post-processing a result (not an option of the
+flow: the flow needs the Delaunay triangulation of its metric, which a constraint would forbid):
+an edge e with `constrained[e]` true is never flipped and counts as Delaunay, every other edge is
+flipped as above. With `Flip_rule::EUCLIDEAN` on a planar metric this gives the constrained Delaunay
+triangulation of the vertices with the constrained edges as constraints (unique where no four
+vertices are cocircular: test_flips compares it with `CGAL::Constrained_Delaunay_triangulation_2`);
+with the Ptolemy rules, a triangulation of the same discrete conformal class in which every
+unconstrained edge is Delaunay. Edge indices are kept by flips, so a constrained edge keeps its
+index, its end points and its length.
+
+\param constrained one entry per edge of `itr` (`itr.number_of_edges()`)
+\return as `flip_to_delaunay()`, with `OK` iff every unconstrained edge is Delaunay at the end;
+`INVALID_PARAMETER` also if `constrained` has the wrong size (nothing is flipped).
+*/
+inline Flip_result flip_to_delaunay(Intrinsic_triangulation& itr, std::vector<double>& lengths,
+                                    const std::vector<bool>& constrained, std::size_t max_flips_per_pass = 0,
+                                    Flip_rule rule = Flip_rule::PTOLEMY)
+{
+  if(constrained.size() != itr.number_of_edges()) {
+    Flip_result r;
+    r.status = Status::INVALID_PARAMETER;
+    r.message = "flip_to_delaunay: " + std::to_string(constrained.size()) + " constrained flags for " +
+                std::to_string(itr.number_of_edges()) + " edges";
+    return r;
+  }
+  return internal::flip_to_delaunay_impl(itr, lengths, max_flips_per_pass, rule,
+                                         [&](Intrinsic_triangulation::Index e) { return bool(constrained[e]); },
+                                         [](Intrinsic_triangulation::Index) {});
+}
+
 } // namespace Ricci_flow
 } // namespace CGAL
 
