@@ -597,18 +597,36 @@ typedef CGAL::Triangulation_vertex_base_with_info_2<std::size_t, K> Vb;
 typedef CGAL::Triangulation_data_structure_2<Vb> Tds;
 typedef CGAL::Delaunay_triangulation_2<K, Tds> DT;
 
+/// the finite edges of a CGAL 2D triangulation whose vertices carry their point index, as sorted pairs
+template <class Triangulation_2>
+static std::set<std::pair<Index, Index> > edge_pairs(const Triangulation_2& t)
+{
+  std::set<std::pair<Index, Index> > s;
+  for(auto e = t.finite_edges_begin(); e != t.finite_edges_end(); ++e) {
+    const Index a = Index(e->first->vertex(Triangulation_2::cw(e->second))->info());
+    const Index b = Index(e->first->vertex(Triangulation_2::ccw(e->second))->info());
+    s.emplace(std::min(a, b), std::max(a, b));
+  }
+  return s;
+}
+
 static std::set<std::pair<Index, Index> > delaunay_edges(const std::vector<P2>& pts)
 {
   std::vector<std::pair<K::Point_2, std::size_t> > in;
   for(std::size_t i = 0; i < pts.size(); ++i) in.emplace_back(K::Point_2(pts[i][0], pts[i][1]), i);
-  DT dt(in.begin(), in.end());
-  std::set<std::pair<Index, Index> > s;
-  for(auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
-    const Index a = Index(e->first->vertex(DT::cw(e->second))->info());
-    const Index b = Index(e->first->vertex(DT::ccw(e->second))->info());
-    s.emplace(std::min(a, b), std::max(a, b));
+  return edge_pairs(DT(in.begin(), in.end()));
+}
+
+/// max relative difference between each edge's length and the distance of its end points
+static double max_point_distance_error(const Itr& a, const std::vector<double>& la, const std::vector<P2>& pts)
+{
+  double worst = 0;
+  for(Index e = 0; e < Index(a.number_of_edges()); ++e) {
+    const Index h = a.edge_halfedge(e);
+    const double d = dist(pts[a.input_vertex(a.origin(h))], pts[a.input_vertex(a.target(h))]);
+    worst = std::max(worst, std::fabs(la[e] - d) / d);
   }
-  return s;
+  return worst;
 }
 
 /// the same edges (as vertex pairs) with the same lengths (relative 1e-9), in any numbering
@@ -651,12 +669,7 @@ static void planar_case(const std::string& name, const std::vector<P2>& pts, con
     RF_CHECK(connectivity_ok(a, name + " euclidean"));
     RF_CHECK(RF::is_delaunay(a, la));
     RF_CHECK_MSG(edge_set(a) == dt_edges, name + ": the flipped triangulation is CGAL's Delaunay triangulation");
-    double worst = 0;
-    for(Index e = 0; e < Index(a.number_of_edges()); ++e) {
-      const Index h = a.edge_halfedge(e);
-      const double d = dist(pts[a.input_vertex(a.origin(h))], pts[a.input_vertex(a.target(h))]);
-      worst = std::max(worst, std::fabs(la[e] - d) / d);
-    }
+    const double worst = max_point_distance_error(a, la, pts);
     RF_CHECK_MSG(worst <= 1e-12, name + ": flipped lengths are the point distances, rel. error " + std::to_string(worst));
     RF_CHECK(angle_sums(a, la, sum1));
     double dk = 0;
@@ -812,11 +825,7 @@ static void test_constrained()
   }
   for(Index e = 0; e < ne; ++e)
     if(constrained[e]) cdt.insert_constraint(vh[ends(itr, e).first], vh[ends(itr, e).second]);
-  std::set<std::pair<Index, Index> > cdt_edges;
-  for(auto e = cdt.finite_edges_begin(); e != cdt.finite_edges_end(); ++e) {
-    const Index a = Index(e->first->vertex(CDT::cw(e->second))->info()), b = Index(e->first->vertex(CDT::ccw(e->second))->info());
-    cdt_edges.emplace(std::min(a, b), std::max(a, b));
-  }
+  const std::set<std::pair<Index, Index> > cdt_edges = edge_pairs(cdt);
   RF_CHECK(cdt_edges != dt_edges);
 
   for(const RF::Flip_rule rule : { RF::Flip_rule::EUCLIDEAN, RF::Flip_rule::PTOLEMY }) {
@@ -836,11 +845,7 @@ static void test_constrained()
     RF_CHECK_MSG(!RF::is_delaunay(a, la), tag + ": the constraints kept some non-Delaunay edge");
     if(rule == RF::Flip_rule::EUCLIDEAN) {
       RF_CHECK_MSG(edge_set(a) == cdt_edges, tag + ": the flipped triangulation is CGAL's constrained Delaunay triangulation");
-      double worst = 0;
-      for(Index e = 0; e < ne; ++e) {
-        const double d = dist(pts[a.input_vertex(ends(a, e).first)], pts[a.input_vertex(ends(a, e).second)]);
-        worst = std::max(worst, std::fabs(la[e] - d) / d);
-      }
+      const double worst = max_point_distance_error(a, la, pts);
       RF_CHECK_MSG(worst <= 1e-12, tag + ": lengths are the point distances, rel. error " + std::to_string(worst));
     }
     std::printf("  %s: %zu constraints (%zu not Delaunay edges), %zu flips\n", tag.c_str(), n_constrained, not_delaunay, r.flips);
