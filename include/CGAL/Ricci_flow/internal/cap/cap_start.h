@@ -20,6 +20,7 @@
 #include <CGAL/Ricci_flow/Intrinsic_triangulation.h>
 #include <CGAL/Ricci_flow/Status.h>
 #include <CGAL/Ricci_flow/flip_to_delaunay.h>
+#include <CGAL/Ricci_flow/internal/constants.h>
 #include <CGAL/Ricci_flow/internal/cap/cap_state.h>
 #include <CGAL/Ricci_flow/internal/euclidean_triangle.h>
 #include <CGAL/Ricci_flow/internal/exact_predicates.h>
@@ -53,7 +54,7 @@ inline bool cap_envelope_pass(Cap_state& s, double margin, int max_rounds, std::
 {
   typedef Intrinsic_triangulation Itr;
   typedef Itr::Index Index;
-  const double pi = 3.14159265358979323846;
+  const double pi = internal::pi_of<double>();
   std::vector<Index> stuck;
   for(int round = 0; round < max_rounds; ++round) {
     if(expired && *expired && (*expired)()) return false;
@@ -231,7 +232,7 @@ inline Status cap_check_input(Cap_run& run, std::vector<Intrinsic_triangulation:
   const Intrinsic_triangulation& itr = run.itr;
   const std::vector<double>& lengths = run.lengths;
   const Cap_settings& settings = run.settings;
-  const double pi = 3.14159265358979323846;
+  const double pi = internal::pi_of<double>();
   const std::size_t nv = itr.number_of_vertices(), ne = itr.number_of_edges(), nf = itr.number_of_faces();
   if(nf == 0) return run.fail(Status::EMPTY_MESH, "");
   if(lengths.size() != ne)
@@ -287,7 +288,7 @@ inline bool cap_try_start(Cap_run& run, const std::vector<double>& h0)
   const Itr& itr = run.itr;
   const Cap_settings& settings = run.settings;
   Cap_result& r = run.r;
-  const double pi = 3.14159265358979323846;
+  const double pi = internal::pi_of<double>();
   const std::size_t nv = itr.number_of_vertices();
   internal::Cap_state s;
   s.tri = itr; s.len = run.lengths; s.h = h0;

@@ -19,6 +19,7 @@
 
 #include <CGAL/Ricci_flow/Intrinsic_triangulation.h>
 #include <CGAL/Ricci_flow/Status.h>
+#include <CGAL/Ricci_flow/internal/constants.h>
 #include <CGAL/Ricci_flow/internal/Symmetric_double.h>
 #include <CGAL/Ricci_flow/internal/subdivision/charts.h>
 #include <CGAL/Ricci_flow/internal/subdivision/euclidean_suffix.h>
@@ -197,7 +198,7 @@ inline Status polygon_in_restored_kite(const Restoring_kite& K, const Intrinsic_
     }
     if(best == null || mn > best_min) { best = cand; best_min = mn; best_b.swap(b); }
   }
-  if(!(best_min > -1e-9)) return double_inconsistency(out, message, "a polygon of the surface's half crosses a restored boundary edge");
+  if(!(best_min > -internal::Tolerances::subdivision_barycentric)) return double_inconsistency(out, message, "a polygon of the surface's half crosses a restored boundary edge");
   // exact corners: the kite's vertices, and the points of the boundary edge ij on it
   int apex = -1;
   for(int k = 0; k < 3; ++k) {
@@ -421,7 +422,7 @@ inline Status common_subdivision_of_double(const Intrinsic_triangulation& t0, co
     // the metric before the suffix must be a vertex scaling of the replayed flips (it is not when a
     // Riemann map's double kept stuck edges and the suffix is not given: its Delaunay metric is put
     // on the symmetric triangulation by Euclidean flips after the Ptolemy ones)
-    if(!(cs.max_scale_factor_spread <= 1e-6))
+    if(!(cs.max_scale_factor_spread <= internal::Tolerances::subdivision_scale_factor_spread))
       return double_refusal(out, message, "the final metric of the double is not a vertex scaling of its replayed flips (scale factors of a vertex differ by " +
                             std::to_string(cs.max_scale_factor_spread) + ")" +
                             (euclidean_suffix == 0 ? std::string(": a discrete Riemann map whose double kept stuck edges needs its Euclidean suffix and "
@@ -430,7 +431,7 @@ inline Status common_subdivision_of_double(const Intrinsic_triangulation& t0, co
     // the suffix's Euclidean flips reproduce the final metric
     double dev = 0;
     for(Index e = 0; e < Index(nde); ++e) dev = (std::max)(dev, std::fabs(cs.lengths[e] / double_lengths[e] - 1));
-    if(!(dev <= 1e-9)) return double_refusal(out, message, "the Euclidean suffix does not lead to the final metric (relative deviation " + std::to_string(dev) + ")");
+    if(!(dev <= internal::Tolerances::subdivision_suffix_deviation)) return double_refusal(out, message, "the Euclidean suffix does not lead to the final metric (relative deviation " + std::to_string(dev) + ")");
   }
   // 2. the restoring flips (connectivity) and the Euclidean charts of their kites (final metric)
   Itr TD;

@@ -19,6 +19,7 @@
 #include <CGAL/Ricci_flow/Intrinsic_triangulation.h>
 #include <CGAL/Ricci_flow/Status.h>
 #include <CGAL/Ricci_flow/flip_to_delaunay.h>
+#include <CGAL/Ricci_flow/internal/constants.h>
 #include <CGAL/Ricci_flow/internal/subdivision/charts.h>
 #include <CGAL/Ricci_flow/internal/subdivision/euclidean_prefix.h>
 #include <CGAL/Ricci_flow/internal/subdivision/ptolemy_core.h>
@@ -241,7 +242,7 @@ inline Status suffix_new_vertex(const Intrinsic_triangulation& t0, Common_subdiv
   std::vector<Suffix_cut>& found = cut_of[std::make_pair((std::min)(vc, vd), (std::max)(vc, vd))];
   Index id = null;
   for(const Suffix_cut& k : found) {
-    if(std::hypot(k.x[0] - X.x[0], k.x[1] - X.x[1]) > 1e-9 * quad.dlen) continue;
+    if(std::hypot(k.x[0] - X.x[0], k.x[1] - X.x[1]) > Tolerances::subdivision_same_point * quad.dlen) continue;
     id = k.v;
     double dev = -1;
     if(k.t0_face == Pg.t0_face) { dev = 0; for(int j = 0; j < 3; ++j) dev = (std::max)(dev, std::fabs(k.b0[j] - b0[j])); }
@@ -307,7 +308,7 @@ inline Status suffix_cut_polygon(const Intrinsic_triangulation& t0, Common_subdi
       sides.stamp[v] = step;
       const double o = orient2(P[2], P[3], C[c].x);
       sides.orient[v] = o;
-      sides.side[v] = std::fabs(o) <= 1e-10 * quad.dlen * quad.dlen ? 0 : (o > 0 ? 1 : -1);
+      sides.side[v] = std::fabs(o) <= Tolerances::subdivision_on_diagonal * quad.dlen * quad.dlen ? 0 : (o > 0 ? 1 : -1);
       if(V[v].t_edge == e) V[v].t_edge = null; // on the removed diagonal: now inside a face
       if(sides.side[v] == 0) V[v].t_edge = e;       // on the new one
     }
@@ -357,7 +358,7 @@ inline Status suffix_cut_polygon(const Intrinsic_triangulation& t0, Common_subdi
       Q.t0_barycentric.push_back(piece[pc][c].b0);
       Q.t_barycentric.push_back(quad.new_bary(a2, piece[pc][c], piece_hot[pc][c]));
       const B3& b = Q.t_barycentric.back();
-      if(!(std::fabs(b[0] + b[1] + b[2] - 1) < 1e-9)) return suffix_inconsistency(message, "a corner of a piece is not in its new face (edge " + std::to_string(e) + ")");
+      if(!(std::fabs(b[0] + b[1] + b[2] - 1) < Tolerances::subdivision_barycentric)) return suffix_inconsistency(message, "a corner of a piece is not in its new face (edge " + std::to_string(e) + ")");
     }
     const Mat3 M = mat3_mul(map_p, quad.change_of_face(a, a2));
     std::size_t id = p;
