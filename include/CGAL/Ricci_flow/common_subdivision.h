@@ -161,9 +161,11 @@ edge is the Ptolemy length of the flip. A flow run with `Flow_settings::flips` a
 
 \return `Status::OK`; `Status::INVALID_PARAMETER` (and `*message` says why) if `final_lengths`
 has the wrong size or a non-positive length, if `euclidean_prefix` and `euclidean_suffix` exceed
-the sequence, if a flip of the sequence is refused, if a flip of the suffix has a quad that is not
-strictly convex in the final metric, or if the combinatorics turn out inconsistent (which happens only if
-the sequence is not a flip sequence of t0).
+the sequence, if a flip of the sequence is refused (an edge that does not exist, a boundary edge
+of the suffix, a flip that `flip_edge()` refuses), or if a flip of the suffix has a quad that is
+not strictly convex in the final metric; `Status::CONSISTENCY_CHECK_FAILED` (and `*message` says
+which) if an internal consistency check fails: a result that the invariants of the construction
+exclude once the flips replayed (a bug: please report it with the input).
 */
 inline Status compute_common_subdivision(const Intrinsic_triangulation& t0,
                                          const std::vector<Intrinsic_triangulation::Index>& flip_sequence,
@@ -213,7 +215,9 @@ The result keeps the polygons of `t0`'s faces, in the numbering of `t0` and `t`:
 boundary, if the sizes do not match, if a flip is refused or the data do not describe a cut of
 the double (a restored edge that is not a kite diagonal across the mirror, a polygon of the
 surface's half on the mirror's side), or if the metric is not a vertex scaling of the replayed
-flips (the scale factors of a vertex differ by more than 1e-6 between its corners).
+flips (the scale factors of a vertex differ by more than 1e-6 between its corners);
+`Status::CONSISTENCY_CHECK_FAILED` if an internal consistency check fails (a bug); a failure of
+`compute_common_subdivision()` on the double is returned with its status.
 
 <b>Euclidean suffix.</b> A discrete Riemann map whose double had stuck edges at the end has its
 Delaunay metric put on the symmetric triangulation by Euclidean flips after the Ptolemy ones (see

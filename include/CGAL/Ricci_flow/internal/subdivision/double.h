@@ -38,7 +38,8 @@ namespace Ricci_flow {
 namespace internal {
 
 /// the failures of `compute_common_subdivision_of_double()`: arguments that do not describe a cut
-/// of the double (`Status::INVALID_PARAMETER`), and internal consistency checks; `out` is reset
+/// of the double (`Status::INVALID_PARAMETER`), and internal consistency checks
+/// (`Status::CONSISTENCY_CHECK_FAILED`: a bug); `out` is reset
 inline Status double_refusal(Common_subdivision& out, std::string* message, const std::string& m)
 {
   out = Common_subdivision();
@@ -49,7 +50,7 @@ inline Status double_inconsistency(Common_subdivision& out, std::string* message
 {
   out = Common_subdivision();
   if(message) *message = "compute_common_subdivision_of_double: " + m;
-  return Status::INVALID_PARAMETER;
+  return Status::CONSISTENCY_CHECK_FAILED;
 }
 
 /// the kite (k, k', i, j) of a restoring flip of the edge kk' to the mirror edge ij

@@ -44,11 +44,12 @@ inline Status subdivision_refusal(std::string* message, const std::string& m)
 }
 
 /// the failure of an internal consistency check of `compute_common_subdivision()` (a result that
-/// the invariants of the construction exclude once the flips replayed), `*message` says which
+/// the invariants of the construction exclude once the flips replayed: a bug):
+/// `Status::CONSISTENCY_CHECK_FAILED`, `*message` says which
 inline Status subdivision_inconsistency(std::string* message, const std::string& m)
 {
   if(message) *message = "compute_common_subdivision: " + m;
-  return Status::INVALID_PARAMETER;
+  return Status::CONSISTENCY_CHECK_FAILED;
 }
 
 /// a corner of a polygon of the Ptolemy part, as it is found in a face of T
