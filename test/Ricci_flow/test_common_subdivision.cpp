@@ -705,6 +705,14 @@ static void test_status()
   bool same = true;
   for(const auto& p : cs.polygons) same = same && p.t0_face == p.t_face && p.vertices.size() == 3;
   RF_CHECK(same);
+  // an internal consistency failure is CONSISTENCY_CHECK_FAILED, not a user error: the suffix
+  // given polygons without their projective maps (which compute_common_subdivision() never does)
+  std::vector<RF::internal::Mat3> no_maps;
+  std::vector<double> l = t0.lengths();
+  Index e = 0;
+  while(t0.is_boundary_edge(e)) ++e;
+  RF_CHECK(RF::internal::euclidean_suffix(t0, cs, no_maps, l, &e, 1, &msg) == Status::CONSISTENCY_CHECK_FAILED &&
+           msg.find("projective maps") != std::string::npos && msg.find("(Euclidean suffix)") != std::string::npos);
 }
 
 /// a corpus disk (`disk/<name>`) as an intrinsic triangulation; inside a present corpus a mesh
