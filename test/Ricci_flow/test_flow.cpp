@@ -11,6 +11,9 @@
 //  - targets reached (free boundary, cones, prescribed boundary curvature, Moebius oracle);
 //  - planar meshes keep their shape; the gradient flow; the visitor; every documented named
 //    parameter; bit-identical results across mesh types and runs; nothing written on failure;
+//  - the Krylov templates (PCG, MINRES, GMRES with two restarts) on dense SPD, symmetric
+//    indefinite and non-symmetric systems: converged to the tolerance, capped, a failing
+//    preconditioner;
 //  - the settings: the named parameters' defaults are Flow_settings' field by field, each named
 //    parameter fills its field of the same name, the deprecated aliases compile, win over a default
 //    and are refused when they conflict, a time limit of 0 or +infinity is none;
@@ -35,6 +38,7 @@
 #include <CGAL/Ricci_flow.h>
 #include <CGAL/Ricci_flow/IO/read_polygon_soup.h>
 #include <CGAL/Ricci_flow/internal/Vertex_scaling_metric.h>
+#include <CGAL/Ricci_flow/internal/solve/krylov.h>
 
 #include <boost/property_map/property_map.hpp>
 
@@ -839,6 +843,70 @@ static void test_moebius_oracle()
     RF_CHECK_MSG(kept, "Moebius, Dirichlet: SCALE vertices keep their value exactly");
     std::printf("  Dirichlet: %zu iterations, max |u - exact| = %s\n", r.iterations, str(du).c_str());
     RF_CHECK_MSG(du <= 1e-8, "Moebius, Dirichlet: u exact to " + str(du));
+  }
+}
+
+// =============================================================================================
+// the Krylov solvers as free templates (internal/solve/krylov.h)
+
+static void test_krylov()
+{
+  typedef Eigen::VectorXd V;
+  typedef Eigen::MatrixXd M;
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> U(-1, 1);
+  const int n = 40;
+  M B(n, n);
+  for(int i = 0; i < n; ++i) for(int j = 0; j < n; ++j) B(i, j) = U(rng);
+  const M spd = B * B.transpose() + n * M::Identity(n, n);  // symmetric positive definite
+  M sym = B + B.transpose();                                 // symmetric indefinite
+  sym.diagonal().array() += 0.5;
+  const M nonsym = B + 2 * std::sqrt(double(n)) * M::Identity(n, n); // not symmetric, well conditioned
+  V b(n);
+  for(int i = 0; i < n; ++i) b[i] = U(rng);
+  auto op = [](const M& A) { return [&A](const V& x, V& y) { y = A * x; }; };
+  // preconditioners: Jacobi of the SPD matrix (for PCG), the identity (MINRES, GMRES), and one that fails
+  V dinv = spd.diagonal().cwiseInverse();
+  auto jacobi = [&dinv](const V& r, V& z) { z = dinv.cwiseProduct(r); return true; };
+  auto identity = [](const V& r, V& z) { z = r; return true; };
+  auto failing = [](const V&, V& z) { z.resize(0); return false; };
+  auto residual = [&b](const M& A, const V& x) { return (b - A * x).norm() / b.norm(); };
+  {
+    V x;
+    const RF::internal::Krylov_outcome o = RF::internal::pcg(op(spd), jacobi, b, x, 1e-12, 200);
+    RF_CHECK(o.converged && o.iterations > 0 && o.preconditioner_solves >= std::size_t(o.iterations));
+    RF_CHECK_LE(residual(spd, x), 1e-12);
+    V y;
+    const RF::internal::Krylov_outcome capped = RF::internal::pcg(op(spd), jacobi, b, y, 1e-12, 2);
+    RF_CHECK(!capped.converged && capped.iterations == 2);
+    V z;
+    RF_CHECK(!RF::internal::pcg(op(spd), failing, b, z, 1e-12, 200).converged);
+    // the exact inverse as preconditioner: converged from its start (no iteration)
+    const Eigen::LDLT<M> ldlt(spd);
+    auto exact = [&ldlt](const V& r, V& w) { w = ldlt.solve(r); return true; };
+    V e;
+    const RF::internal::Krylov_outcome oe = RF::internal::pcg(op(spd), exact, b, e, 1e-10, 200);
+    RF_CHECK(oe.converged && oe.iterations <= 1);
+  }
+  {
+    V x;
+    const RF::internal::Krylov_outcome o = RF::internal::minres(op(sym), identity, b, x, 1e-12, 400);
+    RF_CHECK(o.converged && o.iterations > 0);
+    RF_CHECK_LE(residual(sym, x), 1e-9);
+    V z;
+    RF_CHECK(!RF::internal::minres(op(sym), failing, b, z, 1e-12, 400).converged);
+  }
+  for(int restart : {5, 30}) {
+    V x;
+    const RF::internal::Krylov_outcome o = RF::internal::gmres(op(nonsym), identity, b, x, 1e-12, 400, restart);
+    RF_CHECK_MSG(o.converged && o.iterations > 0, "gmres, restart " + std::to_string(restart));
+    RF_CHECK_LE(residual(nonsym, x), 1e-11);
+  }
+  {
+    V x;
+    RF_CHECK(!RF::internal::gmres(op(nonsym), identity, b, x, 1e-14, 3, 30).converged);
+    V zero = V::Zero(n), y;
+    RF_CHECK(RF::internal::gmres(op(nonsym), identity, zero, y, 1e-12, 10, 30).converged && y.norm() == 0);
   }
 }
 
@@ -1999,6 +2067,7 @@ int main(int argc, char** argv)
       }, Needs::NOTHING },
     { "user sparse solver", test_user_sparse_solver, Needs::NOTHING },
     { "settings", test_settings, Needs::NOTHING },
+    { "krylov", test_krylov, Needs::NOTHING },
     { "multithreading", test_multithreading, Needs::NOTHING },
     { "hessian corpus", test_hessian_corpus, Needs::CORPUS },
     { "corpus disks", test_corpus_disks, Needs::CORPUS },

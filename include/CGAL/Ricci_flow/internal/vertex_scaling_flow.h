@@ -54,6 +54,7 @@
 #include <CGAL/Ricci_flow/flip_to_delaunay.h>
 #include <CGAL/Ricci_flow/internal/Circle_packing.h>
 #include <CGAL/Ricci_flow/internal/constants.h>
+#include <CGAL/Ricci_flow/internal/solve/krylov.h>
 #include <CGAL/Ricci_flow/internal/Cyclic_boundary.h>
 #include <CGAL/Ricci_flow/internal/Symmetric_double.h>
 #include <CGAL/Ricci_flow/internal/Vertex_scaling_metric.h>
@@ -755,137 +756,35 @@ private:
     if(!solver_.solve(x, y)) return false;
     return true;
   }
-  /// preconditioned MINRES (symmetric, possibly indefinite operator; positive definite
-  /// preconditioner) on J x = b, to a preconditioned residual <= tol times the initial one
+  /// the Krylov solvers (internal/solve/krylov.h) on the Newton operator (`apply_operator()`),
+  /// preconditioned by the current factor; their counters go into `r`, their iterations into `its`
+  bool counted(Flow_result& r, const Krylov_outcome& o, int& its)
+  {
+    r.linear_solves += o.preconditioner_solves;
+    r.conjugate_gradient_iterations += std::size_t(o.iterations);
+    its = o.iterations;
+    return o.converged;
+  }
+  /// preconditioned MINRES (the Riemann map without kites: symmetric, possibly indefinite)
   bool minres(Flow_result& r, const Vector& b, Vector& x, double tol, int max_it, int& its)
   {
-    its = 0;
-    const Eigen::Index n = b.size();
-    x.setZero(n);
-    Vector v_prev = Vector::Zero(n), v = b, z, z_next, v_next, q;
-    Vector w_prev = Vector::Zero(n), w = Vector::Zero(n), w_next;
-    if(!precondition(r, v, z)) return false;
-    double gamma_prev = 1, gamma = std::sqrt(std::max(0.0, z.dot(v)));
-    if(!(gamma > 0)) return gamma == 0;
-    const double gamma0 = gamma;
-    double eta = gamma, s_prev = 0, s = 0, c_prev = 1, c = 1;
-    while(its < max_it) {
-      ++its;
-      ++r.conjugate_gradient_iterations;
-      z /= gamma;
-      apply_operator(z, q);
-      const double delta = q.dot(z);
-      v_next = q - (delta / gamma) * v - (gamma / gamma_prev) * v_prev;
-      if(!precondition(r, v_next, z_next)) return false;
-      const double zv = z_next.dot(v_next);
-      if(!(zv >= 0)) return false; // the preconditioner is not positive definite
-      const double gamma_next = std::sqrt(zv);
-      const double a0 = c * delta - c_prev * s * gamma;
-      const double a1 = std::sqrt(a0 * a0 + gamma_next * gamma_next);
-      const double a2 = s * delta + c_prev * c * gamma;
-      const double a3 = s_prev * gamma;
-      if(!(a1 > 0)) return false;
-      c_prev = c; s_prev = s;
-      c = a0 / a1; s = gamma_next / a1;
-      w_next = (z - a3 * w_prev - a2 * w) / a1;
-      x += (c * eta) * w_next;
-      eta = -s * eta;
-      if(!(std::abs(eta) > tol * gamma0)) return x.allFinite();
-      if(!(gamma_next > 0)) return x.allFinite(); // exact solution reached
-      v_prev.swap(v); v.swap(v_next);
-      z.swap(z_next);
-      w_prev.swap(w); w.swap(w_next);
-      gamma_prev = gamma; gamma = gamma_next;
-    }
-    return false;
+    auto op = [this](const Vector& v, Vector& y) { apply_operator(v, y); };
+    auto pre = [this](const Vector& v, Vector& z) { return solver_.solve(v, z); };
+    return counted(r, internal::minres(op, pre, b, x, tol, max_it), its);
   }
-  /// right-preconditioned restarted GMRES (non-symmetric operator: a Riemann map with kites;
-  /// positive definite preconditioner M) on J x = b, to ||b - J x|| <= tol ||b||
+  /// right-preconditioned restarted GMRES (the Riemann map with kites: not symmetric)
   bool gmres(Flow_result& r, const Vector& b, Vector& x, double tol, int max_it, int& its)
   {
-    its = 0;
-    const Eigen::Index n = b.size();
-    const int restart = Tolerances::gmres_restart;
-    x.setZero(n);
-    const double bnorm = b.norm();
-    if(!(bnorm > 0)) return bnorm == 0;
-    const double target = tol * bnorm;
-    Vector res = b, q, z;
-    std::vector<Vector> V, Z; // Arnoldi basis and its preconditioned images
-    Eigen::MatrixXd Hm(restart + 1, restart);
-    Eigen::VectorXd cs(restart), sn(restart), gv(restart + 1);
-    double beta = bnorm;
-    while(its < max_it) {
-      V.assign(1, res / beta);
-      Z.clear();
-      Hm.setZero();
-      gv.setZero();
-      gv[0] = beta;
-      int k = 0;
-      for(; k < restart && its < max_it; ++k) {
-        ++its;
-        ++r.conjugate_gradient_iterations;
-        if(!precondition(r, V[std::size_t(k)], z)) return false;
-        Z.push_back(z);
-        apply_operator(z, q);
-        for(int i = 0; i <= k; ++i) { Hm(i, k) = q.dot(V[std::size_t(i)]); q -= Hm(i, k) * V[std::size_t(i)]; }
-        Hm(k + 1, k) = q.norm();
-        for(int i = 0; i < k; ++i) { // the earlier rotations
-          const double a = Hm(i, k), c = Hm(i + 1, k);
-          Hm(i, k) = cs[i] * a + sn[i] * c;
-          Hm(i + 1, k) = -sn[i] * a + cs[i] * c;
-        }
-        const double den = std::hypot(Hm(k, k), Hm(k + 1, k));
-        if(!(den > 0) || !std::isfinite(den)) return false;
-        cs[k] = Hm(k, k) / den; sn[k] = Hm(k + 1, k) / den;
-        const double hk1 = Hm(k + 1, k);
-        Hm(k, k) = den; Hm(k + 1, k) = 0;
-        gv[k + 1] = -sn[k] * gv[k];
-        gv[k] = cs[k] * gv[k];
-        if(!(std::abs(gv[k + 1]) > target) || !(hk1 > 0)) { ++k; break; }
-        V.push_back(q / hk1);
-      }
-      // x += Z y, H y = g (upper triangular k x k)
-      Eigen::VectorXd y = Hm.topLeftCorner(k, k).triangularView<Eigen::Upper>().solve(gv.head(k));
-      for(int i = 0; i < k; ++i) x += y[i] * Z[std::size_t(i)];
-      apply_operator(x, q);
-      res = b - q;
-      beta = res.norm();
-      if(!std::isfinite(beta)) return false;
-      if(!(beta > target)) return x.allFinite();
-    }
-    return false;
+    auto op = [this](const Vector& v, Vector& y) { apply_operator(v, y); };
+    auto pre = [this](const Vector& v, Vector& z) { return solver_.solve(v, z); };
+    return counted(r, internal::gmres(op, pre, b, x, tol, max_it, Tolerances::gmres_restart), its);
   }
-  /// preconditioned conjugate gradients on J d = b to ||b - J d|| <= tol ||b||; returns false if
-  /// it fails to converge in `max_it` inner iterations or meets a non-positive curvature
+  /// preconditioned conjugate gradients (convex flows: positive definite)
   bool pcg(Flow_result& r, const Vector& b, Vector& x, double tol, int max_it, int& its)
   {
-    its = 0;
-    if(!precondition(r, b, x)) return false;
-    const double target = tol * b.norm();
-    Vector res, z, p, q;
-    apply_operator(x, q);
-    res = b - q;
-    if(!(res.norm() > target)) return res.allFinite();
-    if(!precondition(r, res, z)) return false;
-    p = z;
-    double rz = res.dot(z);
-    for(; its < max_it; ) {
-      ++its;
-      ++r.conjugate_gradient_iterations;
-      apply_operator(p, q);
-      const double pq = p.dot(q);
-      if(!(pq > 0)) return false;
-      const double alpha = rz / pq;
-      x += alpha * p;
-      res -= alpha * q;
-      if(!(res.norm() > target)) return x.allFinite();
-      if(!precondition(r, res, z)) return false;
-      const double rz_new = res.dot(z);
-      p = z + (rz_new / rz) * p;
-      rz = rz_new;
-    }
-    return false;
+    auto op = [this](const Vector& v, Vector& y) { apply_operator(v, y); };
+    auto pre = [this](const Vector& v, Vector& z) { return solver_.solve(v, z); };
+    return counted(r, internal::pcg(op, pre, b, x, tol, max_it), its);
   }
 
   // ---- Newton ----
