@@ -253,14 +253,17 @@ run_program()
   RUN_CODE=$?
   RUN_SECONDS=$(($(date +%s) - t0))
   TEST_SECONDS=$((TEST_SECONDS + RUN_SECONDS))
-  local failed
+  # the failed checks: the closing line, or (timeout, crash) the FAILED lines printed before
+  local failed checks
   failed="$(sed -n 's/^[0-9]* passed, \([0-9]*\) failed, [0-9]* skipped$/\1/p' "$RUN_LOG" | tail -n 1)"
+  [ -z "$failed" ] && failed="$(grep -c '^FAILED ' "$RUN_LOG")"
+  if [ "$failed" = 1 ]; then checks="1 failed check"; else checks="$failed failed checks"; fi
   case "$RUN_CODE" in
     0|77) RUN_VERDICT="" ;;
-    1) RUN_VERDICT="$spec (${failed:-?} failed checks)" ;;
-    124|137) RUN_VERDICT="$spec (timeout ${limit} s)" ;;
-    *) if [ "$RUN_CODE" -gt 128 ]; then RUN_VERDICT="$spec (crash, signal $((RUN_CODE - 128)))"
-       else RUN_VERDICT="$spec (exit $RUN_CODE)"; fi ;;
+    1) RUN_VERDICT="$spec ($checks)" ;;
+    124|137) RUN_VERDICT="$spec ($checks, then the time limit of $limit s)" ;;
+    *) if [ "$RUN_CODE" -gt 128 ]; then RUN_VERDICT="$spec ($checks, then a crash: signal $((RUN_CODE - 128)))"
+       else RUN_VERDICT="$spec ($checks, exit $RUN_CODE)"; fi ;;
   esac
 }
 
