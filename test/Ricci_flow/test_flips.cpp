@@ -7,6 +7,8 @@
 //  (a) the exact Delaunay predicate against the angle-sum criterion, on exact and near ties,
 //      and on lengths that violate a triangle inequality (lambda-length form); the length-based
 //      triangle predicate (internal/exact_predicates.h) against an exact evaluation of its own;
+//      both again on binary128 lengths (internal/extended_precision.h, the tests of
+//      Precision::QUAD), against exact integers and rationals;
 //  (b) flip_edge: connectivity invariants after random flips, degree changes, refusals,
 //      two flips restore the triangle set, four flips restore the arrays;
 //  (c) flip_to_delaunay: planar point sets flipped (Euclidean rule) to the Delaunay
@@ -500,6 +502,163 @@ static void test_triangle_predicate()
   // equal probability, so each outcome is about half of the draws; a quarter is a safe floor)
   RF_CHECK_MSG(valid_drawn > drawn / 4 && drawn - valid_drawn > drawn / 4,
                "near-degenerate draws on both sides: " + std::to_string(valid_drawn) + " valid of " + std::to_string(drawn));
+}
+
+// =============================================================================================
+// (a'') the binary128 triangle predicate (internal/extended_precision.h:
+// is_valid_euclidean_triangle on Quad, the face test of Precision::QUAD), against exact integers
+
+/// The binary128 test has its own fast accept (relative margin 1e-28) before the exact decision.
+/// The lengths are integers below 2^112 times a power of two (exact in binary128, 113-bit
+/// significand, and inside the predicate's range [1e-280, 1e280]), so the oracle is exact integer
+/// arithmetic, independent of the header's conversion to rationals: a, b of about 100 bits and
+/// c = a + b + d (the long side) or c = a - b + d (the short side), |d| <= 3, so that the margin
+/// of the decisive inequality (|d| against lengths of about 2^99, near 1e-30 relative) is far
+/// inside the fast accept's slack, and the exact part decides. The outcome is stated: with c = a + b + d the
+/// triangle is valid iff d < 0, with c = a - b + d iff d > 0; each case in its 6 orders.
+static void test_triangle_predicate_binary128()
+{
+  typedef RF::internal::Quad Quad;
+  typedef boost::multiprecision::cpp_int Zint;
+  using RF::internal::is_valid_euclidean_triangle;
+  std::mt19937_64 rng(128);
+  std::uniform_int_distribution<int> expo(-700, 700), delta(-3, 3), side(0, 1);
+  std::size_t cases = 0, mismatches = 0, valid_cases = 0;
+  std::string first_failure;
+  auto quad_of = [](const Zint& n, int k) { return boost::multiprecision::ldexp(Quad(n), k); }; // exact: n < 2^112
+  for(int it = 0; it < 4000; ++it) {
+    Zint a = (Zint(rng()) << 36) | Zint(rng() >> 28), b = (Zint(rng()) << 30) | Zint(rng() >> 34); // ~100 and ~94 bits
+    if(side(rng) == 0 && it % 4 == 0) b = a - Zint(rng() >> 40); // b close to a: a long needle
+    if(b > a) std::swap(a, b);
+    const bool long_side = side(rng) == 0;
+    const int d = delta(rng);
+    const Zint c = long_side ? Zint(a + b + d) : Zint(a - b + d);
+    if(c <= 0) continue;
+    const bool expected = long_side ? d < 0 : d > 0;
+    // the oracle on the integers: the three strict inequalities
+    const bool oracle = a < b + c && b < c + a && c < a + b;
+    const int k = expo(rng);
+    const Quad l[3] = { quad_of(a, k), quad_of(b, k), quad_of(c, k) };
+    const int perm[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 }, { 2, 0, 1 }, { 2, 1, 0 } };
+    for(const auto& p : perm) {
+      ++cases;
+      const bool valid = is_valid_euclidean_triangle(l[p[0]], l[p[1]], l[p[2]]);
+      valid_cases += valid;
+      if(valid != oracle || oracle != expected) {
+        ++mismatches;
+        if(first_failure.empty())
+          first_failure = (long_side ? "c = a + b + " : "c = a - b + ") + std::to_string(d) + " at 2^" + std::to_string(k) + ": " +
+                          (valid ? "valid" : "invalid") + (oracle ? ", oracle valid" : ", oracle invalid");
+      }
+    }
+  }
+  // exactly representable stated cases at several magnitudes: (3, 4, 5), degenerate (1, 2, 3),
+  // and one unit of 2^-112 relative either way from the degenerate (2^111, 2^111 - 1, 2^112 - 1)
+  for(int k : { -900, -300, 0, 300, 800 }) {
+    const Zint t = Zint(1) << 111;
+    const struct { Zint a, b, c; bool valid; } s[] = {
+      { 3, 4, 5, true }, { 1, 2, 3, false }, { 1, 1, 3, false }, { t, t - 1, 2 * t - 1, false }, { t, t - 1, 2 * t - 2, true },
+      { t, t, 2 * t - 1, true }, { t, t - 2, 2 * t - 1, false } };
+    for(const auto& x : s) {
+      const Quad l[3] = { quad_of(x.a, k), quad_of(x.b, k), quad_of(x.c, k) };
+      const int perm[3][3] = { { 0, 1, 2 }, { 1, 2, 0 }, { 2, 0, 1 } };
+      for(const auto& p : perm) {
+        ++cases;
+        if(is_valid_euclidean_triangle(l[p[0]], l[p[1]], l[p[2]]) != x.valid) {
+          ++mismatches;
+          if(first_failure.empty()) first_failure = "stated case at 2^" + std::to_string(k) + (x.valid ? " (valid)" : " (invalid)");
+        }
+      }
+    }
+  }
+  std::printf("  %zu binary128 triples (%zu valid): %zu mismatches with the integer oracle\n", cases, valid_cases, mismatches);
+  RF_CHECK_MSG(mismatches == 0, "binary128 is_valid_euclidean_triangle agrees with the exact integer inequalities, first failure " + first_failure);
+  RF_CHECK_MSG(valid_cases > cases / 4 && cases - valid_cases > cases / 4, "both outcomes drawn: " + std::to_string(valid_cases) + " of " + std::to_string(cases));
+}
+
+/// the exact rational value of a finite binary128 number, from its significand and exponent
+/// (frexp: an integer of 113 bits times a power of two); no library conversion to rationals
+static boost::multiprecision::cpp_rational exact_rational_quad(const RF::internal::Quad& x)
+{
+  typedef boost::multiprecision::cpp_int Zint;
+  typedef boost::multiprecision::cpp_rational Qrat;
+  if(x == 0) return Qrat(0);
+  int e = 0;
+  const RF::internal::Quad m = boost::multiprecision::frexp(x, &e); // x = m 2^e, 0.5 <= |m| < 1
+  Qrat r = Qrat(boost::multiprecision::ldexp(m, 113).convert_to<Zint>()); // an integer of 113 bits, exactly
+  const int s = e - 113;
+  if(s > 0) r *= Qrat(Zint(1) << s);
+  else if(s < 0) r /= Qrat(Zint(1) << (-s));
+  return r;
+}
+
+/// The binary128 Delaunay test (internal/extended_precision.h: delaunay_sign on Quad, the test of
+/// the Precision::QUAD flips) has its own filter (the double expression in binary128 with a bound
+/// of 10 ulps) before the rational stage it shares with the double test. Against the sign of
+/// X sqrt(q) + Y sqrt(p) decided on the exact rationals of the binary128 lengths by squaring
+/// (as gmpq_delaunay_sign, in boost's rationals): random quads of any positive lengths (most
+/// decided by the filter, triangle inequalities violated included), cyclic quads computed in
+/// binary128 and moved by up to 3 units of their last place (near ties, where the filter must
+/// hand over), and exact ties at several magnitudes.
+static void test_predicate_binary128()
+{
+  typedef RF::internal::Quad Quad;
+  typedef boost::multiprecision::cpp_rational Qrat;
+  auto oracle = [](const Quad l[5]) {
+    Qrat s[5];
+    for(int k = 0; k < 5; ++k) { const Qrat r = exact_rational_quad(l[k]); s[k] = r * r; }
+    const Qrat X = s[0] + s[1] - s[4], Y = s[2] + s[3] - s[4], p = s[0] * s[1], q = s[2] * s[3];
+    const int sa = X > 0 ? 1 : (X < 0 ? -1 : 0), sb = Y > 0 ? 1 : (Y < 0 ? -1 : 0);
+    const Qrat A2 = X * X * q, B2 = Y * Y * p;
+    if(A2 == B2) return (sa == sb) ? sa : 0;
+    return (A2 > B2) ? sa : sb;
+  };
+  std::mt19937_64 rng(1282);
+  std::uniform_real_distribution<double> lg(-1.5, 1.5), ang(0, 2 * PI);
+  std::uniform_int_distribution<int> ulps(-3, 3), which(0, 4);
+  std::size_t total = 0, mismatches = 0, signs[3] = { 0, 0, 0 };
+  auto check = [&](const Quad l[5]) {
+    const int ex = oracle(l), sg = int(RF::internal::delaunay_sign(l[0], l[1], l[2], l[3], l[4]));
+    ++total;
+    ++signs[ex + 1];
+    if(sg != ex) ++mismatches;
+  };
+  for(int it = 0; it < 3000; ++it) { // any positive lengths: the filter decides almost all
+    Quad l[5];
+    for(Quad& x : l) x = exp(Quad(lg(rng)));
+    check(l);
+  }
+  for(int it = 0; it < 3000; ++it) { // a cyclic quad i, l, j, k on the unit circle, in binary128, then a few ulps off
+    double t[4];
+    for(double& a : t) a = ang(rng);
+    std::sort(t, t + 4);
+    Quad x[4], y[4];
+    for(int k = 0; k < 4; ++k) { x[k] = cos(Quad(t[k])); y[k] = sin(Quad(t[k])); }
+    auto d = [&](int a, int b) { return Quad(sqrt(Quad((x[a] - x[b]) * (x[a] - x[b]) + (y[a] - y[b]) * (y[a] - y[b])))); };
+    Quad l[5] = { d(0, 3), d(2, 3), d(0, 1), d(2, 1), d(0, 2) }; // ik, jk, il, jl, ij with i, l, j, k = 0, 1, 2, 3
+    const int w = which(rng), u = ulps(rng);
+    int e = 0;
+    boost::multiprecision::frexp(l[w], &e);
+    l[w] += Quad(u) * boost::multiprecision::ldexp(Quad(1), e - 113); // u units in the last place
+    check(l);
+  }
+  for(int k : { -800, -200, 0, 200, 800 }) { // exact ties (X = Y = 0, and X = -504 < 0 < Y = 1800 with X^2 q = Y^2 p)
+    const double s1[5] = { 3, 4, 4, 3, 5 }, s2[5] = { 30, 14, 50, 30, 40 };
+    Quad l1[5], l2[5];
+    for(int m = 0; m < 5; ++m) { l1[m] = boost::multiprecision::ldexp(Quad(s1[m]), k); l2[m] = boost::multiprecision::ldexp(Quad(s2[m]), k); }
+    check(l1); check(l2);
+    RF_CHECK(RF::internal::delaunay_sign(l2[0], l2[1], l2[2], l2[3], l2[4]) == CGAL::ZERO);
+  }
+  std::printf("  binary128: %zu quads (%zu negative, %zu ties, %zu positive), %zu disagreements with the exact rationals\n", total,
+              signs[0], signs[1], signs[2], mismatches);
+  RF_CHECK_MSG(mismatches == 0, std::to_string(mismatches) + " binary128 Delaunay signs differ from the exact rational evaluation");
+  RF_CHECK(signs[0] > 500 && signs[2] > 500 && signs[1] >= 10); // both signs and exact ties occur
+}
+
+static void test_binary128_predicates()
+{
+  test_triangle_predicate_binary128();
+  test_predicate_binary128();
 }
 
 // =============================================================================================
@@ -1605,6 +1764,7 @@ int main(int argc, char** argv)
   return ricci_flow_test::run_sections(argc, argv, {
     { "Delaunay predicate", test_predicate, Needs::NOTHING },
     { "triangle predicate", test_triangle_predicate, Needs::NOTHING },
+    { "binary128 predicates", test_binary128_predicates, Needs::NOTHING },
     { "flip_edge", test_flip_edge, Needs::NOTHING },
     { "self-folded Delaunay triangulations", test_self_folded_delaunay, Needs::NOTHING },
     { "planar point sets", test_planar, Needs::NOTHING },
