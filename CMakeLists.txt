@@ -27,6 +27,7 @@ if(RICCI_FLOW_TOP_LEVEL)
   set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endif()
 
+include(GNUInstallDirs)
 find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(ZLIB)
@@ -118,8 +119,17 @@ if(RICCI_FLOW_BUILD_BENCHMARKS)
   add_subdirectory(benchmark/Ricci_flow)
 endif()
 
-# Installation: headers + a CMake package config (find_package(Ricci_flow))
-include(GNUInstallDirs)
+# The manual: doc/Ricci_flow/Doxyfile.in configured with the version of project() (the one place
+# the version is written; the program gets it through cmake/ricci_flow_version.h.in)
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/doc/Ricci_flow/Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/doc/Doxyfile @ONLY)
+find_program(RICCI_FLOW_DOXYGEN doxygen)
+if(RICCI_FLOW_DOXYGEN AND RICCI_FLOW_TOP_LEVEL)
+  add_custom_target(doc COMMAND ${RICCI_FLOW_DOXYGEN} ${CMAKE_CURRENT_BINARY_DIR}/doc/Doxyfile
+                    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} COMMENT "doxygen: build/doc/Ricci_flow/html")
+endif()
+
+# Installation: headers + a CMake package config (find_package(Ricci_flow)), and bin/ricci_flow
+# (examples/Ricci_flow/CMakeLists.txt)
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/CGAL DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS CGAL_Ricci_flow EXPORT Ricci_flowTargets)

@@ -1,5 +1,5 @@
 // Copyright (c) 2026 Ricci_flow contributors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Flattening a disk with Thurston's circle packing (the paper's scheme) and, for comparison,
 // with the other schemes: tangential packing, inversive distance, virtual radius and vertex
@@ -53,7 +53,7 @@ int main(int argc, char* argv[])
   for(RF::Conformal_scheme scheme : schemes)
   {
     RF::Flow_settings settings;
-    settings.scheme = scheme;
+    settings.conformal_scheme = scheme;
     settings.thurston_radius_factor = std::sqrt(2.0); // overlapping circles: Phi up to pi/2
     std::vector<double> u, lengths;
     const RF::Flow_result r = RF::compute_ricci_flow(itr, target, u, settings, RF::Flow_callbacks(), &lengths);

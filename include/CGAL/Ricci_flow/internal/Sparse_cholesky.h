@@ -1,5 +1,5 @@
 // Copyright (c) 2026 Ricci_flow contributors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Author(s): Ricci_flow developers
 
@@ -10,6 +10,8 @@
 // Eigen's SimplicialLDLT by default; CHOLMOD's supernodal LLT when CGAL_RICCI_FLOW_USE_CHOLMOD
 // is defined (the CMake target defines it when SuiteSparse is found).
 // Only the lower triangle of the matrix is read.
+
+#include <CGAL/Ricci_flow/internal/constants.h>
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
@@ -71,7 +73,7 @@ public:
       dmax = (std::max)(dmax, std::abs(d[i]));
     }
     for(Eigen::Index i = 0; i < d.size(); ++i) {
-      if(indefinite_ ? !(std::abs(d[i]) > 1e-13 * dmax) : !(d[i] > 0)) return false;
+      if(indefinite_ ? !(std::abs(d[i]) > Tolerances::ldlt_pivot * dmax) : !(d[i] > 0)) return false;
     }
     return true;
   }
