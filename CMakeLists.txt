@@ -31,6 +31,9 @@ include(GNUInstallDirs)
 find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(ZLIB)
+# libpng (Debian: libpng-dev) for the PNG textures and pictures: the writer include/CGAL/Ricci_flow/IO/write_png.h
+# is the only header that needs it; the programs and the tests link it
+find_package(PNG)
 
 add_library(CGAL_Ricci_flow INTERFACE)
 add_library(Ricci_flow::Ricci_flow ALIAS CGAL_Ricci_flow)
@@ -82,6 +85,11 @@ if(ZLIB_FOUND)
 else()
   # the IO reader then refuses .gz files with UNSUPPORTED_FILE_FORMAT
   target_compile_definitions(Ricci_flow_programs INTERFACE CGAL_RICCI_FLOW_NO_ZLIB)
+endif()
+if(PNG_FOUND)
+  target_link_libraries(Ricci_flow_programs INTERFACE PNG::PNG)
+elseif(RICCI_FLOW_BUILD_EXAMPLES OR RICCI_FLOW_BUILD_TESTS)
+  message(FATAL_ERROR "Ricci_flow: libpng is needed by the programs and tests (Debian: libpng-dev; scripts/install_dependencies.sh)")
 endif()
 if(RICCI_FLOW_HAS_CHOLMOD)
   target_link_libraries(Ricci_flow_programs INTERFACE Ricci_flow_cholmod)

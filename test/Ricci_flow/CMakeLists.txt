@@ -32,6 +32,15 @@ foreach(t ${RICCI_FLOW_TESTS})
   ricci_flow_register_test(${t})
 endforeach()
 
+# The visualization quantities and writers (test_visualization.cpp): libpng through Ricci_flow_programs; the
+# SVG files are parsed by python3's xml module and the .glb files validated by the Khronos glTF validator
+# (node and npm gltf-validator, installed by the repository's package.json): a visible skip where absent
+add_executable(test_visualization test_visualization.cpp)
+target_link_libraries(test_visualization PRIVATE Ricci_flow_programs)
+target_include_directories(test_visualization PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_definitions(test_visualization PRIVATE RICCI_FLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+ricci_flow_register_test(test_visualization visualization)
+
 # One target for the sanitizer stage of CI (.ci/run): CMake's top-level Makefile builds the goals
 # of one `cmake --build --target a b c` call one after the other, so separate targets of one
 # source file each would compile one at a time; the dependencies of a single target build in

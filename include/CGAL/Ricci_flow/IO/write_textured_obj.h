@@ -122,11 +122,22 @@ private:
 
 /*!
 \ingroup PkgRicciFlowRef
+The material of an OBJ file: its `mtllib` (the MTL file's name, relative to the OBJ file) and the
+`usemtl` name of all its faces (see `write_mtl()`).
+*/
+struct Obj_material
+{
+  std::string library; ///< the MTL file, as the OBJ file names it (relative to the OBJ's directory)
+  std::string name;    ///< the material's name in it
+};
+
+/*!
+\ingroup PkgRicciFlowRef
 
 writes a triangle mesh with texture coordinates as a Wavefront OBJ file.
 
 The file holds, in this order: each line of `header_comment` as a `# ` comment line (nothing if it
-is empty), one `v x y z` line per point in order, one `vt u v` line per texture coordinate in
+is empty), with `material` its `mtllib` and `usemtl` lines, one `v x y z` line per point in order, one `vt u v` line per texture coordinate in
 order, and one `f a/ta b/tb c/tc` line per triangle, with 1-based indices (`a b c` from
 `triangles[i]`, `ta tb tc` from `triangle_uv_indices[i]`). If `triangle_uv_indices` is empty, the
 faces are written without texture indices (`f a b c`).
@@ -148,6 +159,7 @@ never as `nan` or `inf`.
        sum `uvs[i] + (*uvs_low)[i]` (a binary128 layout, `Parameterization_result::corner_uv_low`),
        written with 36 significant digits wherever the second double is not 0; a reader in double
        gets the nearest double, `uvs[i]`
+\param material if given, the material of every face (a texture image through `write_mtl()`)
 
 \returns `Status::OK`, or `Status::FILE_NOT_WRITABLE` if the file cannot be created or written (an
          incomplete file is then removed).
@@ -158,7 +170,8 @@ inline Status write_textured_obj(const std::string& filename,
                                  const std::vector<std::array<double, 2> >& uvs,
                                  const std::vector<std::array<std::size_t, 3> >& triangle_uv_indices,
                                  const std::string& header_comment = "",
-                                 const std::vector<std::array<double, 2> >* uvs_low = nullptr)
+                                 const std::vector<std::array<double, 2> >* uvs_low = nullptr,
+                                 const Obj_material* material = nullptr)
 {
   CGAL_precondition(uvs_low == nullptr || uvs_low->size() == uvs.size());
   CGAL_precondition(triangle_uv_indices.empty() || triangle_uv_indices.size() == triangles.size());
@@ -188,6 +201,11 @@ inline Status write_textured_obj(const std::string& filename,
     }
   }
 
+  if(material != nullptr)
+  {
+    out.put("mtllib " + material->library + "\n");
+    out.put("usemtl " + material->name + "\n");
+  }
   for(const std::array<double, 3>& p : points)
   {
     out.put("v ", 2);
@@ -256,10 +274,41 @@ inline Status write_textured_obj(const std::string& filename,
                                  const std::vector<std::array<std::size_t, 3> >& triangles,
                                  const std::vector<std::array<double, 2> >& vertex_uvs,
                                  const std::string& header_comment = "",
-                                 const std::vector<std::array<double, 2> >* vertex_uvs_low = nullptr)
+                                 const std::vector<std::array<double, 2> >* vertex_uvs_low = nullptr,
+                                 const Obj_material* material = nullptr)
 {
   CGAL_precondition(vertex_uvs.size() == points.size());
-  return write_textured_obj(filename, points, triangles, vertex_uvs, triangles, header_comment, vertex_uvs_low);
+  return write_textured_obj(filename, points, triangles, vertex_uvs, triangles, header_comment, vertex_uvs_low, material);
+}
+
+/*!
+\ingroup PkgRicciFlowRef
+
+writes a Wavefront MTL file with the one material `material_name`: white diffuse colour, no
+specular highlight, and, if `texture_file` is not empty, the diffuse texture `map_Kd
+texture_file` (a path relative to the MTL file), so that a viewer shows the texture on the faces
+of an OBJ file that names the material (`Obj_material`).
+
+\returns `Status::OK`, or `Status::FILE_NOT_WRITABLE`
+*/
+inline Status write_mtl(const std::string& filename, const std::string& material_name, const std::string& texture_file,
+                        const std::string& header_comment = "")
+{
+  internal::Obj_output out(filename);
+  if(!out.good())
+    return Status::FILE_NOT_WRITABLE;
+  if(!header_comment.empty())
+    out.put("# " + header_comment.substr(0, header_comment.find('\n')) + "\n");
+  out.put("newmtl " + material_name + "\n");
+  out.put("Ka 1 1 1\nKd 1 1 1\nKs 0 0 0\nNs 1\nd 1\nillum 1\n");
+  if(!texture_file.empty())
+    out.put("map_Kd " + texture_file + "\n");
+  if(!out.close())
+  {
+    std::remove(filename.c_str());
+    return Status::FILE_NOT_WRITABLE;
+  }
+  return Status::OK;
 }
 
 } // namespace IO
