@@ -70,6 +70,9 @@ INPUT_FIELDS = [
     ("genus", key({"type": ["integer", "null"]}, "genus of the surface; `null` until the checks have established a connected orientable manifold")),
     ("boundaries", key(count(True), "number of boundary loops; `null` until known")),
 ]
+TEXTURE = ("texture", key(enum(["checker", "ibfv"], True), "the `--texture` value (`\"checker\"` or, for `disk`, `\"ibfv\"`); `null` without it"))
+TEXTURE_IMAGE = ("texture_image", key(string(True), "`--texture`: the path of the PNG texture, `<OUT stem>_<texture>.png`; `null` if it was not written"))
+MATERIAL = ("material", key(string(True), "`--texture`: the path of the MTL file that the OBJ names, `<OUT stem>.mtl`; `null` if it was not written"))
 UNREFERENCED = ("unreferenced_vertices", key(count(True), "vertices used by no face; `null` if the file was not read"))
 
 DISK = COMMON_HEAD + [STATUS, MESSAGE, INPUT] + INPUT_FIELDS + [
@@ -116,6 +119,12 @@ DISK = COMMON_HEAD + [STATUS, MESSAGE, INPUT] + INPUT_FIELDS + [
     ("subdivision", key(string(True), "`--subdivision`: the path of `<OUT stem>_subdivision.obj`; `null` otherwise")),
     ("subdivision_triangles", key(count(True), "`--subdivision`: its triangles")),
     ("subdivision_faces_flipped", key(count(True), "`--subdivision`: its triangles that are not positively oriented in uv")),
+    TEXTURE,
+    TEXTURE_IMAGE,
+    MATERIAL,
+    ("uv_scale", key(number(True), "`--texture`: the scale s of the similarity that moves the map into the unit square (the OBJ's vt = s * map + uv_offset); `null` otherwise")),
+    ("uv_offset", key({"type": ["array", "null"], "items": {"type": ["number", "null"]}, "minItems": 2, "maxItems": 2}, "`--texture`: `[x, y]`, the translation of that similarity; `null` otherwise")),
+    ("svg", key(string(True), "`--svg FILE`: the path of the SVG drawing of the layout; `null` if it was not written")),
 ]
 
 CAP = COMMON_HEAD + [("command", key({"const": "cap"}, "`\"cap\"`")), STATUS, MESSAGE, INPUT] + INPUT_FIELDS + [UNREFERENCED] + [
@@ -142,6 +151,10 @@ CAP = COMMON_HEAD + [("command", key({"const": "cap"}, "`\"cap\"`")), STATUS, ME
     ("seconds_cap", key(number(True), "seconds of the cap iteration")),
     ("seconds_total", key(number(), "wall-clock seconds of the whole run")),
     ("output", key(string(True), "the path of OUT.obj, or `null` if it was not written")),
+    ("texture_coordinates", key(boolean(), "the OBJ has texture coordinates: the flat conformal map of the input (free boundary) in the unit square; `false` if that map failed")),
+    TEXTURE,
+    TEXTURE_IMAGE,
+    MATERIAL,
 ]
 
 FRAME = {
@@ -181,6 +194,11 @@ DEFORM = COMMON_HEAD + [("command", key({"const": "deform"}, "`\"deform\"`")), S
     ("directory", key(string(), "DIR")),
     ("seconds_total", key(number(), "wall-clock seconds of the whole run")),
     ("frame_reports", key({"type": "array", "items": FRAME}, "one object per frame reached (below)")),
+    ("texture_coordinates", key(boolean(), "the frames have texture coordinates: frame 0's flat layout in the unit square; `false` if frame 0 was not reached")),
+    TEXTURE,
+    ("texture_image", key(string(True), "`--texture`: the path of the checkerboard PNG, `DIR/texture_checker.png`; `null` if it was not written")),
+    ("material", key(string(True), "`--texture`: the path of the MTL file that every frame names, `DIR/texture.mtl`; `null` if it was not written")),
+    ("glb", key(string(True), "`--glb FILE`: the path of the glTF 2.0 binary file of the deformation; `null` if it was not written")),
 ]
 
 BATCH = COMMON_HEAD + [

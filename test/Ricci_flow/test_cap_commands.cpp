@@ -66,6 +66,7 @@
 #endif
 
 typedef std::array<double, 3> P3;
+typedef std::array<double, 2> P2;
 typedef std::array<std::size_t, 3> Tri;
 
 namespace {
@@ -134,6 +135,8 @@ struct Mesh
   bool parsed = false;
   std::vector<P3> points;
   std::vector<Tri> faces;
+  std::vector<P2> uvs;           // the OBJ's vt (one per vertex: faces are `a/a`)
+  std::string mtllib, usemtl;    // the OBJ's material, if any
 };
 
 Mesh read_off(const std::string& path)
@@ -154,7 +157,8 @@ Mesh read_off(const std::string& path)
   return m;
 }
 
-/// `v x y z` and `f a b c` lines (1-based, no texture indices), `#` comments
+/// what the program writes: `v x y z`, `vt u v` (one per vertex), `f a/a b/b c/c` lines (1-based;
+/// `f a b c` without vt), `mtllib` and `usemtl` once, `#` comments
 Mesh read_obj(const std::string& path)
 {
   Mesh m;
@@ -169,20 +173,31 @@ Mesh read_obj(const std::string& path)
       P3 p;
       if(!(ls >> p[0] >> p[1] >> p[2])) return m;
       m.points.push_back(p);
+    } else if(key == "vt") {
+      P2 p;
+      if(!(ls >> p[0] >> p[1])) return m;
+      m.uvs.push_back(p);
+    } else if(key == "mtllib" || key == "usemtl") {
+      std::string& name = key == "mtllib" ? m.mtllib : m.usemtl;
+      if(!name.empty() || !(ls >> name)) return m;
     } else if(key == "f") {
       Tri t;
       std::string w[3], extra;
       if(!(ls >> w[0] >> w[1] >> w[2]) || (ls >> extra)) return m;
       for(int k = 0; k < 3; ++k) {
-        if(w[k].find('/') != std::string::npos) return m;
+        const std::size_t slash = w[k].find('/');
         const long v = std::strtol(w[k].c_str(), nullptr, 10);
         if(v < 1 || std::size_t(v) > m.points.size()) return m;
+        // texture indices exactly when there are texture coordinates, and then the vertex's own
+        if((slash != std::string::npos) != !m.uvs.empty()) return m;
+        if(slash != std::string::npos && w[k].substr(slash + 1) != w[k].substr(0, slash)) return m;
         t[std::size_t(k)] = std::size_t(v - 1);
       }
       m.faces.push_back(t);
     } else
       return m;
   }
+  if(!m.uvs.empty() && m.uvs.size() != m.points.size()) return m;
   m.parsed = true;
   return m;
 }

@@ -260,6 +260,7 @@ struct Obj
   std::vector<P3> v;
   std::vector<P2> vt;
   std::vector<Tri> f, ft;     // 0-based vertex and texture indices
+  std::string mtllib, usemtl; // the material (--texture), once each
 };
 
 Obj read_obj(const std::string& path)
@@ -300,6 +301,9 @@ Obj read_obj(const std::string& path)
       if(k != 3) return o;
       o.f.push_back(a);
       o.ft.push_back(b);
+    } else if(key == "mtllib" || key == "usemtl") {
+      std::string& name = key == "mtllib" ? o.mtllib : o.usemtl;
+      if(!name.empty() || !(ls >> name)) return o;
     } else
       return o; // the program writes nothing else
   }
@@ -2484,7 +2488,12 @@ void test_batch_commands()
       std::string key;
       ls >> key;
       if(key == "v") { P3 p; ls >> p[0] >> p[1] >> p[2]; v.push_back(p); }
-      else if(key == "f") { long a, b, c; ls >> a >> b >> c; faces.push_back(Tri{{std::size_t(a - 1), std::size_t(b - 1), std::size_t(c - 1)}}); }
+      else if(key == "f") { // `f a b c` or, with texture coordinates, `f a/t b/t c/t`
+        std::string a, b, c;
+        ls >> a >> b >> c;
+        faces.push_back(Tri{{std::size_t(std::strtol(a.c_str(), nullptr, 10) - 1), std::size_t(std::strtol(b.c_str(), nullptr, 10) - 1),
+                             std::size_t(std::strtol(c.c_str(), nullptr, 10) - 1)}});
+      }
     }
     RF_CHECK_MSG(v.size() == pc.points.size() && faces == pc.faces, "batch cap: the OBJ has the input's vertices and faces");
     if(v.size() == pc.points.size() && faces == pc.faces) {
@@ -2513,7 +2522,8 @@ void test_batch_commands()
         RF_CHECK_MSG(rows[1][1] == "OK" && rows[1][column(rows[0], "frames_written")] == "3", "batch deform: the line");
     }
     for(const char* f : {"frame_0000.obj", "frame_0001.obj", "frame_0002.obj"})
-      RF_CHECK_MSG(obj_body(out + "/paraboloid_cap/" + f).size() == pc.points.size() + pc.faces.size(), std::string("batch deform: ") + f);
+      // a v and a vt line per vertex (frame 0's layout), an f line per face
+      RF_CHECK_MSG(obj_body(out + "/paraboloid_cap/" + f).size() == 2 * pc.points.size() + pc.faces.size(), std::string("batch deform: ") + f);
     RF_CHECK_MSG(!exists(out + "/paraboloid_cap/frame_0003.obj") && !exists(out + "/paraboloid_cap/REPORT.json"),
                  "batch deform: 3 frames, the report beside the folder");
   }
@@ -2609,7 +2619,8 @@ void test_interrupts()
     for(std::size_t i = 0; i < written; ++i) {
       char f[64];
       std::snprintf(f, sizeof f, "/frame_%04zu.obj", i);
-      RF_CHECK_MSG(obj_body(dir + f).size() == 2337 + 4608, std::string("deform SIGINT: ") + f + " is whole");
+      // mushroom: 2337 vertices (a v and a vt line each), 4608 faces
+      RF_CHECK_MSG(obj_body(dir + f).size() == 2 * 2337 + 4608, std::string("deform SIGINT: ") + f + " is whole");
     }
   }
   // batch: the signal stops the mesh that runs (its line says INTERRUPTED) and the batch

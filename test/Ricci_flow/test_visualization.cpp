@@ -636,7 +636,15 @@ void glb_files_section()
   // static, textured
   RF_CHECK(RF::IO::encode_png(RF::checkerboard_image(64, 8), m.texture_png));
   const std::string still = temp_dir() + "/still.glb", shape = temp_dir() + "/shape.glb", colours = temp_dir() + "/colours.glb";
+  {
+    std::vector<double> z(d.positions.size());
+    for(std::size_t v = 0; v < z.size(); ++v) z[v] = d.positions[v][2];
+    for(const auto& l : RF::level_lines<3>(d.itr, RF::corner_points_of<3>(d.itr, d.positions), z, RF::evenly_spaced_levels(z, 5)))
+      m.polylines.emplace_back(l.points, RF::Rgb8{{220, 30, 30}});
+    RF_CHECK(m.polylines.size() == 5);
+  }
   RF_CHECK(RF::IO::write_glb(still, m) == RF::Status::OK);
+  m.polylines.clear();
   // the bump flattening in 5 frames (shape and colours)
   for(int i = 0; i < 5; ++i) {
     std::vector<std::array<double, 3> > p = d.positions;

@@ -32,6 +32,8 @@ const char* const cap_footer =
   "OUT.obj (default ricci_flow_output/<stem>_cap.obj): the input vertices in input order at\n"
   "their cap positions and the input faces (the cap's own triangulation may differ by flips: the\n"
   "report counts the input faces that are not cap faces); unreferenced vertices at the origin.\n"
+  "Its vt are the flat conformal map of the input (free boundary) in the unit square, so that a\n"
+  "checkerboard (--texture checker) shows the conformal structure on the cap.\n"
   "Ctrl-C (SIGINT) or SIGTERM stops the run: status INTERRUPTED, the report is written, no OBJ.\n"
   "exit codes: 0 success, 1 input refused or flow/embedding failed (the report says why),\n"
   "            2 usage error";
@@ -40,6 +42,7 @@ struct Cap_options
 {
   bool flow = false;                // --flow
   double epsilon = default_epsilon; // --flow EPS
+  std::string texture;              // --texture checker (empty: none)
 };
 
 struct Cap_run
@@ -60,6 +63,9 @@ struct Cap_run
   double cap_height = 0;
   std::size_t faces_not_in_cap = 0, edges_not_in_cap = 0;
   bool output_written = false;
+  bool texture_coordinates = false; // the OBJ has the flat map as vt
+  Texture_files texture;
+  bool texture_written = false;
 };
 
 Json cap_report(const Cap_run& s)
@@ -112,6 +118,10 @@ Json cap_report(const Cap_run& s)
   j["seconds_cap"] = number_or_null(s.cap.seconds);
   j["seconds_total"] = seconds_since(s.start);
   j["output"] = s.output_written ? Json(s.output_path) : Json(nullptr);
+  j["texture_coordinates"] = s.texture_coordinates;
+  j["texture"] = o.texture.empty() ? Json(nullptr) : Json(o.texture);
+  j["texture_image"] = s.texture_written ? Json(s.texture.image_path) : Json(nullptr);
+  j["material"] = s.texture_written ? Json(s.texture.material_path) : Json(nullptr);
   return j;
 }
 
@@ -147,6 +157,13 @@ int run_cap(Cap_run& s)
                              (same_file(s.output_path, input) ? "input" : "report")));
   if(!make_parent_directories(s.output_path, error))
     return fail(s, RF::Status::FILE_NOT_WRITABLE, not_writable("output '" + s.output_path + "': " + error));
+  if(!o.texture.empty()) {
+    s.texture = texture_files_for(s.output_path, o.texture);
+    for(const std::string& p : {s.texture.material_path, s.texture.image_path})
+      if(same_file(p, input) || same_file(p, s.report_path))
+        return fail(s, RF::Status::FILE_NOT_WRITABLE, not_writable("the texture file '" + p + "' would overwrite the " +
+                                                                   (same_file(p, input) ? "input" : "report")));
+  }
 
   std::string message;
   const RF::Status rs = read_disk(input, s.input, message);
@@ -180,14 +197,32 @@ int run_cap(Cap_run& s)
   const std::string header = std::string("ricci_flow ") + program_version() + ": convex cap (Izmestiev)" +
                              (o.flow ? ", after a flow to the convex target of EPS = " + shortest(o.epsilon) : std::string()) +
                              "\ninput: " + input;
-  const RF::Status ws = write_mesh_obj(s.output_path, s.input.mesh, input_order(itr, s.input.mesh, s.cap.positions), header);
+  // the texture coordinates: the flat conformal map of the input, conformal for the cap too
+  const std::vector<std::array<double, 2> > uvs = flat_map_uvs(itr, s.input.mesh);
+  s.texture_coordinates = !uvs.empty();
+  if(!o.texture.empty() && uvs.empty())
+    std::fprintf(stderr, "warning: the flat conformal map of the input failed: the OBJ has no texture coordinates and no texture\n");
+  const RF::Status ws = write_mesh_obj(s.output_path, s.input.mesh, input_order(itr, s.input.mesh, s.cap.positions), header, uvs,
+                                       o.texture.empty() || uvs.empty() ? nullptr : &s.texture.material);
   if(ws != RF::Status::OK) return fail(s, ws, not_writable(s.output_path));
   s.output_written = true;
   if(!s.quiet) std::printf("wrote %s\n", s.output_path.c_str());
+  if(!o.texture.empty() && !uvs.empty()) {
+    std::string which;
+    const RF::Status ts = write_texture(s.texture, checker_image(), header.substr(0, header.find('\n')), which);
+    if(ts != RF::Status::OK) {
+      std::remove(s.output_path.c_str());
+      s.output_written = false;
+      return fail(s, ts, not_writable(which));
+    }
+    s.texture_written = true;
+    if(!s.quiet) std::printf("wrote %s\nwrote %s\n", s.texture.material_path.c_str(), s.texture.image_path.c_str());
+  }
   s.status = "OK";
   s.message = RF::status_message(RF::Status::OK);
   if(!write_report(s)) {
     std::remove(s.output_path.c_str()); // no result that looks like a success without its report
+    if(s.texture_written) { std::remove(s.texture.image_path.c_str()); std::remove(s.texture.material_path.c_str()); }
     return 1;
   }
   return 0;
@@ -215,6 +250,11 @@ public:
       ->expected(0, 1)->default_str("0.05")->check(number_in_open_interval(0, 1))->type_name("[EPS]")
       ->each([this](const std::string&) { options_.flow = true; });
     flow_option_ = app.get_option("--flow");
+    app.add_option("--texture", options_.texture,
+                   "also write <OUT stem>.mtl and the checkerboard <OUT stem>_checker.png,\n"
+                   "which the OBJ names: its texture coordinates (always written) are the\n"
+                   "flat conformal map of the input (free boundary), conformal on the cap too")
+      ->check(CLI::IsMember({"checker"}))->type_name("checker");
   }
 
   int run(const Run_paths& paths, bool quiet) override

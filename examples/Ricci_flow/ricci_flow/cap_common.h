@@ -11,6 +11,7 @@
 #define RICCI_FLOW_PROGRAM_CAP_COMMON_H
 
 #include "program.h"
+#include "visual_outputs.h"
 
 #include <CGAL/Ricci_flow.h>
 #include <CGAL/Ricci_flow/IO/write_textured_obj.h>
@@ -138,19 +139,64 @@ inline std::vector<std::array<double, 3> > input_order(const Itr& itr, const Mes
   return p;
 }
 
-/// writes the file's faces with `points` (per file vertex), without texture coordinates, atomically
-inline RF::Status write_mesh_obj(const std::string& path, const Mesh_input& in,
-                                 const std::vector<std::array<double, 3> >& points, const std::string& header)
+/// the file's faces
+inline std::vector<std::array<std::size_t, 3> > file_triangles(const Mesh_input& in)
 {
   const RF::Polygon_soup& out = in.output_soup();
   std::vector<std::array<std::size_t, 3> > triangles(out.polygons.size());
   for(std::size_t f = 0; f < out.polygons.size(); ++f)
     for(int k = 0; k < 3; ++k) triangles[f][std::size_t(k)] = out.polygons[f][std::size_t(k)];
+  return triangles;
+}
+
+/// writes the file's faces with `points` (per file vertex) and, if `uvs` is not empty, one
+/// texture coordinate per file vertex and the material `material` (null: none), atomically
+inline RF::Status write_mesh_obj(const std::string& path, const Mesh_input& in,
+                                 const std::vector<std::array<double, 3> >& points, const std::string& header,
+                                 const std::vector<std::array<double, 2> >& uvs = std::vector<std::array<double, 2> >(),
+                                 const RF::IO::Obj_material* material = nullptr)
+{
+  const std::vector<std::array<std::size_t, 3> > triangles = file_triangles(in);
+  if(!uvs.empty())
+    return write_atomically(path, [&](const std::string& p) {
+      return RF::IO::write_textured_obj(p, points, triangles, uvs, header, nullptr, material);
+    });
   const std::vector<std::array<double, 2> > no_uvs;
   const std::vector<std::array<std::size_t, 3> > no_uv_indices;
   return write_atomically(path, [&](const std::string& p) {
-    return RF::IO::write_textured_obj(p, points, triangles, no_uvs, no_uv_indices, header);
+    return RF::IO::write_textured_obj(p, points, triangles, no_uvs, no_uv_indices, header, nullptr, material);
   });
+}
+
+/// per vertex of the file, the (x, y) of `per_vertex` (one point per intrinsic vertex) moved and
+/// scaled into the unit square (unreferenced vertices: (0, 0))
+inline std::vector<std::array<double, 2> > unit_square_vertex_uvs(const Itr& itr, const Mesh_input& in,
+                                                                  const std::vector<std::array<double, 3> >& per_vertex)
+{
+  std::vector<std::array<double, 2> > xy(itr.number_of_vertices());
+  for(Index v = 0; v < Index(xy.size()); ++v) xy[v] = std::array<double, 2>{{per_vertex[v][0], per_vertex[v][1]}};
+  const std::vector<std::array<double, 2> > t = unit_square_uv(xy);
+  std::vector<std::array<double, 2> > soup(in.soup.points.size(), std::array<double, 2>{{0.0, 0.0}});
+  for(Index v = 0; v < Index(t.size()); ++v) soup[itr.input_vertex(v)] = t[v];
+  std::vector<std::array<double, 2> > uv(in.output_soup().points.size());
+  for(std::size_t i = 0; i < uv.size(); ++i) uv[i] = soup[in.soup_vertex_of(i)];
+  return uv;
+}
+
+/// per vertex of the file, the flat conformal map of the disk `itr` (vertex-scaling flow with
+/// flips, free boundary: u = 0 on the boundary), moved and scaled into the unit square: texture
+/// coordinates that are conformal for every metric conformal to the input's (the caps of `cap
+/// --flow` and the frames of `deform`); unreferenced vertices get (0, 0). Empty if the map failed.
+inline std::vector<std::array<double, 2> > flat_map_uvs(const Itr& itr, const Mesh_input& in)
+{
+  RF::Flow_settings settings;
+  settings.edge_flips = true;
+  const RF::Parameterization_result pr = RF::ricci_flow_parameterization(itr, RF::make_free_boundary_target(itr), settings);
+  if(!pr || pr.input_corner_uv.size() != itr.number_of_halfedges()) return std::vector<std::array<double, 2> >();
+  std::vector<std::array<double, 3> > per_vertex(itr.number_of_vertices(), std::array<double, 3>{{0.0, 0.0, 0.0}});
+  for(Index c = 0; c < Index(itr.number_of_halfedges()); ++c)
+    per_vertex[itr.origin(c)] = std::array<double, 3>{{pr.input_corner_uv[c][0], pr.input_corner_uv[c][1], 0.0}};
+  return unit_square_vertex_uvs(itr, in, per_vertex);
 }
 
 /// `x` in the shortest decimal form that reads back to the same double

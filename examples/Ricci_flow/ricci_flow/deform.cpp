@@ -9,6 +9,8 @@
 
 #include "cap_common.h"
 
+#include <CGAL/Ricci_flow/visual_quantities.h>
+
 #include <limits>
 
 namespace ricci_flow_cli {
@@ -28,8 +30,8 @@ const char* const deform_description =
 
 const char* const deform_footer =
   "-o DIR (default ricci_flow_output/<stem>_deform), created if missing: DIR/frame_0000.obj ...\n"
-  "(input vertices in input order, input faces); the report (default DIR/REPORT.json) gives per\n"
-  "frame t, status, iterations, max_defect, ...\n"
+  "(input vertices in input order, input faces, frame 0's flat layout as texture coordinates);\n"
+  "the report (default DIR/REPORT.json) gives per frame t, status, iterations, max_defect, ...\n"
   "Ctrl-C (SIGINT) or SIGTERM stops the run after the frames written so far: status INTERRUPTED.\n"
   "exit codes: 0 success, 1 input refused or a frame failed (the report says which),\n"
   "            2 usage error";
@@ -38,6 +40,8 @@ struct Deform_options
 {
   std::size_t frames = 10;
   double epsilon = default_epsilon;
+  std::string texture;   // --texture checker (empty: none)
+  std::string glb;       // --glb FILE (empty: none)
 };
 
 struct Frame
@@ -68,6 +72,10 @@ struct Deform_run
   std::string status = "OK", message;
   Disk_input input;
   std::vector<Frame> frames;
+  bool texture_coordinates = false;  // the frames have frame 0's flat layout as vt
+  Texture_files texture;
+  bool texture_written = false;
+  bool glb_written = false;
 };
 
 Json frame_json(const Frame& f)
@@ -123,6 +131,11 @@ Json deform_report(const Deform_run& s)
   Json frames = Json::array();
   for(const Frame& f : s.frames) frames.push_back(frame_json(f));
   j["frame_reports"] = frames;
+  j["texture_coordinates"] = s.texture_coordinates;
+  j["texture"] = o.texture.empty() ? Json(nullptr) : Json(o.texture);
+  j["texture_image"] = s.texture_written ? Json(s.texture.image_path) : Json(nullptr);
+  j["material"] = s.texture_written ? Json(s.texture.material_path) : Json(nullptr);
+  j["glb"] = s.glb_written ? Json(o.glb) : Json(nullptr);
   return j;
 }
 
@@ -190,6 +203,13 @@ int run_deform(Deform_run& s)
   s.report_enabled = true;
   if(!make_directories(s.directory, error))
     return fail(s, RF::Status::FILE_NOT_WRITABLE, not_writable("output directory '" + s.directory + "': " + error));
+  if(!o.glb.empty()) {
+    if(same_file(o.glb, input) || same_file(o.glb, s.report_path))
+      return fail(s, RF::Status::FILE_NOT_WRITABLE, not_writable("the glTF file '" + o.glb + "' would overwrite the input or the report"));
+    if(!make_parent_directories(o.glb, error))
+      return fail(s, RF::Status::FILE_NOT_WRITABLE, not_writable("glTF file '" + o.glb + "': " + error));
+  }
+  if(!o.texture.empty()) s.texture = texture_files_for(s.directory + "/texture", o.texture);
   for(std::size_t i = 0; i < o.frames; ++i) {
     const std::string f = s.directory + "/" + frame_name(i);
     if(same_file(f, input) || same_file(f, s.report_path))
@@ -213,6 +233,12 @@ int run_deform(Deform_run& s)
   settings.cap.visitor = cap_visitor(progress, "");
   std::vector<std::array<double, 3> > previous; // positions of the previous frame (per intrinsic vertex)
   std::string write_error;
+  // frame 0's flat layout as the texture coordinates of every frame (the frames are conformal to it)
+  std::vector<std::array<double, 2> > uvs;
+  // for --glb: every frame's positions and curvature density (per file vertex)
+  std::vector<std::vector<std::array<double, 3> > > frame_points;
+  std::vector<std::vector<double> > frame_density;
+  const std::vector<double> vertex_area = RF::barycentric_vertex_areas(itr, itr.lengths());
   bool stopped = false;
   auto on_frame = [&](const RF::Deformation_frame& d) {
     s.frames.emplace_back();
@@ -233,11 +259,32 @@ int run_deform(Deform_run& s)
     count_input_elements_not_in(itr, *d.triangulation, f.faces_not_in_cap, edges);
     fit_in_plane(positions, previous);
     previous = positions;
+    if(d.index == 0) {
+      uvs = unit_square_vertex_uvs(itr, s.input.mesh, positions);
+      s.texture_coordinates = true;
+      if(!o.texture.empty()) {
+        std::string which;
+        const RF::Status ts = write_texture(s.texture, checker_image(), "ricci_flow deform " + input, which);
+        if(ts != RF::Status::OK) { f.status = RF::status_name(ts); f.message = write_error = not_writable(which); return false; }
+        s.texture_written = true;
+        if(!s.quiet) std::printf("wrote %s\nwrote %s\n", s.texture.material_path.c_str(), s.texture.image_path.c_str());
+      }
+    }
+    if(!o.glb.empty()) {
+      frame_points.push_back(input_order(itr, s.input.mesh, positions));
+      std::vector<std::array<double, 3> > density(itr.number_of_vertices(), std::array<double, 3>{{0.0, 0.0, 0.0}});
+      for(Index v = 0; v < Index(density.size()); ++v)
+        density[v][0] = vertex_area[v] > 0 && d.target && !itr.is_boundary_vertex(v) ? (*d.target)[v] / vertex_area[v] : 0.0;
+      std::vector<double> dv;
+      for(const auto& x : input_order(itr, s.input.mesh, density)) dv.push_back(x[0]);
+      frame_density.push_back(dv);
+    }
     const std::string path = s.directory + "/" + f.file;
     const std::string header = std::string("ricci_flow ") + program_version() + ": conformal deformation to a convex cap, frame " +
                                std::to_string(d.index) + " of " + std::to_string(o.frames) + ", t = " + shortest(f.t) +
                                "\ninput: " + input;
-    const RF::Status ws = write_mesh_obj(path, s.input.mesh, input_order(itr, s.input.mesh, positions), header);
+    const RF::Status ws = write_mesh_obj(path, s.input.mesh, input_order(itr, s.input.mesh, positions), header, uvs,
+                                         s.texture_written ? &s.texture.material : nullptr);
     f.seconds = d.seconds;
     if(ws != RF::Status::OK) {
       f.status = RF::status_name(ws);
@@ -277,6 +324,30 @@ int run_deform(Deform_run& s)
     }
     return fail(s, r.status, r.status == RF::Status::CAP_OVERHANGS ? r.message + "; a larger --epsilon gives flatter walls" : r.message);
   }
+  if(!o.glb.empty() && !frame_points.empty()) {
+    // the curvature density k(t)_v / area_v of every frame (interior only: the boundary's
+    // geodesic curvature is of another kind), coloured on one scale over the frames
+    double scale = 0;
+    for(const auto& fd : frame_density)
+      for(std::size_t i = 0; i < fd.size(); ++i)
+        scale = (std::max)(scale, std::abs(fd[i]));
+    Animation a;
+    a.name = stem_of(input) + " deform";
+    a.positions = frame_points.front();
+    a.triangles = file_triangles(s.input.mesh);
+    a.uvs = uvs;
+    a.frame_positions = frame_points;
+    for(const auto& fd : frame_density) {
+      std::vector<RF::Rgb8> c(fd.size());
+      for(std::size_t i = 0; i < fd.size(); ++i) c[i] = RF::diverging_color(fd[i], scale);
+      a.frame_colors.push_back(c);
+    }
+    a.texture = checker_image();
+    const RF::Status gs = write_animation_glb(o.glb, a);
+    if(gs != RF::Status::OK) return fail(s, gs, not_writable(o.glb));
+    s.glb_written = true;
+    if(!s.quiet) std::printf("wrote %s\n", o.glb.c_str());
+  }
   s.status = "OK";
   s.message = RF::status_message(RF::Status::OK);
   return write_report(s) ? 0 : 1;
@@ -288,13 +359,24 @@ public:
   const char* name() const override { return "deform"; }
   const char* summary() const override { return "conformal deformation from the flat disk to a convex cap"; }
 
-  void add_options(CLI::App& app, bool /*for_batch*/) override
+  void add_options(CLI::App& app, bool for_batch) override
   {
     app.footer(std::string(deform_description) + "\n\n" + deform_footer);
     app.add_option("--frames", options_.frames, "number of frames, N >= 2 (default 10)")
       ->check(integer_in_range(2, 100000))->type_name("N");
     app.add_option("--epsilon", options_.epsilon, "the boundary share of the final curvature, in (0, 1) (default 0.05)")
       ->check(number_in_open_interval(0, 1))->type_name("EPS");
+    app.add_option("--texture", options_.texture,
+                   "also write DIR/texture.mtl and the checkerboard DIR/texture_checker.png,\n"
+                   "which every frame names; the frames' texture coordinates (always\n"
+                   "written) are frame 0's flat layout, conformal on every frame")
+      ->check(CLI::IsMember({"checker"}))->type_name("checker");
+    if(!for_batch) // one FILE for every mesh of a batch would be overwritten
+      app.add_option("--glb", options_.glb,
+                     "also write the deformation as one glTF 2.0 binary file: every frame a\n"
+                     "morph target of frame 0, an animation through them (0.5 s a frame), the\n"
+                     "checkerboard texture, and the curvature density of each frame's target\n"
+                     "as vertex colours (red positive, grey zero, blue negative)")->type_name("FILE");
   }
 
   int run(const Run_paths& paths, bool quiet) override

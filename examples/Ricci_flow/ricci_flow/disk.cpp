@@ -9,6 +9,7 @@
 // OBJ file with a JSON report (also on failure).
 
 #include "program.h"
+#include "visual_outputs.h"
 
 #include <CGAL/Ricci_flow.h>
 #include <CGAL/Ricci_flow/IO/write_textured_obj.h>
@@ -64,6 +65,8 @@ struct Disk_options
   double mollify = RF::Flow_settings().mollification;
   bool repair = false;
   bool reject_unreferenced = false;
+  std::string texture;                 // --texture checker|ibfv (empty: none)
+  std::string svg;                     // --svg FILE (empty: none)
 };
 
 // cones, corners and scale files: 'VERTEX_INDEX VALUE' per vertex
@@ -255,6 +258,11 @@ struct Disk_run
   std::string subdivision_path;        // set when --subdivision was written
   std::size_t subdivision_triangles = 0, subdivision_faces_flipped = 0;
   bool output_written = false;
+  Texture_files texture;               // with --texture
+  bool texture_written = false;
+  double uv_scale = 1;                 // with --texture: vt = uv_scale * map + uv_offset
+  std::array<double, 2> uv_offset = {{0.0, 0.0}};
+  bool svg_written = false;
 };
 
 /// the library's scheme of a --scheme value
@@ -334,6 +342,12 @@ Json disk_report(const Disk_run& s)
     j["subdivision_triangles"] = nullptr;
     j["subdivision_faces_flipped"] = nullptr;
   }
+  j["texture"] = o.texture.empty() ? Json(nullptr) : Json(o.texture);
+  j["texture_image"] = s.texture_written ? Json(s.texture.image_path) : Json(nullptr);
+  j["material"] = s.texture_written ? Json(s.texture.material_path) : Json(nullptr);
+  j["uv_scale"] = s.texture_written ? number_or_null(s.uv_scale) : Json(nullptr);
+  j["uv_offset"] = s.texture_written ? Json::array({number_or_null(s.uv_offset[0]), number_or_null(s.uv_offset[1])}) : Json(nullptr);
+  j["svg"] = s.svg_written ? Json(o.svg) : Json(nullptr);
   return j;
 }
 
@@ -380,6 +394,19 @@ int run_disk(Disk_run& s)
                                                                  (same_file(s.output_path, input) ? "input" : "report")));
     if(!make_parent_directories(s.output_path, error))
       return fail(s, RF::Status::FILE_NOT_WRITABLE, not_writable("output '" + s.output_path + "': " + error));
+    if(!o.texture.empty()) {
+      s.texture = texture_files_for(s.output_path, o.texture);
+      for(const std::string& p : {s.texture.material_path, s.texture.image_path})
+        if(same_file(p, input) || same_file(p, s.report_path))
+          return fail(s, RF::Status::FILE_NOT_WRITABLE, not_writable("the texture file '" + p + "' would overwrite the " +
+                                                                     (same_file(p, input) ? "input" : "report")));
+    }
+    if(!o.svg.empty()) {
+      if(same_file(o.svg, input) || same_file(o.svg, s.report_path) || same_file(o.svg, s.output_path))
+        return fail(s, RF::Status::FILE_NOT_WRITABLE, not_writable("the SVG '" + o.svg + "' would overwrite the input, the report or the OBJ"));
+      if(!make_parent_directories(o.svg, error))
+        return fail(s, RF::Status::FILE_NOT_WRITABLE, not_writable("SVG '" + o.svg + "': " + error));
+    }
   }
 
   // read (and, with --repair, merge duplicate points)
@@ -526,12 +553,17 @@ int run_disk(Disk_run& s)
   const std::string header = std::string("ricci_flow ") + program_version() + ": flat conformal map (vertex-scaling Ricci flow, " +
                              o.solver + ")\ninput: " + input;
   RF::Status ws;
-  const bool low = pr.input_corner_uv_low.size() == pr.input_corner_uv.size(); // --precision quad: the second doubles
+  // --texture: the map moved and scaled into the unit square (a similarity), so that the texture
+  // covers it once; the report gives the similarity (without the binary128 low parts)
+  const std::vector<std::array<double, 2> > corner_uv =
+    o.texture.empty() ? pr.input_corner_uv : unit_square_uv(pr.input_corner_uv, &s.uv_scale, &s.uv_offset);
+  const bool low = o.texture.empty() && pr.input_corner_uv_low.size() == pr.input_corner_uv.size(); // --precision quad: the second doubles
+  const RF::IO::Obj_material* material = o.texture.empty() ? nullptr : &s.texture.material;
   if(pr.layout.per_vertex) {
     std::vector<std::array<double, 2> > soup_uv(s.in.soup.points.size(), std::array<double, 2>{{0.0, 0.0}});
     std::vector<std::array<double, 2> > soup_uv_low(low ? s.in.soup.points.size() : 0, std::array<double, 2>{{0.0, 0.0}});
     for(Index c = 0; c < Index(itr.number_of_halfedges()); ++c) {
-      soup_uv[itr.input_vertex(itr.origin(c))] = pr.input_corner_uv[c];
+      soup_uv[itr.input_vertex(itr.origin(c))] = corner_uv[c];
       if(low) soup_uv_low[itr.input_vertex(itr.origin(c))] = pr.input_corner_uv_low[c];
     }
     std::vector<std::array<double, 2> > vertex_uv(out.points.size()), vertex_uv_low(low ? out.points.size() : 0);
@@ -540,7 +572,7 @@ int run_disk(Disk_run& s)
       if(low) vertex_uv_low[i] = soup_uv_low[s.in.soup_vertex_of(i)];
     }
     ws = write_atomically(s.output_path, [&](const std::string& path) {
-      return RF::IO::write_textured_obj(path, out.points, triangles, vertex_uv, header, low ? &vertex_uv_low : nullptr);
+      return RF::IO::write_textured_obj(path, out.points, triangles, vertex_uv, header, low ? &vertex_uv_low : nullptr, material);
     });
   } else {
     std::vector<std::array<std::size_t, 3> > uv_index(out.polygons.size());
@@ -548,14 +580,42 @@ int run_disk(Disk_run& s)
       for(int k = 0; k < 3; ++k) uv_index[itr.input_face(f)][std::size_t(k)] = std::size_t(3 * f + Index(k));
     // intrinsic corner 3f+k is corner k of input face input_face(f)
     ws = write_atomically(s.output_path, [&](const std::string& path) {
-      return RF::IO::write_textured_obj(path, out.points, triangles, pr.input_corner_uv, uv_index, header,
-                                        low ? &pr.input_corner_uv_low : nullptr);
+      return RF::IO::write_textured_obj(path, out.points, triangles, corner_uv, uv_index, header,
+                                        low ? &pr.input_corner_uv_low : nullptr, material);
     });
   }
   if(ws != RF::Status::OK)
     return fail(s, ws, std::string(RF::status_message(ws)) + " (" + s.output_path + ")");
   s.output_written = true;
   if(!s.quiet) std::printf("wrote %s\n", s.output_path.c_str());
+  auto remove_outputs = [&s, &o]() {
+    std::remove(s.output_path.c_str());
+    s.output_written = false;
+    if(s.texture_written) { std::remove(s.texture.image_path.c_str()); std::remove(s.texture.material_path.c_str()); }
+    s.texture_written = false;
+    if(s.svg_written) std::remove(o.svg.c_str());
+    s.svg_written = false;
+  };
+  if(!o.texture.empty()) {
+    const RF::Image image = o.texture == "ibfv" ? curvature_flow_image(itr, corner_uv, pr.u) : checker_image();
+    std::string which;
+    const RF::Status ts = write_texture(s.texture, image, header.substr(0, header.find('\n')), which);
+    if(ts != RF::Status::OK) {
+      remove_outputs();
+      return fail(s, ts, std::string(RF::status_message(ts)) + " (" + which + ")");
+    }
+    s.texture_written = true;
+    if(!s.quiet) std::printf("wrote %s\nwrote %s\n", s.texture.material_path.c_str(), s.texture.image_path.c_str());
+  }
+  if(!o.svg.empty()) {
+    const RF::Status vs = write_layout_svg_file(o.svg, itr, pr.input_corner_uv, o.boundary == "circle", "ricci_flow disk " + input);
+    if(vs != RF::Status::OK) {
+      remove_outputs();
+      return fail(s, vs, std::string(RF::status_message(vs)) + " (" + o.svg + ")");
+    }
+    s.svg_written = true;
+    if(!s.quiet) std::printf("wrote %s\n", o.svg.c_str());
+  }
   if(o.subdivision) {
     const std::string stem = ends_with(lower(s.output_path), ".obj") ? s.output_path.substr(0, s.output_path.size() - 4) : s.output_path;
     const std::string path = stem + "_subdivision.obj";
@@ -564,8 +624,7 @@ int run_disk(Disk_run& s)
                                         header + "\ncommon subdivision of the input and the intrinsic triangulation");
     });
     if(ss != RF::Status::OK) {
-      std::remove(s.output_path.c_str());
-      s.output_written = false;
+      remove_outputs();
       return fail(s, ss, std::string(RF::status_message(ss)) + " (" + path + ")");
     }
     s.subdivision_path = path;
@@ -575,7 +634,7 @@ int run_disk(Disk_run& s)
   s.message = RF::status_message(RF::Status::OK);
   if(!write_report(s)) {
     // a run without its report is a failed run: do not leave a result that looks like a success
-    std::remove(s.output_path.c_str());
+    remove_outputs();
     if(!s.subdivision_path.empty()) std::remove(s.subdivision_path.c_str());
     return 1;
   }
@@ -591,7 +650,7 @@ public:
   const char* name() const override { return "disk"; }
   const char* summary() const override { return "flat conformal map of a topological disk (vertex-scaling Ricci flow)"; }
 
-  void add_options(CLI::App& app, bool /*for_batch*/) override
+  void add_options(CLI::App& app, bool for_batch) override
   {
     Disk_options& o = options_;
     app.footer(std::string(disk_description) + "\n\n" + disk_footer);
@@ -683,6 +742,19 @@ public:
                  "also write the common subdivision of the input and the flipped\n"
                  "intrinsic triangulation, <OUT stem>_subdivision.obj (positions on the\n"
                  "input surface, texture coordinates in the intrinsic layout)");
+    app.add_option("--texture", o.texture,
+                   "also write a texture beside OUT.obj: <OUT stem>.mtl and <OUT stem>_KIND.png,\n"
+                   "which the OBJ names (mtllib, usemtl), so that a viewer shows it. checker:\n"
+                   "a 16 x 16 checkerboard (a conformal map keeps its squares square); ibfv:\n"
+                   "the curvature flow of the map (streaks along grad u, van Wijk's image\n"
+                   "based flow visualization), red where curvature comes from, blue where\n"
+                   "it goes. The vt are then the map moved and scaled into the unit square\n"
+                   "(the report's uv_scale and uv_offset: vt = uv_scale * map + uv_offset)")
+      ->check(CLI::IsMember({"checker", "ibfv"}))->type_name("checker|ibfv");
+    if(!for_batch) // one FILE for every mesh of a batch would be overwritten
+      app.add_option("--svg", o.svg,
+                     "also write the layout (the map's triangles; with --boundary circle the\n"
+                     "unit circle) as an SVG drawing")->type_name("FILE");
     app.add_flag("--repair", o.repair,
                  "merge points with equal coordinates (a mesh split at texture seams is\n"
                  "one surface; the OBJ keeps the file's vertices, copies of a point get\n"

@@ -27,15 +27,26 @@ namespace Ricci_flow {
 
 /*!
 \ingroup PkgRicciFlowRef
+The similarity z -> scale z + offset that `checkerboard_uv()` applied after its shear (so the
+layout is (t - offset) / scale, then unsheared).
+*/
+struct Uv_similarity
+{
+  double scale = 1;                                  ///< the uniform scale
+  std::array<double, 2> offset = {{0.0, 0.0}};       ///< the translation after the scale
+};
+
+/*!
+\ingroup PkgRicciFlowRef
 returns texture coordinates from the layout `uv` (any number of points, for example one per
 corner): the points are first skewed by the shear (u, v) -> (u + shear v, v), which is conformal
 only for `shear` = 0 (figure 7's skewed fundamental domain: its squares become parallelograms),
 then moved and scaled uniformly so that their bounding box is centred in the unit square with its
-longer side of length `fill` (so a conformal layout stays conformal). Non-finite points map to
-(0, 0).
+longer side of length `fill` (so a conformal layout stays conformal); `similarity`, if given,
+receives that move and scale. Non-finite points map to (0, 0).
 */
 inline std::vector<std::array<double, 2> > checkerboard_uv(const std::vector<std::array<double, 2> >& uv, double shear = 0,
-                                                           double fill = 1)
+                                                           double fill = 1, Uv_similarity* similarity = nullptr)
 {
   std::vector<std::array<double, 2> > t(uv.size(), std::array<double, 2>{{0.0, 0.0}});
   double lo[2] = {0, 0}, hi[2] = {0, 0};
@@ -50,6 +61,10 @@ inline std::vector<std::array<double, 2> > checkerboard_uv(const std::vector<std
   }
   const double side = (std::max)(hi[0] - lo[0], hi[1] - lo[1]);
   const double s = side > 0 ? fill / side : 1;
+  if(similarity != nullptr) {
+    similarity->scale = s;
+    for(int k = 0; k < 2; ++k) similarity->offset[std::size_t(k)] = 0.5 - s * 0.5 * (lo[k] + hi[k]);
+  }
   for(std::size_t i = 0; i < uv.size(); ++i) {
     if(!std::isfinite(uv[i][0]) || !std::isfinite(uv[i][1])) continue;
     for(int k = 0; k < 2; ++k) t[i][std::size_t(k)] = 0.5 + s * (t[i][std::size_t(k)] - 0.5 * (lo[k] + hi[k]));

@@ -21,6 +21,7 @@
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -48,6 +49,9 @@ struct Glb_mesh
   std::vector<std::vector<Rgb8> > frame_colors;               ///< per frame, per vertex; empty: the colours do not change
   double seconds_per_frame = 0.5;                             ///< the animation's time step
   std::vector<unsigned char> texture_png;                     ///< an encoded PNG (`encode_png()`), the base colour texture over `uvs`; empty: none
+  /// polylines drawn with the mesh (equipotential and gradient lines on the surface), each with
+  /// its colour: a second node whose mesh is one primitive of `LINES`; not animated
+  std::vector<std::pair<std::vector<std::array<double, 3> >, Rgb8> > polylines;
 };
 
 /// \cond SKIP_IN_MANUAL
@@ -219,12 +223,29 @@ inline Status encode_glb(const Glb_mesh& mesh, std::vector<unsigned char>& out)
     for(std::size_t k = 1; k < frames; ++k) f[k * (frames - 1) + (k - 1)] = 1.f;
     weights = b.add_floats(f, 1, "SCALAR", false, 0);
   }
+  int line_position = -1, line_color = -1;
+  {
+    std::vector<float> lp, lc;
+    for(const auto& pl : mesh.polylines)
+      for(std::size_t i = 0; i + 1 < pl.first.size(); ++i)
+        for(std::size_t e = i; e <= i + 1; ++e) {
+          for(int c = 0; c < 3; ++c) { lp.push_back(float(pl.first[e][std::size_t(c)])); lc.push_back(internal::srgb_to_linear(pl.second[std::size_t(c)])); }
+        }
+    if(!lp.empty()) {
+      line_position = b.add_floats(lp, 3, "VEC3", true, 34962);
+      line_color = b.add_floats(lc, 3, "VEC3", false, 34962);
+    }
+  }
   int image_view = -1;
   if(!mesh.texture_png.empty()) image_view = b.add_view(mesh.texture_png.data(), mesh.texture_png.size(), 0);
   while(b.bin.size() % 4 != 0) b.bin.push_back(0);
 
-  std::string j = "{\"asset\":{\"version\":\"2.0\",\"generator\":\"CGAL Ricci_flow\"},\"scene\":0,\"scenes\":[{\"nodes\":[0]}],";
-  j += "\"nodes\":[{\"mesh\":0,\"name\":" + B::quoted(mesh.name) + "}],";
+  const bool lines = line_position >= 0;
+  std::string j = "{\"asset\":{\"version\":\"2.0\",\"generator\":\"CGAL Ricci_flow\"},\"scene\":0,\"scenes\":[{\"nodes\":[0";
+  j += lines ? ",1]}]," : "]}],";
+  j += "\"nodes\":[{\"mesh\":0,\"name\":" + B::quoted(mesh.name) + "}";
+  if(lines) j += ",{\"mesh\":1,\"name\":\"lines\"}";
+  j += "],";
   j += "\"meshes\":[{\"name\":" + B::quoted(mesh.name) + ",\"primitives\":[{\"attributes\":{\"POSITION\":" + std::to_string(position);
   if(texcoord >= 0) j += ",\"TEXCOORD_0\":" + std::to_string(texcoord);
   if(color >= 0) j += ",\"COLOR_0\":" + std::to_string(color);
@@ -236,11 +257,17 @@ inline Status encode_glb(const Glb_mesh& mesh, std::vector<unsigned char>& out)
     for(std::size_t k = 1; k < frames; ++k) j += k > 1 ? ",0" : "0";
     j += "]";
   }
-  j += "}],";
+  j += "}";
+  if(lines)
+    j += ",{\"name\":\"lines\",\"primitives\":[{\"attributes\":{\"POSITION\":" + std::to_string(line_position) +
+         ",\"COLOR_0\":" + std::to_string(line_color) + "},\"material\":1,\"mode\":1}]}";
+  j += "],";
   j += "\"materials\":[{\"name\":\"surface\",\"doubleSided\":true,\"pbrMetallicRoughness\":{\"baseColorFactor\":[1,1,1,1],"
        "\"metallicFactor\":0,\"roughnessFactor\":0.8";
   if(image_view >= 0) j += ",\"baseColorTexture\":{\"index\":0}";
-  j += "}}],";
+  j += "}}";
+  if(lines) j += ",{\"name\":\"lines\",\"pbrMetallicRoughness\":{\"baseColorFactor\":[1,1,1,1],\"metallicFactor\":0,\"roughnessFactor\":1}}";
+  j += "],";
   if(image_view >= 0)
     j += "\"samplers\":[{\"magFilter\":9729,\"minFilter\":9729,\"wrapS\":33071,\"wrapT\":33071}],"
          "\"textures\":[{\"sampler\":0,\"source\":0}],"
