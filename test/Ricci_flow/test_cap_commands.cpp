@@ -27,6 +27,11 @@
 // doc/Ricci_flow/schema/{cap,deform}.schema.json at the end (include/report_checks.h); the schema
 // decides types and presence, the checks here values and meanings.
 //
+// - the texture coordinates (the flat conformal map for `cap`, frame 0's layout for `deform`) are
+//   conformal on the surface (most edges) and fill the unit square; `--texture checker`: the OBJ
+//   names the MTL, which names the PNG, which decodes and is not blank; `deform --glb`: a glTF 2.0
+//   binary with morph targets, an animation and the texture, which passes the Khronos validator
+//   (a visible skip where node or the npm gltf-validator is absent; include/visual_checks.h).
 // - (corpus) bff_hemisphere.obj, a convex metric with a strictly convex boundary: its cap keeps
 //   every edge length; cgal_lion-head.off with --flow (EPS 0.05): CAP_OVERHANGS.
 //
@@ -36,6 +41,7 @@
 #include "program_runner.h"
 #include "report_checks.h"
 #include "ricci_flow_test.h"
+#include "visual_checks.h"
 
 #include <algorithm>
 #include <array>
@@ -311,6 +317,10 @@ void test_usage()
     {{"cap", "--help"}, 0, "--flow"},
     {{"deform", "-h"}, 0, "--frames"},
     {{"deform", "--help"}, 0, "--epsilon"},
+    {{"cap", nef, "--texture", "ibfv"}, 2, "--texture"},
+    {{"deform", nef, "--texture", "stripes"}, 2, "--texture"},
+    {{"cap", "--help"}, 0, "--texture"},
+    {{"deform", "--help"}, 0, "--glb"},
   };
   for(const Case& c : cases) {
     const Run r = run(c.args);
@@ -527,6 +537,144 @@ void test_deform(const std::string& eps)
   RF_CHECK_MSG(meshes[1].points[top][2] > 0, context + ": frame 1 is flat");
 }
 
+/// the texture coordinates of `m` as a mesh in the plane z = 0 (its faces)
+Mesh uv_mesh(const Mesh& m)
+{
+  Mesh t;
+  t.parsed = m.parsed && m.uvs.size() == m.points.size();
+  t.faces = m.faces;
+  for(const P2& p : m.uvs) t.points.push_back(P3{{p[0], p[1], 0.0}});
+  return t;
+}
+
+/// the texture coordinates: in the unit square, and a conformal map of the surface `out` on the
+/// edges that no flip touched (`fraction` at least of them)
+void check_conformal_uvs(const Mesh& out, const std::string& context, double fraction = 0.6)
+{
+  RF_CHECK_MSG(out.uvs.size() == out.points.size(), context + ": one texture coordinate per vertex");
+  if(out.uvs.size() != out.points.size()) return;
+  double lo = 1e300, hi = -1e300;
+  for(const P2& p : out.uvs) for(double x : p) { lo = (std::min)(lo, x); hi = (std::max)(hi, x); }
+  RF_CHECK_MSG(lo >= 0 && hi <= 1 && hi - lo > 0.9, context + ": the texture coordinates fill the unit square (" +
+                                                    std::to_string(lo) + ", " + std::to_string(hi) + ")");
+  const double f = conformal_edge_fraction(out, uv_mesh(out), 1e-7);
+  RF_CHECK_MSG(f >= fraction, context + ": the texture coordinates are conformal on only " + std::to_string(f) + " of the edges");
+  std::printf("%s: the texture coordinates are conformal on %.3f of the edges\n", context.c_str(), f);
+}
+
+/// `cap --texture checker`: the OBJ names OUT.mtl, which names the checkerboard PNG beside it;
+/// the PNG decodes and is not blank; the texture coordinates are a conformal map of the cap in the
+/// unit square; with the free boundary of that map, the boundary edges keep their length ratios
+void test_cap_texture()
+{
+  const std::string path = data_dir + "/paraboloid_cap.off";
+  const std::string context = "cap --texture checker";
+  const Mesh in = read_off(path);
+  if(!in.parsed) { RF_CHECK_MSG(in.parsed, "cannot read " + path); return; }
+  const Run r = run({"cap", path, "-o", "texture/cap.obj", "--texture", "checker"});
+  RF_CHECK_MSG(r.exited && r.code == 0, context + ": " + describe(r));
+  bool ok = false;
+  const Json rep = load_report(tmp("texture/cap_report.json"), context, ok);
+  if(!ok) return;
+  RF_CHECK_MSG(str_of(rep, "status") == "OK", context + ": " + str_of(rep, "status"));
+  RF_CHECK(str_of(rep, "texture") == "checker" && report_checks::is_true(rep, "texture_coordinates"));
+  RF_CHECK_MSG(str_of(rep, "material") == "texture/cap.mtl" && str_of(rep, "texture_image") == "texture/cap_checker.png",
+               context + ": the report names the MTL and the PNG beside the OBJ: " + str_of(rep, "material") + ", " +
+               str_of(rep, "texture_image"));
+  RF_CHECK_MSG(r.out.find("wrote texture/cap.mtl") != std::string::npos && r.out.find("wrote texture/cap_checker.png") != std::string::npos,
+               context + ": the 'wrote' lines name the texture files: " + r.out);
+  const std::string image = visual_checks::check_obj_material(tmp("texture/cap.obj"), tmp("texture/cap.mtl"), "checker", context);
+  RF_CHECK_MSG(image == tmp("texture/cap_checker.png"), context + ": the MTL names " + image);
+  CGAL::Ricci_flow::Image im;
+  if(!image.empty()) visual_checks::check_png(image, context, im);
+  const Mesh out = read_obj(tmp("texture/cap.obj"));
+  if(!same_connectivity(in, out, context)) return;
+  RF_CHECK_MSG(out.mtllib == "cap.mtl" && out.usemtl == "checker", context + ": mtllib " + out.mtllib + ", usemtl " + out.usemtl);
+  check_cap_shape(in, out, context);
+  check_conformal_uvs(out, context);
+  // the free boundary (u = 0 there): every boundary edge of the map is its input length times
+  // one scale
+  double lo = 1e300, hi = 0;
+  for(const auto& e : edge_faces(in.faces))
+    if(e.second == 1) {
+      const std::size_t a = e.first.first, b = e.first.second;
+      const double ratio = std::hypot(out.uvs[a][0] - out.uvs[b][0], out.uvs[a][1] - out.uvs[b][1]) / dist(in.points[a], in.points[b]);
+      lo = (std::min)(lo, ratio);
+      hi = (std::max)(hi, ratio);
+    }
+  RF_CHECK_MSG(hi > 0 && hi - lo <= 1e-8 * hi, context + ": the boundary edges of the map are not one scale of the input's: " +
+                                               std::to_string(lo) + " to " + std::to_string(hi));
+  // without --texture: the same texture coordinates, no material, no texture files
+  const Run plain = run({"cap", path, "-o", "texture/plain.obj", "--quiet"});
+  RF_CHECK_MSG(plain.exited && plain.code == 0, "cap without --texture: " + describe(plain));
+  const Mesh p = read_obj(tmp("texture/plain.obj"));
+  RF_CHECK_MSG(p.parsed && p.uvs == out.uvs && p.mtllib.empty() && p.usemtl.empty(),
+               "cap without --texture: the same texture coordinates and no material");
+  RF_CHECK(!exists(tmp("texture/plain.mtl")) && !exists(tmp("texture/plain_checker.png")));
+  const Json pr = load_report(tmp("texture/plain_report.json"), "cap without --texture", ok);
+  if(ok) RF_CHECK(is_null(pr, "texture") && is_null(pr, "texture_image") && is_null(pr, "material"));
+}
+
+/// `deform --texture checker --glb FILE`: every frame names DIR/texture.mtl and carries the same
+/// texture coordinates, frame 0's flat layout moved and scaled into the unit square (a similarity
+/// of frame 0), conformal on every frame; the checkerboard PNG decodes and is not blank; the .glb
+/// is a glTF 2.0 binary with the animation and passes the Khronos validator
+void test_deform_texture_glb()
+{
+  const std::string path = data_dir + "/nefertiti.off";
+  const std::string context = "deform --texture checker --glb";
+  const Mesh in = read_off(path);
+  if(!in.parsed) { RF_CHECK_MSG(in.parsed, "cannot read " + path); return; }
+  const std::size_t frames = 4;
+  const Run r = run({"deform", path, "--frames", std::to_string(frames), "--epsilon", "0.2", "-o", "deform_glb",
+                     "--texture", "checker", "--glb", "deform_glb/deformation.glb"});
+  RF_CHECK_MSG(r.exited && r.code == 0, context + ": " + describe(r));
+  bool ok = false;
+  const Json rep = load_report(tmp("deform_glb/REPORT.json"), context, ok, "deform");
+  if(!ok) return;
+  RF_CHECK_MSG(str_of(rep, "status") == "OK", context + ": " + str_of(rep, "status") + " " + str_of(rep, "message"));
+  RF_CHECK(str_of(rep, "texture") == "checker" && report_checks::is_true(rep, "texture_coordinates"));
+  RF_CHECK_MSG(str_of(rep, "material") == "deform_glb/texture.mtl" && str_of(rep, "texture_image") == "deform_glb/texture_checker.png" &&
+               str_of(rep, "glb") == "deform_glb/deformation.glb", context + ": the report names the texture files and the .glb");
+  RF_CHECK_MSG(r.out.find("wrote deform_glb/deformation.glb") != std::string::npos, context + ": a 'wrote' line for the .glb");
+  std::vector<Mesh> meshes;
+  for(std::size_t i = 0; i < frames; ++i) {
+    char name[64];
+    std::snprintf(name, sizeof(name), "deform_glb/frame_%04zu.obj", i);
+    const std::string image = visual_checks::check_obj_material(tmp(name), tmp("deform_glb/texture.mtl"), "checker", context);
+    RF_CHECK_MSG(image == tmp("deform_glb/texture_checker.png"), context + ": frame " + std::to_string(i) + " names " + image);
+    meshes.push_back(read_obj(tmp(name)));
+    if(!same_connectivity(in, meshes.back(), context + " " + name)) return;
+    RF_CHECK_MSG(meshes.back().uvs == meshes.front().uvs, context + ": frame " + std::to_string(i) + " has other texture coordinates");
+    check_conformal_uvs(meshes.back(), context + " frame " + std::to_string(i));
+  }
+  CGAL::Ricci_flow::Image im;
+  visual_checks::check_png(tmp("deform_glb/texture_checker.png"), context, im);
+  // frame 0 is flat: its texture coordinates are a similarity of its (x, y)
+  const Mesh& f0 = meshes.front();
+  double lo = 1e300, hi = 0;
+  for(const auto& e : edge_faces(in.faces)) {
+    const std::size_t a = e.first.first, b = e.first.second;
+    const double ratio = std::hypot(f0.uvs[a][0] - f0.uvs[b][0], f0.uvs[a][1] - f0.uvs[b][1]) / dist(f0.points[a], f0.points[b]);
+    lo = (std::min)(lo, ratio);
+    hi = (std::max)(hi, ratio);
+  }
+  RF_CHECK_MSG(hi > 0 && hi - lo <= 1e-9 * hi, context + ": frame 0's texture coordinates are not a similarity of its layout");
+  // the .glb: header (magic, version 2, the length), a JSON chunk with the morph targets and the
+  // animation, then the validator
+  const std::string glb = report_checks::read_all(tmp("deform_glb/deformation.glb"));
+  const unsigned char* u = reinterpret_cast<const unsigned char*>(glb.data());
+  auto word = [&](std::size_t at) { return std::size_t(u[at]) | std::size_t(u[at + 1]) << 8 | std::size_t(u[at + 2]) << 16 | std::size_t(u[at + 3]) << 24; };
+  RF_CHECK_MSG(glb.size() > 28 && glb.compare(0, 4, "glTF") == 0 && word(4) == 2 && word(8) == glb.size(), context + ": not a glTF 2.0 binary");
+  if(glb.size() > 28) {
+    const std::string json = glb.substr(20, (std::min)(word(12), glb.size() - 20));
+    RF_CHECK_MSG(json.find("\"targets\"") != std::string::npos && json.find("\"animations\"") != std::string::npos &&
+                 json.find("\"TEXCOORD_0\"") != std::string::npos && json.find("\"image/png\"") != std::string::npos,
+                 context + ": the .glb has no morph targets, animation or texture");
+  }
+  visual_checks::check_glb({tmp("deform_glb/deformation.glb")}, context);
+}
+
 /// `v` and `f` lines of an OBJ (texture and normal indices dropped), for the corpus inputs
 Mesh read_obj_input(const std::string& path)
 {
@@ -620,6 +768,8 @@ int main(int argc, char** argv)
     Section{"overhanging cap", [] { test_overhanging_cap(); }},
     Section{"nefertiti flow", [] { test_nefertiti_flow("0.2"); }},
     Section{"deform", [] { test_deform("0.2"); }},
+    Section{"cap texture", [] { test_cap_texture(); }},
+    Section{"deform texture and glb", [] { test_deform_texture_glb(); }},
     Section{"corpus caps", [] { test_corpus_caps(); }, ricci_flow_test::Needs::CORPUS},
   }, [] { report_checks::validate_recorded_reports(); });
   if(code != 1) {

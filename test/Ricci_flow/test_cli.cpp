@@ -15,8 +15,11 @@
 // precision, `batch` (folders, list files, missing and broken meshes, duplicate names, shards
 // and --merge, GNU parallel, Slurm array variables, --timeout, batch cap and batch deform),
 // SIGINT and SIGTERM (INTERRUPTED, no partial output), determinism and that the input file is
-// never modified; on the shared corpus (../shared/meshes): the robustness meshes (free boundary
-// and Riemann map, with and without --repair, under --max-seconds 10) and a disk that needs flips.
+// never modified; the pictures (`--texture checker|ibfv`, `--svg`: the OBJ names the MTL, which
+// names the PNG; the PNG decodes and is not blank; the SVG is well-formed XML; the texture
+// coordinates are the map moved by the report's similarity, include/visual_checks.h); on the
+// shared corpus (../shared/meshes): the robustness meshes (free boundary and Riemann map, with
+// and without --repair, under --max-seconds 10) and a disk that needs flips.
 //
 // Every report a run writes is recorded with its command and validated against
 // doc/Ricci_flow/schema/ at the end, in one call of scripts/validate_reports.py
@@ -31,6 +34,7 @@
 #include "program_runner.h"
 #include "report_checks.h"
 #include "ricci_flow_test.h"
+#include "visual_checks.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
@@ -529,6 +533,14 @@ void test_usage_errors()
     {{"batch", "disk", nefertiti, "-o", "out", "--shard", "x"}, "--shard", "batch disk"},
     {{"batch", "disk", nefertiti, "-o", "out", "--shard", "1/0"}, "--shard", "batch disk"},
     {{"batch", "--merge", "a", "b"}, "-o", "batch"},
+    {{"disk", nefertiti, "--texture", "stripes"}, "--texture", "disk"},
+    {{"disk", nefertiti, "--texture"}, "--texture", "disk"},
+    {{"disk", nefertiti, "--svg"}, "--svg", "disk"},
+    {{"cap", nefertiti, "--texture", "ibfv"}, "--texture", "cap"},
+    {{"deform", nefertiti, "--glb"}, "--glb", "deform"},
+    // one FILE for every mesh of a batch: not an option of batch
+    {{"batch", "disk", nefertiti, "-o", "out", "--svg", "a.svg"}, "--svg", "batch disk"},
+    {{"batch", "deform", nefertiti, "-o", "out", "--glb", "a.glb"}, "--glb", "batch deform"},
   };
   for(const Bad& b : bad) {
     const Run r = run_in(usage_dir, b.args);
@@ -650,6 +662,81 @@ void test_success(const Mesh& nef)
     const std::string ta = read_bytes(tmp("det/a.obj")), tb = read_bytes(tmp("det/b.obj"));
     RF_CHECK_MSG(!ta.empty() && ta == tb, "two " + solver + " runs give different OBJ files");
   }
+}
+
+/// `disk --texture checker|ibfv --svg FILE`: the OBJ names <OUT stem>.mtl, which names the PNG
+/// beside it; the PNG decodes and is not blank; the texture coordinates are the map of a run
+/// without --texture moved by the report's similarity (uv_scale, uv_offset) into the unit square,
+/// and, that similarity undone, still the flat conformal map with the free boundary; the SVG is
+/// well-formed XML with at least one element per face (the layout's triangles)
+void test_pictures(const Mesh& nef)
+{
+  const Run plain = run({"disk", nefertiti, "-o", tmp("pictures/plain.obj"), "--quiet"});
+  RF_CHECK_MSG(plain.exited && plain.code == 0, "disk without --texture: " + describe(plain));
+  const Obj base = read_obj(tmp("pictures/plain.obj"));
+  RF_CHECK(base.parsed && base.mtllib.empty() && base.usemtl.empty());
+  for(const std::string kind : {"checker", "ibfv"}) {
+    const std::string ctx = "disk --texture " + kind;
+    const std::string obj = tmp("pictures/" + kind + ".obj"), svg = tmp("pictures/" + kind + "_layout.svg");
+    std::vector<std::string> args = {"disk", nefertiti, "-o", obj, "--texture", kind, "--svg", svg};
+    if(kind == "ibfv") { args.push_back("--boundary"); args.push_back("circle"); }
+    const Run r = run(args);
+    RF_CHECK_MSG(r.exited && r.code == 0, ctx + ": " + describe(r));
+    const std::string mtl = without_obj(obj) + ".mtl", png = without_obj(obj) + "_" + kind + ".png";
+    for(const std::string& f : {mtl, png, svg})
+      RF_CHECK_MSG(r.out.find("wrote " + f) != std::string::npos, ctx + ": no 'wrote " + f + "' line: " + r.out);
+    bool ok = false;
+    const Json j = load_report(without_obj(obj) + "_report.json", ok, ctx);
+    if(!ok) continue;
+    RF_CHECK_MSG(str_of(j, "status") == "OK", ctx + ": " + str_of(j, "status"));
+    RF_CHECK_MSG(str_of(j, "texture") == kind && str_of(j, "material") == mtl && str_of(j, "texture_image") == png &&
+                 str_of(j, "svg") == svg, ctx + ": the report names the texture, the MTL, the PNG and the SVG");
+    // the files: the OBJ names the MTL, the MTL the PNG; the PNG decodes and is not blank
+    const std::string image = visual_checks::check_obj_material(obj, mtl, kind, ctx);
+    RF_CHECK_MSG(image == png, ctx + ": the MTL names " + image + ", not " + png);
+    CGAL::Ricci_flow::Image im;
+    if(visual_checks::check_png(png, ctx, im)) {
+      RF_CHECK_MSG(im.width == 512 && im.height == 512, ctx + ": a 512 x 512 texture");
+      // the checkerboard has the colours of its two kinds of squares (and of the grid line along
+      // their sides); the flow texture is noise advected and blended (many grey levels under a
+      // colour ramp)
+      const std::size_t colours = visual_checks::distinct_colours(im);
+      if(kind == "checker") RF_CHECK_MSG(colours >= 2 && colours <= 3, ctx + ": " + std::to_string(colours) + " colours in a checkerboard");
+      else RF_CHECK_MSG(colours > 1000, ctx + ": only " + std::to_string(colours) + " colours in the flow texture");
+    }
+    visual_checks::check_svg(svg, ctx, nef.faces.size());
+    const Obj o = read_obj(obj);
+    RF_CHECK_MSG(o.parsed && o.mtllib == kind + ".mtl", ctx + ": mtllib " + o.mtllib);
+    RF_CHECK_MSG(o.usemtl == kind, ctx + ": usemtl " + o.usemtl);
+    if(!o.parsed || o.vt.size() != o.v.size()) { RF_CHECK_MSG(false, ctx + ": per-vertex texture coordinates"); continue; }
+    // in the unit square, filling it along one side
+    double lo = 1e300, hi = -1e300;
+    for(const P2& p : o.vt) for(double x : p) { lo = (std::min)(lo, x); hi = (std::max)(hi, x); }
+    RF_CHECK_MSG(lo >= -1e-12 && hi <= 1 + 1e-12 && hi - lo >= 1 - 1e-9, ctx + ": the texture coordinates span [" + num(lo) + ", " + num(hi) + "]");
+    const double scale = num_of(j, "uv_scale");
+    const Json& offset = member(j, "uv_offset");
+    RF_CHECK_MSG(scale > 0 && offset.is_array() && offset.size() == 2, ctx + ": uv_scale and uv_offset");
+    if(!(scale > 0) || !offset.is_array() || offset.size() != 2) continue;
+    const double ox = offset[0].get<double>(), oy = offset[1].get<double>();
+    // the similarity undone: the flat conformal map again
+    Obj undone = o;
+    for(P2& p : undone.vt) p = P2{{(p[0] - ox) / scale, (p[1] - oy) / scale}};
+    if(kind == "checker") {
+      double d = 0;
+      for(std::size_t i = 0; i < o.vt.size() && i < base.vt.size(); ++i)
+        d = (std::max)(d, dist2(o.vt[i], P2{{scale * base.vt[i][0] + ox, scale * base.vt[i][1] + oy}}));
+      RF_CHECK_MSG(base.vt.size() == o.vt.size() && d <= 1e-12, ctx + ": vt is not uv_scale * map + uv_offset (" + num(d) + ")");
+      check_obj_against(undone, nef, true, ctx + " (similarity undone)");
+    } else
+      check_obj_against(undone, nef, true, ctx + " (similarity undone)", 1e-9, 1e-7, false);
+  }
+  // without --texture and --svg: no material, the texture keys null
+  bool ok = false;
+  const Json j = load_report(tmp("pictures/plain_report.json"), ok, "disk without --texture");
+  if(ok)
+    RF_CHECK(is_null(j, "texture") && is_null(j, "material") && is_null(j, "texture_image") && is_null(j, "uv_scale") &&
+             is_null(j, "uv_offset") && is_null(j, "svg"));
+  RF_CHECK(list_directory(tmp("pictures")).size() == 2 + 2 * 5);
 }
 
 void test_output_locations()
@@ -2866,6 +2953,7 @@ int main(int argc, char** argv)
     Section{"version", [] { test_version(); }},
     Section{"successful runs", [&] { test_success(nef); }},
     Section{"output locations", [] { test_output_locations(); }},
+    Section{"pictures", [&] { test_pictures(nef); }},
     Section{"input statuses", [] { test_input_statuses(); }},
     Section{"flow failures", [&] { test_flow_failures(nef); }},
     Section{"not writable", [] { test_not_writable(); }},
