@@ -198,7 +198,8 @@ int run_cap(Cap_run& s)
                              (o.flow ? ", after a flow to the convex target of EPS = " + shortest(o.epsilon) : std::string()) +
                              "\ninput: " + input;
   // the texture coordinates: the flat conformal map of the input, conformal for the cap too
-  const std::vector<std::array<double, 2> > uvs = flat_map_uvs(itr, s.input.mesh);
+  const std::vector<std::array<double, 2> > uvs = flat_map_uvs(itr, s.input.mesh, progress.flow_callbacks("texture map "));
+  if(interrupt_requested()) return fail(s, RF::Status::INTERRUPTED, interrupt_message());
   s.texture_coordinates = !uvs.empty();
   if(!o.texture.empty() && uvs.empty())
     std::fprintf(stderr, "warning: the flat conformal map of the input failed: the OBJ has no texture coordinates and no texture\n");

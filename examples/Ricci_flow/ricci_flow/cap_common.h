@@ -186,12 +186,14 @@ inline std::vector<std::array<double, 2> > unit_square_vertex_uvs(const Itr& itr
 /// per vertex of the file, the flat conformal map of the disk `itr` (vertex-scaling flow with
 /// flips, free boundary: u = 0 on the boundary), moved and scaled into the unit square: texture
 /// coordinates that are conformal for every metric conformal to the input's (the caps of `cap
-/// --flow` and the frames of `deform`); unreferenced vertices get (0, 0). Empty if the map failed.
-inline std::vector<std::array<double, 2> > flat_map_uvs(const Itr& itr, const Mesh_input& in)
+/// --flow` and the frames of `deform`); unreferenced vertices get (0, 0). Empty if the map failed
+/// or `callbacks` stopped it.
+inline std::vector<std::array<double, 2> > flat_map_uvs(const Itr& itr, const Mesh_input& in,
+                                                        const RF::Flow_callbacks& callbacks = RF::Flow_callbacks())
 {
   RF::Flow_settings settings;
   settings.edge_flips = true;
-  const RF::Parameterization_result pr = RF::ricci_flow_parameterization(itr, RF::make_free_boundary_target(itr), settings);
+  const RF::Parameterization_result pr = RF::ricci_flow_parameterization(itr, RF::make_free_boundary_target(itr), settings, callbacks);
   if(!pr || pr.input_corner_uv.size() != itr.number_of_halfedges()) return std::vector<std::array<double, 2> >();
   std::vector<std::array<double, 3> > per_vertex(itr.number_of_vertices(), std::array<double, 3>{{0.0, 0.0, 0.0}});
   for(Index c = 0; c < Index(itr.number_of_halfedges()); ++c)
