@@ -188,6 +188,61 @@ std::string default_directory(const std::string& input)
   return std::string(default_output_directory()) + "/" + stem_of(input) + "_deform";
 }
 
+/// for --glb: every frame's positions and target curvature density, per file vertex
+struct Glb_frames
+{
+  std::vector<Point_list> points;
+  std::vector<std::vector<double> > density;
+
+  /// records a frame: `positions` and `target` (its target curvatures; null: none) per intrinsic
+  /// vertex; the density is k_v / area_v at the interior vertices (the boundary's geodesic
+  /// curvature is of another kind), 0 on the boundary
+  void add(const Itr& itr, const Mesh_input& mesh, const std::vector<double>& vertex_area, const Point_list& positions,
+           const std::vector<double>* target)
+  {
+    points.push_back(input_order(itr, mesh, positions));
+    Point_list d(itr.number_of_vertices(), std::array<double, 3>{{0.0, 0.0, 0.0}});
+    for(Index v = 0; v < Index(d.size()); ++v)
+      if(target != nullptr && vertex_area[v] > 0 && !itr.is_boundary_vertex(v)) d[v][0] = (*target)[v] / vertex_area[v];
+    std::vector<double> dv;
+    for(const auto& x : input_order(itr, mesh, d)) dv.push_back(x[0]);
+    density.push_back(dv);
+  }
+
+  /// the frames as morph targets of frame 0 with the checkerboard over `uvs` and the densities
+  /// as vertex colours, on one scale over the frames
+  Animation animation(const std::string& name, const Mesh_input& mesh, const Uv_list& uvs) const
+  {
+    double scale = 0;
+    for(const auto& fd : density)
+      for(double x : fd) scale = (std::max)(scale, std::abs(x));
+    Animation a;
+    a.name = name;
+    a.positions = points.front();
+    a.triangles = file_triangles(mesh);
+    a.uvs = uvs;
+    a.frame_positions = points;
+    for(const auto& fd : density) {
+      std::vector<RF::Rgb8> c(fd.size());
+      for(std::size_t i = 0; i < fd.size(); ++i) c[i] = RF::diverging_color(fd[i], scale);
+      a.frame_colors.push_back(c);
+    }
+    a.texture = checker_image();
+    return a;
+  }
+};
+
+/// --texture: the MTL and the PNG that every frame names; OK or the status, `error` its message
+RF::Status write_deform_texture(Deform_run& s, std::string& error)
+{
+  std::string which;
+  const RF::Status ts = write_texture(s.texture, checker_image(), "ricci_flow deform " + s.paths.input, which);
+  if(ts != RF::Status::OK) { error = not_writable(which); return ts; }
+  s.texture_written = true;
+  if(!s.quiet) std::printf("wrote %s\nwrote %s\n", s.texture.material_path.c_str(), s.texture.image_path.c_str());
+  return RF::Status::OK;
+}
+
 int run_deform(Deform_run& s)
 {
   const Deform_options& o = *s.options;
@@ -235,9 +290,7 @@ int run_deform(Deform_run& s)
   std::string write_error;
   // frame 0's flat layout as the texture coordinates of every frame (the frames are conformal to it)
   std::vector<std::array<double, 2> > uvs;
-  // for --glb: every frame's positions and curvature density (per file vertex)
-  std::vector<std::vector<std::array<double, 3> > > frame_points;
-  std::vector<std::vector<double> > frame_density;
+  Glb_frames glb_frames;
   const std::vector<double> vertex_area = RF::barycentric_vertex_areas(itr, itr.lengths());
   bool stopped = false;
   auto on_frame = [&](const RF::Deformation_frame& d) {
@@ -262,23 +315,10 @@ int run_deform(Deform_run& s)
     if(d.index == 0) {
       uvs = unit_square_vertex_uvs(itr, s.input.mesh, positions);
       s.texture_coordinates = true;
-      if(!o.texture.empty()) {
-        std::string which;
-        const RF::Status ts = write_texture(s.texture, checker_image(), "ricci_flow deform " + input, which);
-        if(ts != RF::Status::OK) { f.status = RF::status_name(ts); f.message = write_error = not_writable(which); return false; }
-        s.texture_written = true;
-        if(!s.quiet) std::printf("wrote %s\nwrote %s\n", s.texture.material_path.c_str(), s.texture.image_path.c_str());
-      }
+      const RF::Status ts = o.texture.empty() ? RF::Status::OK : write_deform_texture(s, write_error);
+      if(ts != RF::Status::OK) { f.status = RF::status_name(ts); f.message = write_error; return false; }
     }
-    if(!o.glb.empty()) {
-      frame_points.push_back(input_order(itr, s.input.mesh, positions));
-      std::vector<std::array<double, 3> > density(itr.number_of_vertices(), std::array<double, 3>{{0.0, 0.0, 0.0}});
-      for(Index v = 0; v < Index(density.size()); ++v)
-        density[v][0] = vertex_area[v] > 0 && d.target && !itr.is_boundary_vertex(v) ? (*d.target)[v] / vertex_area[v] : 0.0;
-      std::vector<double> dv;
-      for(const auto& x : input_order(itr, s.input.mesh, density)) dv.push_back(x[0]);
-      frame_density.push_back(dv);
-    }
+    if(!o.glb.empty()) glb_frames.add(itr, s.input.mesh, vertex_area, positions, d.target);
     const std::string path = s.directory + "/" + f.file;
     const std::string header = std::string("ricci_flow ") + program_version() + ": conformal deformation to a convex cap, frame " +
                                std::to_string(d.index) + " of " + std::to_string(o.frames) + ", t = " + shortest(f.t) +
@@ -324,26 +364,8 @@ int run_deform(Deform_run& s)
     }
     return fail(s, r.status, r.status == RF::Status::CAP_OVERHANGS ? r.message + "; a larger --epsilon gives flatter walls" : r.message);
   }
-  if(!o.glb.empty() && !frame_points.empty()) {
-    // the curvature density k(t)_v / area_v of every frame (interior only: the boundary's
-    // geodesic curvature is of another kind), coloured on one scale over the frames
-    double scale = 0;
-    for(const auto& fd : frame_density)
-      for(std::size_t i = 0; i < fd.size(); ++i)
-        scale = (std::max)(scale, std::abs(fd[i]));
-    Animation a;
-    a.name = stem_of(input) + " deform";
-    a.positions = frame_points.front();
-    a.triangles = file_triangles(s.input.mesh);
-    a.uvs = uvs;
-    a.frame_positions = frame_points;
-    for(const auto& fd : frame_density) {
-      std::vector<RF::Rgb8> c(fd.size());
-      for(std::size_t i = 0; i < fd.size(); ++i) c[i] = RF::diverging_color(fd[i], scale);
-      a.frame_colors.push_back(c);
-    }
-    a.texture = checker_image();
-    const RF::Status gs = write_animation_glb(o.glb, a);
+  if(!o.glb.empty() && !glb_frames.points.empty()) {
+    const RF::Status gs = write_animation_glb(o.glb, glb_frames.animation(stem_of(input) + " deform", s.input.mesh, uvs));
     if(gs != RF::Status::OK) return fail(s, gs, not_writable(o.glb));
     s.glb_written = true;
     if(!s.quiet) std::printf("wrote %s\n", o.glb.c_str());

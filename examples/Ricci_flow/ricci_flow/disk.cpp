@@ -374,6 +374,28 @@ bool boundary_loops_known(RF::Status st)
          st == RF::Status::ZERO_LENGTH_EDGE || st == RF::Status::DEGENERATE_TRIANGLE;
 }
 
+/// --texture and --svg: the texture of the map `corner_uv` (the map `pr` moved into the unit
+/// square) with its MTL, and the SVG of the layout; OK or the status, `which` the file
+RF::Status write_pictures(Disk_run& s, const RF::Intrinsic_triangulation& itr, const RF::Parameterization_result& pr,
+                          const Uv_list& corner_uv, const std::string& title, std::string& which)
+{
+  const Disk_options& o = *s.options;
+  if(!o.texture.empty()) {
+    const RF::Image image = o.texture == "ibfv" ? curvature_flow_image(itr, corner_uv, pr.u) : checker_image();
+    const RF::Status ts = write_texture(s.texture, image, title, which);
+    if(ts != RF::Status::OK) return ts;
+    s.texture_written = true;
+    if(!s.quiet) std::printf("wrote %s\nwrote %s\n", s.texture.material_path.c_str(), s.texture.image_path.c_str());
+  }
+  if(!o.svg.empty()) {
+    const RF::Status vs = write_layout_svg_file(o.svg, itr, pr.input_corner_uv, o.boundary == "circle", "ricci_flow disk " + s.paths.input);
+    if(vs != RF::Status::OK) { which = o.svg; return vs; }
+    s.svg_written = true;
+    if(!s.quiet) std::printf("wrote %s\n", o.svg.c_str());
+  }
+  return RF::Status::OK;
+}
+
 int run_disk(Disk_run& s)
 {
   const Disk_options& o = *s.options;
@@ -596,25 +618,11 @@ int run_disk(Disk_run& s)
     if(s.svg_written) std::remove(o.svg.c_str());
     s.svg_written = false;
   };
-  if(!o.texture.empty()) {
-    const RF::Image image = o.texture == "ibfv" ? curvature_flow_image(itr, corner_uv, pr.u) : checker_image();
-    std::string which;
-    const RF::Status ts = write_texture(s.texture, image, header.substr(0, header.find('\n')), which);
-    if(ts != RF::Status::OK) {
-      remove_outputs();
-      return fail(s, ts, std::string(RF::status_message(ts)) + " (" + which + ")");
-    }
-    s.texture_written = true;
-    if(!s.quiet) std::printf("wrote %s\nwrote %s\n", s.texture.material_path.c_str(), s.texture.image_path.c_str());
-  }
-  if(!o.svg.empty()) {
-    const RF::Status vs = write_layout_svg_file(o.svg, itr, pr.input_corner_uv, o.boundary == "circle", "ricci_flow disk " + input);
-    if(vs != RF::Status::OK) {
-      remove_outputs();
-      return fail(s, vs, std::string(RF::status_message(vs)) + " (" + o.svg + ")");
-    }
-    s.svg_written = true;
-    if(!s.quiet) std::printf("wrote %s\n", o.svg.c_str());
+  std::string which;
+  const RF::Status ps = write_pictures(s, itr, pr, corner_uv, header.substr(0, header.find('\n')), which);
+  if(ps != RF::Status::OK) {
+    remove_outputs();
+    return fail(s, ps, std::string(RF::status_message(ps)) + " (" + which + ")");
   }
   if(o.subdivision) {
     const std::string stem = ends_with(lower(s.output_path), ".obj") ? s.output_path.substr(0, s.output_path.size() - 4) : s.output_path;
