@@ -25,7 +25,9 @@ find_package(nlohmann_json 3.2 REQUIRED CONFIG)
 configure_file(${PROJECT_SOURCE_DIR}/cmake/ricci_flow_version.h.in ${PROJECT_BINARY_DIR}/generated/ricci_flow_version.h @ONLY)
 add_executable(ricci_flow
   ricci_flow/main.cpp ricci_flow/program.cpp ricci_flow/disk.cpp ricci_flow/cap.cpp ricci_flow/deform.cpp
-  ricci_flow/batch.cpp ricci_flow/visual_outputs.cpp)
+  ricci_flow/batch.cpp ricci_flow/visual_outputs.cpp ricci_flow/gallery.cpp)
+# the gallery finds the bundled meshes and node_modules/three of the source tree (or --data, --three)
+set_source_files_properties(ricci_flow/gallery.cpp PROPERTIES COMPILE_DEFINITIONS RICCI_FLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(ricci_flow PRIVATE ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(ricci_flow PRIVATE Ricci_flow_programs CLI11::CLI11 nlohmann_json::nlohmann_json)
 install(TARGETS ricci_flow RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

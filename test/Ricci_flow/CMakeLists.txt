@@ -78,6 +78,24 @@ if(TARGET ricci_flow)
   endforeach()
 endif()
 
+# The gallery in a real browser (browser/gallery_test.mjs): `ricci_flow gallery --quick` served from a
+# local HTTP server to headless Chromium (/usr/bin/chromium, driven by playwright-core from the
+# repository's node_modules, WebGL by SwiftShader): no console error, every 3D figure loads, no
+# screenshot blank. Label `browser` (CI runs it once); a visible skip (77) without node, Chromium or
+# node_modules. scripts/make_gallery_snapshots.sh writes the same screenshots to doc/Ricci_flow/fig/.
+if(TARGET ricci_flow)
+  find_program(RICCI_FLOW_NODE node)
+  if(RICCI_FLOW_NODE)
+    add_test(NAME browser_gallery
+             COMMAND ${RICCI_FLOW_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/gallery_test.mjs
+                     --program $<TARGET_FILE:ricci_flow> --source ${PROJECT_SOURCE_DIR}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  else()
+    add_test(NAME browser_gallery COMMAND sh -c "echo 'SKIP: node is not installed'; exit 77")
+  endif()
+  set_tests_properties(browser_gallery PROPERTIES SKIP_RETURN_CODE 77 LABELS "browser;program" TIMEOUT 180)
+endif()
+
 # The analysis behind the manual's limit on thin strips (scripts/analysis): standard-library Python,
 # a few seconds; it asserts the manual's figures and the counts test_flips compares with (and is
 # not registered where Python is absent). Labels `analysis` and `fast` (7 s and 1 s on two cores:

@@ -739,6 +739,71 @@ void test_pictures(const Mesh& nef)
   RF_CHECK(list_directory(tmp("pictures")).size() == 2 + 2 * 5);
 }
 
+/// `gallery --quick -o DIR`: progress per figure, the page's path printed last; every figure's
+/// files (the PNGs decode and are not blank, the SVGs are well-formed drawings, the .glb files pass
+/// the Khronos validator), the page names them (the 3D ones in viewers, three.js from the local
+/// copy, nothing from the network) and lists the figures of closed surfaces as not yet available;
+/// the deformation's report is the deform command's. The page in a browser: ctest -L browser.
+void test_gallery()
+{
+  const std::string dir = tmp("gallery/out");
+  const Run r = run({"gallery", "--quick", "-o", dir}, 300);
+  RF_CHECK_MSG(r.exited && r.code == 0, "gallery --quick: " + describe(r));
+  std::string out = r.out;
+  while(!out.empty() && out.back() == '\n') out.pop_back();
+  RF_CHECK_MSG(out.substr(out.find_last_of('\n') + 1) == dir + "/index.html", "gallery: the last line is not the page: " + out);
+  for(const char* f : {"4", "5, 9d", "8", "9a-b", "10-13"})
+    RF_CHECK_MSG(r.err.find(std::string(": ") + f + " (") != std::string::npos, std::string("gallery: no progress line of figure ") + f);
+  const std::vector<std::string> pngs = {"fig4/curvature_frames.png", "fig5/curvature_flow_texture.png", "fig10/frames/texture_checker.png"};
+  const std::vector<std::string> svgs = {"fig4/frame_00.svg", "fig4/frame_01.svg", "fig4/frame_02.svg", "fig4/frame_03.svg",
+                                         "fig8/potential_layout.svg", "fig9/conformal_lines_layout.svg"};
+  const std::vector<std::string> glbs = {"fig4/curvature_flow.glb", "fig5/curvature_flow_texture.glb", "fig8/potential_surface.glb",
+                                         "fig9/conformal_lines_surface.glb", "fig10/deformation.glb"};
+  const std::string page = read_bytes(dir + "/index.html");
+  RF_CHECK_MSG(!page.empty(), "gallery: no index.html");
+  for(const std::vector<std::string>* list : {&pngs, &svgs, &glbs})
+    for(const std::string& f : *list) {
+      RF_CHECK_MSG(exists(dir + "/" + f), "gallery: " + f + " is missing");
+      RF_CHECK_MSG(page.find("\"" + f + "\"") != std::string::npos, "gallery: the page does not name " + f);
+    }
+  for(const std::string& f : pngs) {
+    CGAL::Ricci_flow::Image im;
+    visual_checks::check_png(dir + "/" + f, "gallery " + f, im);
+  }
+  for(const std::string& f : svgs) visual_checks::check_svg(dir + "/" + f, "gallery " + f, 20);
+  std::vector<std::string> glb_paths;
+  for(const std::string& f : glbs) {
+    glb_paths.push_back(dir + "/" + f);
+    RF_CHECK_MSG(page.find("data-glb=\"" + f + "\"") != std::string::npos, "gallery: " + f + " is not in a viewer");
+  }
+  visual_checks::check_glb(glb_paths, "gallery");
+  // every figure made; the closed surfaces listed as not yet available
+  RF_CHECK_MSG(page.find("data-status=\"failed\"") == std::string::npos, "gallery: a figure failed");
+  const std::size_t not_yet = page.find("id=\"not-yet\"");
+  RF_CHECK_MSG(not_yet != std::string::npos, "gallery: no list of the figures not yet available");
+  for(const char* f : {"Figure 1:", "Figure 3:", "Figure 6:", "Figure 7:"})
+    RF_CHECK_MSG(not_yet != std::string::npos && page.find(f, not_yet) != std::string::npos, std::string("gallery: ") + f + " is not listed");
+  // three.js from the local copy, nothing from the network
+  RF_CHECK_MSG(page.find("src=\"http") == std::string::npos && page.find("href=\"http") == std::string::npos &&
+               page.find("\"https:") == std::string::npos && page.find("\"http:") == std::string::npos,
+               "gallery: the page loads something from the network");
+  if(exists(std::string(RICCI_FLOW_SOURCE_DIR) + "/node_modules/three/build/three.module.js")) {
+    RF_CHECK_MSG(page.find("\"three\": \"./vendor/three/build/three.module.js\"") != std::string::npos, "gallery: no import map to the local three.js");
+    for(const char* f : {"vendor/three/build/three.module.js", "vendor/three/build/three.core.js", "vendor/three/examples/jsm/loaders/GLTFLoader.js",
+                         "vendor/three/examples/jsm/controls/OrbitControls.js", "vendor/three/examples/jsm/utils/BufferGeometryUtils.js",
+                         "vendor/three/LICENSE", "viewer.js"})
+      RF_CHECK_MSG(exists(dir + "/" + f), std::string("gallery: ") + f + " is missing");
+  } else
+    ricci_flow_test::skip("gallery: the copy of three.js (node_modules/three is not installed: npm ci)");
+  // the deformation is `ricci_flow deform`'s, with its report
+  bool ok = false;
+  const Json j = load_report(dir + "/fig10/deform_report.json", ok, "gallery deform report", "deform");
+  if(ok) RF_CHECK_MSG(str_of(j, "status") == "OK" && num_of(j, "frames_written") == 5, "gallery: the deformation's report");
+  // a usage error without -o
+  const Run u = run({"gallery", "--quick"});
+  RF_CHECK_MSG(u.exited && u.code == 2, "gallery without -o: " + describe(u));
+}
+
 void test_output_locations()
 {
   // defaults: ricci_flow_output/<stem>.obj and <stem>_report.json in the working directory
@@ -2954,6 +3019,7 @@ int main(int argc, char** argv)
     Section{"successful runs", [&] { test_success(nef); }},
     Section{"output locations", [] { test_output_locations(); }},
     Section{"pictures", [&] { test_pictures(nef); }},
+    Section{"gallery", [] { test_gallery(); }},
     Section{"input statuses", [] { test_input_statuses(); }},
     Section{"flow failures", [&] { test_flow_failures(nef); }},
     Section{"not writable", [] { test_not_writable(); }},

@@ -9,6 +9,7 @@
 //   ricci_flow cap INPUT [options]        convex cap of a disk's metric         (cap.cpp)
 //   ricci_flow deform INPUT [options]     conformal deformation to a cap        (deform.cpp)
 //   ricci_flow batch COMMAND INPUT... -o OUTDIR [--shard K/N] [options]         (batch.cpp)
+//   ricci_flow gallery -o DIR [--corpus DIR] [--quick]  the paper's figures   (gallery.cpp)
 //   ricci_flow --help | --version
 //
 // Command-line parsing by CLI11; each command's help is generated from its options. Exit codes:
@@ -93,6 +94,7 @@ int run_program(int argc, char** argv)
     r.command->add_options(*r.app, false);
   }
   const std::function<int()> batch = add_batch_command(app);
+  const std::function<int()> gallery = add_gallery_command(app);
   // --version after a command too (`ricci_flow disk INPUT --version`), as on its own
   const std::function<void(CLI::App&)> add_version = [&add_version](CLI::App& a) {
     for(CLI::App* sub : a.get_subcommands([](CLI::App*) { return true; })) {
@@ -140,7 +142,7 @@ int run_program(int argc, char** argv)
   } catch(const CLI::ParseError& e) {
     if(app.get_subcommands().empty() && !args.empty() && !args.front().empty() && args.front()[0] != '-') {
       // CLI11 would only say that a subcommand is required
-      std::fprintf(stderr, "ricci_flow: unknown command '%s' (the commands: disk, cap, deform, batch)\nsee 'ricci_flow --help'\n",
+      std::fprintf(stderr, "ricci_flow: unknown command '%s' (the commands: disk, cap, deform, batch, gallery)\nsee 'ricci_flow --help'\n",
                    args.front().c_str());
       return 2;
     }
@@ -165,6 +167,7 @@ int run_program(int argc, char** argv)
     return 1;
   }
   try {
+    if(app.got_subcommand("gallery")) return gallery();
     return batch();
   } catch(const CLI::ParseError& e) {
     std::fprintf(stderr, "ricci_flow: %s\nsee '%s --help'\n", e.what(), command_path().c_str());

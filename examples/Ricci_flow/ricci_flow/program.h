@@ -233,6 +233,9 @@ std::unique_ptr<Command> make_command(const std::string& name);
 /// adds `ricci_flow batch` to `app`; returns the function that runs it after parsing
 std::function<int()> add_batch_command(CLI::App& app);
 
+/// adds `ricci_flow gallery` to `app` (gallery.cpp); returns the function that runs it after parsing
+std::function<int()> add_gallery_command(CLI::App& app);
+
 /// a JSON value as CSV text: numbers in the shortest form, null as empty, strings quoted where
 /// needed
 std::string csv_text(const Json& value);
