@@ -48,6 +48,15 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 add_dependencies(test_io test_io_headers_alone)
 
+# The visualization quantities and writers (test_visualization.cpp): libpng through Ricci_flow_programs; the
+# SVG files are parsed by python3's xml module and the .glb files validated by the Khronos glTF validator
+# (node and npm gltf-validator, installed by the repository's package.json): a visible skip where absent
+add_executable(test_visualization test_visualization.cpp)
+target_link_libraries(test_visualization PRIVATE Ricci_flow_programs)
+target_include_directories(test_visualization PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_definitions(test_visualization PRIVATE RICCI_FLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+ricci_flow_register_test(test_visualization visualization)
+
 # One target for the sanitizer stage of CI (.ci/run): CMake's top-level Makefile builds the goals
 # of one `cmake --build --target a b c` call one after the other, so separate targets of one
 # source file each would compile one at a time; the dependencies of a single target build in
@@ -83,6 +92,24 @@ if(TARGET ricci_flow)
       RICCI_FLOW_PROGRAM="$<TARGET_FILE:ricci_flow>")
     ricci_flow_register_test(${t} program)
   endforeach()
+endif()
+
+# The gallery in a real browser (browser/gallery_test.mjs): `ricci_flow gallery --quick` served from a
+# local HTTP server to headless Chromium (/usr/bin/chromium, driven by playwright-core from the
+# repository's node_modules, WebGL by SwiftShader): no console error, every 3D figure loads, no
+# screenshot blank. Label `browser` (CI runs it once); a visible skip (77) without node, Chromium or
+# node_modules. scripts/make_gallery_snapshots.sh writes the same screenshots to doc/Ricci_flow/fig/.
+if(TARGET ricci_flow)
+  find_program(RICCI_FLOW_NODE node)
+  if(RICCI_FLOW_NODE)
+    add_test(NAME browser_gallery
+             COMMAND ${RICCI_FLOW_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/gallery_test.mjs
+                     --program $<TARGET_FILE:ricci_flow> --source ${PROJECT_SOURCE_DIR}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  else()
+    add_test(NAME browser_gallery COMMAND sh -c "echo 'SKIP: node is not installed'; exit 77")
+  endif()
+  set_tests_properties(browser_gallery PROPERTIES SKIP_RETURN_CODE 77 LABELS "browser;program" TIMEOUT 180)
 endif()
 
 # The analysis behind the manual's limit on thin strips (scripts/analysis): standard-library Python,

@@ -15,8 +15,11 @@
 // precision, `batch` (folders, list files, missing and broken meshes, duplicate names, shards
 // and --merge, GNU parallel, Slurm array variables, --timeout, batch cap and batch deform),
 // SIGINT and SIGTERM (INTERRUPTED, no partial output), determinism and that the input file is
-// never modified; on the shared corpus (../shared/meshes): the robustness meshes (free boundary
-// and Riemann map, with and without --repair, under --max-seconds 10) and a disk that needs flips.
+// never modified; the pictures (`--texture checker|ibfv`, `--svg`: the OBJ names the MTL, which
+// names the PNG; the PNG decodes and is not blank; the SVG is well-formed XML; the texture
+// coordinates are the map moved by the report's similarity, include/visual_checks.h); on the
+// shared corpus (../shared/meshes): the robustness meshes (free boundary and Riemann map, with
+// and without --repair, under --max-seconds 10) and a disk that needs flips.
 //
 // Every report a run writes is recorded with its command and validated against
 // doc/Ricci_flow/schema/ at the end, in one call of scripts/validate_reports.py
@@ -31,6 +34,7 @@
 #include "program_runner.h"
 #include "report_checks.h"
 #include "ricci_flow_test.h"
+#include "visual_checks.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
@@ -260,6 +264,7 @@ struct Obj
   std::vector<P3> v;
   std::vector<P2> vt;
   std::vector<Tri> f, ft;     // 0-based vertex and texture indices
+  std::string mtllib, usemtl; // the material (--texture), once each
 };
 
 Obj read_obj(const std::string& path)
@@ -300,6 +305,9 @@ Obj read_obj(const std::string& path)
       if(k != 3) return o;
       o.f.push_back(a);
       o.ft.push_back(b);
+    } else if(key == "mtllib" || key == "usemtl") {
+      std::string& name = key == "mtllib" ? o.mtllib : o.usemtl;
+      if(!name.empty() || !(ls >> name)) return o;
     } else
       return o; // the program writes nothing else
   }
@@ -525,6 +533,14 @@ void test_usage_errors()
     {{"batch", "disk", nefertiti, "-o", "out", "--shard", "x"}, "--shard", "batch disk"},
     {{"batch", "disk", nefertiti, "-o", "out", "--shard", "1/0"}, "--shard", "batch disk"},
     {{"batch", "--merge", "a", "b"}, "-o", "batch"},
+    {{"disk", nefertiti, "--texture", "stripes"}, "--texture", "disk"},
+    {{"disk", nefertiti, "--texture"}, "--texture", "disk"},
+    {{"disk", nefertiti, "--svg"}, "--svg", "disk"},
+    {{"cap", nefertiti, "--texture", "ibfv"}, "--texture", "cap"},
+    {{"deform", nefertiti, "--glb"}, "--glb", "deform"},
+    // one FILE for every mesh of a batch: not an option of batch
+    {{"batch", "disk", nefertiti, "-o", "out", "--svg", "a.svg"}, "--svg", "batch disk"},
+    {{"batch", "deform", nefertiti, "-o", "out", "--glb", "a.glb"}, "--glb", "batch deform"},
   };
   for(const Bad& b : bad) {
     const Run r = run_in(usage_dir, b.args);
@@ -646,6 +662,146 @@ void test_success(const Mesh& nef)
     const std::string ta = read_bytes(tmp("det/a.obj")), tb = read_bytes(tmp("det/b.obj"));
     RF_CHECK_MSG(!ta.empty() && ta == tb, "two " + solver + " runs give different OBJ files");
   }
+}
+
+/// `disk --texture checker|ibfv --svg FILE`: the OBJ names <OUT stem>.mtl, which names the PNG
+/// beside it; the PNG decodes and is not blank; the texture coordinates are the map of a run
+/// without --texture moved by the report's similarity (uv_scale, uv_offset) into the unit square,
+/// and, that similarity undone, still the flat conformal map with the free boundary; the SVG is
+/// well-formed XML with at least one element per face (the layout's triangles)
+void test_pictures(const Mesh& nef)
+{
+  const Run plain = run({"disk", nefertiti, "-o", tmp("pictures/plain.obj"), "--quiet"});
+  RF_CHECK_MSG(plain.exited && plain.code == 0, "disk without --texture: " + describe(plain));
+  const Obj base = read_obj(tmp("pictures/plain.obj"));
+  RF_CHECK(base.parsed && base.mtllib.empty() && base.usemtl.empty());
+  for(const std::string kind : {"checker", "ibfv"}) {
+    const std::string ctx = "disk --texture " + kind;
+    const std::string obj = tmp("pictures/" + kind + ".obj"), svg = tmp("pictures/" + kind + "_layout.svg");
+    std::vector<std::string> args = {"disk", nefertiti, "-o", obj, "--texture", kind, "--svg", svg};
+    if(kind == "ibfv") { args.push_back("--boundary"); args.push_back("circle"); }
+    const Run r = run(args);
+    RF_CHECK_MSG(r.exited && r.code == 0, ctx + ": " + describe(r));
+    const std::string mtl = without_obj(obj) + ".mtl", png = without_obj(obj) + "_" + kind + ".png";
+    for(const std::string& f : {mtl, png, svg})
+      RF_CHECK_MSG(r.out.find("wrote " + f) != std::string::npos, ctx + ": no 'wrote " + f + "' line: " + r.out);
+    bool ok = false;
+    const Json j = load_report(without_obj(obj) + "_report.json", ok, ctx);
+    if(!ok) continue;
+    RF_CHECK_MSG(str_of(j, "status") == "OK", ctx + ": " + str_of(j, "status"));
+    RF_CHECK_MSG(str_of(j, "texture") == kind && str_of(j, "material") == mtl && str_of(j, "texture_image") == png &&
+                 str_of(j, "svg") == svg, ctx + ": the report names the texture, the MTL, the PNG and the SVG");
+    // the files: the OBJ names the MTL, the MTL the PNG; the PNG decodes and is not blank
+    const std::string image = visual_checks::check_obj_material(obj, mtl, kind, ctx);
+    RF_CHECK_MSG(image == png, ctx + ": the MTL names " + image + ", not " + png);
+    CGAL::Ricci_flow::Image im;
+    if(visual_checks::check_png(png, ctx, im)) {
+      RF_CHECK_MSG(im.width == 512 && im.height == 512, ctx + ": a 512 x 512 texture");
+      // the checkerboard has the colours of its two kinds of squares (and of the grid line along
+      // their sides); the flow texture is noise advected and blended (many grey levels under a
+      // colour ramp)
+      const std::size_t colours = visual_checks::distinct_colours(im);
+      if(kind == "checker") RF_CHECK_MSG(colours >= 2 && colours <= 3, ctx + ": " + std::to_string(colours) + " colours in a checkerboard");
+      else RF_CHECK_MSG(colours > 1000, ctx + ": only " + std::to_string(colours) + " colours in the flow texture");
+    }
+    visual_checks::check_svg(svg, ctx, nef.faces.size());
+    const Obj o = read_obj(obj);
+    RF_CHECK_MSG(o.parsed && o.mtllib == kind + ".mtl", ctx + ": mtllib " + o.mtllib);
+    RF_CHECK_MSG(o.usemtl == kind, ctx + ": usemtl " + o.usemtl);
+    if(!o.parsed || o.vt.size() != o.v.size()) { RF_CHECK_MSG(false, ctx + ": per-vertex texture coordinates"); continue; }
+    // in the unit square, filling it along one side
+    double lo = 1e300, hi = -1e300;
+    for(const P2& p : o.vt) for(double x : p) { lo = (std::min)(lo, x); hi = (std::max)(hi, x); }
+    RF_CHECK_MSG(lo >= -1e-12 && hi <= 1 + 1e-12 && hi - lo >= 1 - 1e-9, ctx + ": the texture coordinates span [" + num(lo) + ", " + num(hi) + "]");
+    const double scale = num_of(j, "uv_scale");
+    const Json& offset = member(j, "uv_offset");
+    RF_CHECK_MSG(scale > 0 && offset.is_array() && offset.size() == 2, ctx + ": uv_scale and uv_offset");
+    if(!(scale > 0) || !offset.is_array() || offset.size() != 2) continue;
+    const double ox = offset[0].get<double>(), oy = offset[1].get<double>();
+    // the similarity undone: the flat conformal map again
+    Obj undone = o;
+    for(P2& p : undone.vt) p = P2{{(p[0] - ox) / scale, (p[1] - oy) / scale}};
+    if(kind == "checker") {
+      double d = 0;
+      for(std::size_t i = 0; i < o.vt.size() && i < base.vt.size(); ++i)
+        d = (std::max)(d, dist2(o.vt[i], P2{{scale * base.vt[i][0] + ox, scale * base.vt[i][1] + oy}}));
+      RF_CHECK_MSG(base.vt.size() == o.vt.size() && d <= 1e-12, ctx + ": vt is not uv_scale * map + uv_offset (" + num(d) + ")");
+      check_obj_against(undone, nef, true, ctx + " (similarity undone)");
+    } else
+      check_obj_against(undone, nef, true, ctx + " (similarity undone)", 1e-9, 1e-7, false);
+  }
+  // without --texture and --svg: no material, the texture keys null
+  bool ok = false;
+  const Json j = load_report(tmp("pictures/plain_report.json"), ok, "disk without --texture");
+  if(ok)
+    RF_CHECK(is_null(j, "texture") && is_null(j, "material") && is_null(j, "texture_image") && is_null(j, "uv_scale") &&
+             is_null(j, "uv_offset") && is_null(j, "svg"));
+  RF_CHECK(list_directory(tmp("pictures")).size() == 2 + 2 * 5);
+}
+
+/// `gallery --quick -o DIR`: progress per figure, the page's path printed last; every figure's
+/// files (the PNGs decode and are not blank, the SVGs are well-formed drawings, the .glb files pass
+/// the Khronos validator), the page names them (the 3D ones in viewers, three.js from the local
+/// copy, nothing from the network) and lists the figures of closed surfaces as not yet available;
+/// the deformation's report is the deform command's. The page in a browser: ctest -L browser.
+void test_gallery()
+{
+  const std::string dir = tmp("gallery/out");
+  const Run r = run({"gallery", "--quick", "-o", dir}, 300);
+  RF_CHECK_MSG(r.exited && r.code == 0, "gallery --quick: " + describe(r));
+  std::string out = r.out;
+  while(!out.empty() && out.back() == '\n') out.pop_back();
+  RF_CHECK_MSG(out.substr(out.find_last_of('\n') + 1) == dir + "/index.html", "gallery: the last line is not the page: " + out);
+  for(const char* f : {"4", "5, 9d", "8", "9a-b", "10-13"})
+    RF_CHECK_MSG(r.err.find(std::string(": ") + f + " (") != std::string::npos, std::string("gallery: no progress line of figure ") + f);
+  const std::vector<std::string> pngs = {"fig4/curvature_frames.png", "fig5/curvature_flow_texture.png", "fig10/frames/texture_checker.png"};
+  const std::vector<std::string> svgs = {"fig4/frame_00.svg", "fig4/frame_01.svg", "fig4/frame_02.svg", "fig4/frame_03.svg",
+                                         "fig8/potential_layout.svg", "fig9/conformal_lines_layout.svg"};
+  const std::vector<std::string> glbs = {"fig4/curvature_flow.glb", "fig5/curvature_flow_texture.glb", "fig8/potential_surface.glb",
+                                         "fig9/conformal_lines_surface.glb", "fig10/deformation.glb"};
+  const std::string page = read_bytes(dir + "/index.html");
+  RF_CHECK_MSG(!page.empty(), "gallery: no index.html");
+  for(const std::vector<std::string>* list : {&pngs, &svgs, &glbs})
+    for(const std::string& f : *list) {
+      RF_CHECK_MSG(exists(dir + "/" + f), "gallery: " + f + " is missing");
+      RF_CHECK_MSG(page.find("\"" + f + "\"") != std::string::npos, "gallery: the page does not name " + f);
+    }
+  for(const std::string& f : pngs) {
+    CGAL::Ricci_flow::Image im;
+    visual_checks::check_png(dir + "/" + f, "gallery " + f, im);
+  }
+  for(const std::string& f : svgs) visual_checks::check_svg(dir + "/" + f, "gallery " + f, 20);
+  std::vector<std::string> glb_paths;
+  for(const std::string& f : glbs) {
+    glb_paths.push_back(dir + "/" + f);
+    RF_CHECK_MSG(page.find("data-glb=\"" + f + "\"") != std::string::npos, "gallery: " + f + " is not in a viewer");
+  }
+  visual_checks::check_glb(glb_paths, "gallery");
+  // every figure made; the closed surfaces listed as not yet available
+  RF_CHECK_MSG(page.find("data-status=\"failed\"") == std::string::npos, "gallery: a figure failed");
+  const std::size_t not_yet = page.find("id=\"not-yet\"");
+  RF_CHECK_MSG(not_yet != std::string::npos, "gallery: no list of the figures not yet available");
+  for(const char* f : {"Figure 1:", "Figure 3:", "Figure 6:", "Figure 7:"})
+    RF_CHECK_MSG(not_yet != std::string::npos && page.find(f, not_yet) != std::string::npos, std::string("gallery: ") + f + " is not listed");
+  // three.js from the local copy, nothing from the network
+  RF_CHECK_MSG(page.find("src=\"http") == std::string::npos && page.find("href=\"http") == std::string::npos &&
+               page.find("\"https:") == std::string::npos && page.find("\"http:") == std::string::npos,
+               "gallery: the page loads something from the network");
+  if(exists(std::string(RICCI_FLOW_SOURCE_DIR) + "/node_modules/three/build/three.module.js")) {
+    RF_CHECK_MSG(page.find("\"three\": \"./vendor/three/build/three.module.js\"") != std::string::npos, "gallery: no import map to the local three.js");
+    for(const char* f : {"vendor/three/build/three.module.js", "vendor/three/build/three.core.js", "vendor/three/examples/jsm/loaders/GLTFLoader.js",
+                         "vendor/three/examples/jsm/controls/OrbitControls.js", "vendor/three/examples/jsm/utils/BufferGeometryUtils.js",
+                         "vendor/three/LICENSE", "viewer.js"})
+      RF_CHECK_MSG(exists(dir + "/" + f), std::string("gallery: ") + f + " is missing");
+  } else
+    ricci_flow_test::skip("gallery: the copy of three.js (node_modules/three is not installed: npm ci)");
+  // the deformation is `ricci_flow deform`'s, with its report
+  bool ok = false;
+  const Json j = load_report(dir + "/fig10/deform_report.json", ok, "gallery deform report", "deform");
+  if(ok) RF_CHECK_MSG(str_of(j, "status") == "OK" && num_of(j, "frames_written") == 5, "gallery: the deformation's report");
+  // a usage error without -o
+  const Run u = run({"gallery", "--quick"});
+  RF_CHECK_MSG(u.exited && u.code == 2, "gallery without -o: " + describe(u));
 }
 
 void test_output_locations()
@@ -2484,7 +2640,12 @@ void test_batch_commands()
       std::string key;
       ls >> key;
       if(key == "v") { P3 p; ls >> p[0] >> p[1] >> p[2]; v.push_back(p); }
-      else if(key == "f") { long a, b, c; ls >> a >> b >> c; faces.push_back(Tri{{std::size_t(a - 1), std::size_t(b - 1), std::size_t(c - 1)}}); }
+      else if(key == "f") { // `f a b c` or, with texture coordinates, `f a/t b/t c/t`
+        std::string a, b, c;
+        ls >> a >> b >> c;
+        faces.push_back(Tri{{std::size_t(std::strtol(a.c_str(), nullptr, 10) - 1), std::size_t(std::strtol(b.c_str(), nullptr, 10) - 1),
+                             std::size_t(std::strtol(c.c_str(), nullptr, 10) - 1)}});
+      }
     }
     RF_CHECK_MSG(v.size() == pc.points.size() && faces == pc.faces, "batch cap: the OBJ has the input's vertices and faces");
     if(v.size() == pc.points.size() && faces == pc.faces) {
@@ -2513,7 +2674,8 @@ void test_batch_commands()
         RF_CHECK_MSG(rows[1][1] == "OK" && rows[1][column(rows[0], "frames_written")] == "3", "batch deform: the line");
     }
     for(const char* f : {"frame_0000.obj", "frame_0001.obj", "frame_0002.obj"})
-      RF_CHECK_MSG(obj_body(out + "/paraboloid_cap/" + f).size() == pc.points.size() + pc.faces.size(), std::string("batch deform: ") + f);
+      // a v and a vt line per vertex (frame 0's layout), an f line per face
+      RF_CHECK_MSG(obj_body(out + "/paraboloid_cap/" + f).size() == 2 * pc.points.size() + pc.faces.size(), std::string("batch deform: ") + f);
     RF_CHECK_MSG(!exists(out + "/paraboloid_cap/frame_0003.obj") && !exists(out + "/paraboloid_cap/REPORT.json"),
                  "batch deform: 3 frames, the report beside the folder");
   }
@@ -2609,7 +2771,8 @@ void test_interrupts()
     for(std::size_t i = 0; i < written; ++i) {
       char f[64];
       std::snprintf(f, sizeof f, "/frame_%04zu.obj", i);
-      RF_CHECK_MSG(obj_body(dir + f).size() == 2337 + 4608, std::string("deform SIGINT: ") + f + " is whole");
+      // mushroom: 2337 vertices (a v and a vt line each), 4608 faces
+      RF_CHECK_MSG(obj_body(dir + f).size() == 2 * 2337 + 4608, std::string("deform SIGINT: ") + f + " is whole");
     }
   }
   // batch: the signal stops the mesh that runs (its line says INTERRUPTED) and the batch
@@ -2855,6 +3018,8 @@ int main(int argc, char** argv)
     Section{"version", [] { test_version(); }},
     Section{"successful runs", [&] { test_success(nef); }},
     Section{"output locations", [] { test_output_locations(); }},
+    Section{"pictures", [&] { test_pictures(nef); }},
+    Section{"gallery", [] { test_gallery(); }},
     Section{"input statuses", [] { test_input_statuses(); }},
     Section{"flow failures", [&] { test_flow_failures(nef); }},
     Section{"not writable", [] { test_not_writable(); }},
