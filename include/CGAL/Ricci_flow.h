@@ -28,5 +28,8 @@
 #include <CGAL/Ricci_flow/common_subdivision.h>
 #include <CGAL/Ricci_flow/convex_cap_embedding.h>
 #include <CGAL/Ricci_flow/conformal_deformation.h>
+#include <CGAL/Ricci_flow/surface_topology.h>
+#include <CGAL/Ricci_flow/uniformize_sphere.h>
+#include <CGAL/Ricci_flow/uniformize_torus.h>
 
 #endif // CGAL_RICCI_FLOW_H

@@ -6,7 +6,7 @@
 # corpus is absent), which ctest shows as *Skipped* (SKIP_RETURN_CODE), never as *Passed*.
 # Labels: `fast` (the developer loop: `ctest -L fast`, under five minutes on two cores), `slow`,
 # `corpus` (needs ../shared/meshes), `program` (runs the command-line program).
-set(RICCI_FLOW_TESTS test_io test_input_checks test_flow test_geometries test_layout test_riemann_map test_flips test_convex_cap test_common_subdivision test_symmetric_double test_schemes)
+set(RICCI_FLOW_TESTS test_io test_input_checks test_flow test_geometries test_layout test_riemann_map test_flips test_convex_cap test_common_subdivision test_symmetric_double test_schemes test_closed_surfaces)
 # the core parts that take more than about a minute on two cores (label `slow`, not `fast`);
 # none since every core part was measured under 10 s (the corpus parts are `slow`)
 set(RICCI_FLOW_SLOW_CORE_PARTS "")
