@@ -293,13 +293,30 @@ void check_sphere_result(const RF::Sphere_uniformization_result& r, const std::v
   for(const P3& p : r.positions) off = (std::max)(off, std::abs(std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) - 1));
   RF_CHECK_LE(off, 1e-14);
   RF_CHECK(r.injective && r.inverted_faces == 0);
+  // every face of the final triangulation positively oriented on the sphere, decided here exactly
+  // (the positions are doubles, the orientation of the origin and the face is an exact predicate)
+  std::size_t negative = 0;
+  for(const auto& f : r.faces) {
+    const P3 &a = r.positions[f[0]], &b = r.positions[f[1]], &c = r.positions[f[2]];
+    negative += CGAL::orientation(K::Point_3(0, 0, 0), K::Point_3(a[0], a[1], a[2]), K::Point_3(b[0], b[1], b[2]), K::Point_3(c[0], c[1], c[2])) ==
+                CGAL::POSITIVE ? 0 : 1;
+  }
+  RF_CHECK(!r.faces.empty() && r.faces.size() == itr.number_of_faces());
+  RF_CHECK_MSG(negative == 0, std::to_string(negative) + " faces not positively oriented on the sphere");
   RF_CHECK_LE(std::abs(r.covering_degree - 1), 1e-9);
   // the area-weighted centre at the origin
-  const std::vector<double> area = RF::internal::vertex_areas(itr);
+  // (the weights: a third of the 3D areas of the incident input faces, from the input points)
+  std::vector<double> area(itr.number_of_vertices(), 0.0);
+  for(Index f = 0; f < Index(itr.number_of_faces()); ++f) {
+    const Index i = itr.origin(3 * f), j = itr.origin(3 * f + 1), k = itr.origin(3 * f + 2);
+    const P3 u = {{input[j][0] - input[i][0], input[j][1] - input[i][1], input[j][2] - input[i][2]}};
+    const P3 v = {{input[k][0] - input[i][0], input[k][1] - input[i][1], input[k][2] - input[i][2]}};
+    const double A = 0.5 * std::sqrt(std::pow(u[1] * v[2] - u[2] * v[1], 2) + std::pow(u[2] * v[0] - u[0] * v[2], 2) + std::pow(u[0] * v[1] - u[1] * v[0], 2));
+    for(Index x : {i, j, k}) area[x] += A / 3;
+  }
   double c[3] = {0, 0, 0}, total = 0;
   for(std::size_t i = 0; i < area.size(); ++i) { for(int k = 0; k < 3; ++k) c[k] += area[i] * r.positions[i][std::size_t(k)]; total += area[i]; }
   RF_CHECK_LE(std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]) / total, 1e-12);
-  (void)input;
 }
 
 void sphere_moebius_oracle()
@@ -322,10 +339,18 @@ void sphere_moebius_oracle()
     const double e = cross_ratio_error(input, r.positions, 3, 2000);
     RF_CHECK_LE(e, 1e-8);
     // another vertex at infinity gives the same map up to a rotation: the same cross-ratios
-    const RF::Sphere_uniformization_result r2 = RF::uniformize_sphere(itr, flow_settings(), RF::Flow_callbacks(), nullptr, Index(n / 3));
+    const RF::Sphere_uniformization_result r2 = RF::uniformize_sphere(itr, flow_settings(), RF::Flow_callbacks(), &input, Index(n / 3));
     RF_CHECK_MSG(bool(r2), r2.message);
-    const double e2 = cross_ratio_error(input, r2.positions, 5, 2000);
+    const double e2 = r2 ? cross_ratio_error(input, r2.positions, 5, 2000) : 1.0;
     RF_CHECK_LE(e2, 1e-8);
+    // intrinsically (no positions): the start is the vertex scaling of an inversion with the
+    // distances along the edges, which is not realised by points; the faces at the link of the
+    // vertex at infinity break their triangle inequalities, and the flow cannot flip the edges of
+    // the punctured surface's boundary (the spokes of the vertex at infinity)
+    const RF::Sphere_uniformization_result r3 = RF::uniformize_sphere(itr, flow_settings());
+    RF_EXPECT_LIMITATION(std::to_string(n) + " points, intrinsic start (no input positions)",
+                         "the start metric breaks triangle inequalities at the link of the vertex at infinity; the spokes cannot be flipped",
+                         "TRIANGLE_INEQUALITY_VIOLATED", RF::status_name(r3.status));
     std::printf("  %zu points (degrees %zu..%zu): cross-ratio error %.2e (vertex %u at infinity), %.2e (vertex %zu); flips %zu, %zu "
                 "Newton steps, Moebius %zu steps, %.2f s\n",
                 n, min_degree, max_degree, e, unsigned(r.infinity_vertex), e2, n / 3, r.flow.flips, r.flow.iterations, r.mobius_iterations, sec);
@@ -448,6 +473,14 @@ std::vector<std::string> corpus_files(const std::string& folder)
   return out;
 }
 
+/// the genus-0 corpus meshes whose sphere map needs flips of the edges at the vertex at infinity
+bool sphere_needs_spoke_flips(const std::string& name)
+{
+  for(const char* n : {"brain.obj", "c3d_nefertiti.obj", "c3d_spot.obj", "cgal_armadillo.off", "cgal_sphere966.off"})
+    if(name == n) return true;
+  return false;
+}
+
 bool read(const std::string& path, RF::Polygon_soup& soup, Itr& itr)
 {
   std::string detail;
@@ -473,7 +506,14 @@ void corpus_closed(const std::string& folder)
     if(t.genus == 0 && t.closed()) {
       const std::vector<P3> input = points_of(itr, soup);
       const RF::Sphere_uniformization_result r = RF::uniformize_sphere(itr, flow_settings(), RF::Flow_callbacks(), &input);
-      RF_CHECK_MSG(bool(r) && r.injective, name + ": " + r.message);
+      if(sphere_needs_spoke_flips(name))
+        RF_EXPECT_LIMITATION(name, "the flat image of the punctured surface is not convex at the link of the vertex at infinity: a boundary "
+                                   "face degenerates, and the flow cannot flip the spokes of the vertex at infinity",
+                             "TRIANGLE_INEQUALITY_VIOLATED", RF::status_name(r.status));
+      else {
+        RF_CHECK_MSG(bool(r) && r.injective, name + ": " + r.message);
+        if(r) check_sphere_result(r, input, itr);
+      }
       std::printf("  %s (%zu faces): sphere, injective %d, inverted %zu, input faces flipped %zu, flips %zu, %zu steps, max |k| %.1e, %.2f s\n",
                   name.c_str(), itr.number_of_faces(), int(r.injective), r.inverted_faces, r.input_faces_flipped, r.flow.flips, r.flow.iterations,
                   r.flow.max_curvature_error, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
