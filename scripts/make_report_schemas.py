@@ -183,8 +183,35 @@ DEFORM = COMMON_HEAD + [("command", key({"const": "deform"}, "`\"deform\"`")), S
     ("frame_reports", key({"type": "array", "items": FRAME}, "one object per frame reached (below)")),
 ]
 
+PAIR = {"type": "array", "items": number(minimum=None), "minItems": 2, "maxItems": 2}
+
+
+def complex_number(description):
+    return key(dict(PAIR, type=["array", "null"]), description)
+
+
+UNIFORMIZE = COMMON_HEAD + [("command", key({"const": "uniformize"}, "`\"uniformize\"`")), STATUS, MESSAGE, INPUT] + INPUT_FIELDS + [UNREFERENCED] + [
+    ("geometry", key(enum(["spherical", "euclidean", "hyperbolic"], True), "the geometry the topology chooses: `\"spherical\"` (genus 0), `\"euclidean\"` (genus 1), `\"hyperbolic\"` (genus >= 2, refused in this version with `WRONG_TOPOLOGY`); `null` unless the input is a closed surface")),
+    ("flips", key(count(), "intrinsic Delaunay flips of the flow")),
+    ("iterations", key(count(), "Newton steps of the flow")),
+    ("max_curvature_error", key(number(True), "the flow's final max \\|k - k_target\\| (radians); `null` if no flow ran")),
+    ("infinity_vertex", key(count(True), "genus 0: the input vertex sent to infinity by the flat step (the south pole before the normalisation); `null` otherwise")),
+    ("inverted_faces", key(count(True), "genus 0: faces of the final triangulation of the sphere not positively oriented (exact); `null` otherwise")),
+    ("covering_degree", key(number(True), "genus 0: the spherical areas of the final triangulation over 4 pi (1 for a map onto the sphere); `null` otherwise")),
+    ("centre_residual", key(number(True), "genus 0: \\|area-weighted centre\\| after the Moebius normalisation; `null` otherwise")),
+    ("tau", complex_number("genus 1: `[re, im]` of tau = w2 / w1, Im tau > 0; `null` otherwise")),
+    ("tau_reduced", complex_number("genus 1: `[re, im]` of tau in the modular fundamental domain (\\|tau\\| >= 1, \\|Re tau\\| <= 1/2); `null` otherwise")),
+    ("tau_reduction", key({"type": ["array", "null"], "items": {"type": "array", "items": {"type": "integer"}, "minItems": 2, "maxItems": 2}, "minItems": 2, "maxItems": 2}, "genus 1: the SL(2, Z) matrix `[[a, b], [c, d]]` with tau_reduced = (a tau + b) / (c tau + d); `null` otherwise")),
+    ("periods", key({"type": ["array", "null"], "items": PAIR, "minItems": 2, "maxItems": 2}, "genus 1: the periods w1, w2 (two `[re, im]`), the translations of the fundamental domain's side pairings; `null` otherwise")),
+    ("seam_error", key(number(True), "genus 1: max over the cut edges of the distance of their side pairing to the lattice, over \\|w1\\|; `null` otherwise")),
+    ("input_faces_flipped", key(count(True), "input faces not positively oriented in the output (on the sphere, or in the vt of the fundamental domain; exact); `null` if no map was computed")),
+    ("seconds_flow", key(number(True), "seconds of the flow; `null` if no flow ran")),
+    ("seconds_total", key(number(), "wall-clock seconds of the whole run")),
+    ("output", key(string(True), "the path of OUT.obj, or `null` if it was not written")),
+]
+
 BATCH = COMMON_HEAD + [
-    ("command", key(enum(["disk", "cap", "deform"]), "the command run")),
+    ("command", key(enum(["disk", "cap", "deform", "uniformize"]), "the command run")),
     ("options", key({"type": "array", "items": {"type": "string"}}, "the command's options as given (not INPUT, -o, --shard, --timeout, --quiet)")),
     ("shard", key({"type": "array", "items": {"type": "integer", "minimum": 1}, "minItems": 2, "maxItems": 2}, "`[K, N]` (`[1, 1]` unsharded or merged)")),
     ("meshes", key({"type": "array", "items": {"type": "string"}}, "the whole list of meshes, in order (every shard's)")),
@@ -197,6 +224,7 @@ COMMANDS = {
     "disk": (DISK, "The report of `ricci_flow disk` (REPORT.json): written on success and on failure."),
     "cap": (CAP, "The report of `ricci_flow cap`: written on success and on failure."),
     "deform": (DEFORM, "The report of `ricci_flow deform` (DIR/REPORT.json): written on success and on failure."),
+    "uniformize": (UNIFORMIZE, "The report of `ricci_flow uniformize`: written on success and on failure."),
     "batch": (BATCH, "OUTDIR/batch.json of `ricci_flow batch`: the run's command, options, shard and mesh list."),
 }
 OPTIONAL = {"batch": {"merged_from"}}

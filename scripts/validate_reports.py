@@ -3,7 +3,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Validates reports of `ricci_flow` against the JSON Schemas of doc/Ricci_flow/schema/.
 
-  scripts/validate_reports.py COMMAND REPORT.json...     (COMMAND: disk, cap, deform, batch)
+  scripts/validate_reports.py COMMAND REPORT.json...     (COMMAND: disk, cap, deform, uniformize, batch)
   scripts/validate_reports.py --list FILE                FILE: one 'COMMAND PATH' per line
 
 Prints one line per report, `valid PATH` or `INVALID PATH: reason`, and exits with 0 when every

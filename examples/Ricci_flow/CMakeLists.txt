@@ -25,7 +25,7 @@ find_package(nlohmann_json 3.2 REQUIRED CONFIG)
 configure_file(${PROJECT_SOURCE_DIR}/cmake/ricci_flow_version.h.in ${PROJECT_BINARY_DIR}/generated/ricci_flow_version.h @ONLY)
 add_executable(ricci_flow
   ricci_flow/main.cpp ricci_flow/program.cpp ricci_flow/disk.cpp ricci_flow/cap.cpp ricci_flow/deform.cpp
-  ricci_flow/batch.cpp)
+  ricci_flow/uniformize.cpp ricci_flow/batch.cpp)
 target_include_directories(ricci_flow PRIVATE ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(ricci_flow PRIVATE Ricci_flow_programs CLI11::CLI11 nlohmann_json::nlohmann_json)
 install(TARGETS ricci_flow RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -3,7 +3,7 @@
 //
 // Author(s): Ricci_flow developers
 
-// End-to-end tests of the subcommands `cap` and `deform` of the command-line program `ricci_flow`
+// End-to-end tests of the subcommands `cap`, `deform` and `uniformize` of the command-line program `ricci_flow`
 // (RICCI_FLOW_PROGRAM), examples/Ricci_flow/cap_commands.h:
 // - usage errors (exit 2) and --help (exit 0);
 // - `cap` on the bundled convex cap paraboloid_cap.off reproduces the input up to a rigid motion:
@@ -24,9 +24,17 @@
 //   without --flow: CAP_OVERHANGS naming vertex 4.
 // The other flow runs use EPS = 0.2 (--flow 0.2, --epsilon 0.2).
 // Every report is read with nlohmann-json (strict: no NaN, no Infinity) and validated against
-// doc/Ricci_flow/schema/{cap,deform}.schema.json at the end (include/report_checks.h); the schema
+// doc/Ricci_flow/schema/{cap,deform,uniformize}.schema.json at the end (include/report_checks.h); the schema
 // decides types and presence, the checks here values and meanings.
 //
+// - `uniformize` on closed surfaces written by the test: an inscribed sphere triangulation (twisted
+//   latitude rings, irregular degrees at the poles) maps onto the unit sphere as a Moebius image of
+//   itself (cross-ratios of well-separated quadruples to 1e-8, every input face positively
+//   oriented on the sphere, the OBJ's faces the input's); a torus of revolution (R, r) = (2, 1)
+//   gives tau_reduced = i sqrt(3) to 1%, its vt seams differ by one lattice vector of the reported
+//   periods at both ends of every input edge; a genus-2 polycube is refused (WRONG_TOPOLOGY, genus
+//   >= 2 needs the hyperbolic flow) with its report, and a disk with a message that names `disk`
+//   and `cap`; batch uniformize over the three.
 // - (corpus) bff_hemisphere.obj, a convex metric with a strictly convex boundary: its cap keeps
 //   every edge length; cgal_lion-head.off with --flow (EPS 0.05): CAP_OVERHANGS.
 //
@@ -74,6 +82,7 @@ using report_checks::Json;
 using report_checks::str_of;
 using report_checks::num_of;
 using report_checks::is_null;
+using report_checks::member;
 
 std::string tmp_root;
 std::string tmp(const std::string& name) { return tmp_root + "/" + name; }
@@ -542,6 +551,339 @@ Mesh read_obj_input(const std::string& path)
 /// (corpus) the hemisphere of boundary-first-flattening is a convex metric with a strictly convex
 /// boundary: its cap keeps every edge length (the boundary in z = 0, the interior above); the
 /// lion head's flowed metric (EPS 0.05) overhangs its base
+// ------------------------------------------------------------------------------------------------
+// uniformize
+
+const double PI = 3.14159265358979323846;
+
+void write_off(const std::string& path, const std::vector<P3>& points, const std::vector<Tri>& faces)
+{
+  std::ofstream f(path.c_str());
+  f.precision(17);
+  f << "OFF\n" << points.size() << " " << faces.size() << " 0\n";
+  for(const P3& p : points) f << p[0] << " " << p[1] << " " << p[2] << "\n";
+  for(const Tri& t : faces) f << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
+}
+
+/// latitude rings of n points, every other ring shifted by half a step, and the two poles: points
+/// on the unit sphere, the triangulation their convex hull
+void inscribed_sphere(std::size_t rings, std::size_t n, std::vector<P3>& points, std::vector<Tri>& faces)
+{
+  points.assign(1, P3{{0.0, 0.0, 1.0}});
+  for(std::size_t j = 0; j < rings; ++j) {
+    const double theta = PI * double(j + 1) / double(rings + 1);
+    for(std::size_t i = 0; i < n; ++i) {
+      const double phi = 2 * PI * (double(i) + (j % 2 ? 0.5 : 0.0)) / double(n);
+      points.push_back(P3{{std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)}});
+    }
+  }
+  points.push_back(P3{{0.0, 0.0, -1.0}});
+  const std::size_t south = points.size() - 1;
+  auto id = [n](std::size_t j, std::size_t i) { return 1 + j * n + i % n; };
+  faces.clear();
+  for(std::size_t i = 0; i < n; ++i) {
+    faces.push_back(Tri{{0, id(0, i), id(0, i + 1)}});
+    faces.push_back(Tri{{south, id(rings - 1, i + 1), id(rings - 1, i)}});
+  }
+  for(std::size_t j = 0; j + 1 < rings; ++j)
+    for(std::size_t i = 0; i < n; ++i) {
+      if(j % 2 == 0) { // ring j+1 is shifted forward by half a step
+        faces.push_back(Tri{{id(j, i), id(j + 1, i), id(j, i + 1)}});
+        faces.push_back(Tri{{id(j, i + 1), id(j + 1, i), id(j + 1, i + 1)}});
+      } else {         // ring j is shifted
+        faces.push_back(Tri{{id(j, i), id(j + 1, i), id(j + 1, i + 1)}});
+        faces.push_back(Tri{{id(j, i), id(j + 1, i + 1), id(j, i + 1)}});
+      }
+    }
+}
+
+void torus_of_revolution(double R, double r, std::size_t nu, std::size_t nv, std::vector<P3>& points, std::vector<Tri>& faces)
+{
+  points.clear();
+  faces.clear();
+  for(std::size_t i = 0; i < nu; ++i)
+    for(std::size_t j = 0; j < nv; ++j) {
+      const double a = 2 * PI * double(i) / double(nu), b = 2 * PI * double(j) / double(nv);
+      points.push_back(P3{{(R + r * std::cos(b)) * std::cos(a), (R + r * std::cos(b)) * std::sin(a), r * std::sin(b)}});
+    }
+  auto id = [&](std::size_t i, std::size_t j) { return (i % nu) * nv + (j % nv); };
+  for(std::size_t i = 0; i < nu; ++i)
+    for(std::size_t j = 0; j < nv; ++j) {
+      faces.push_back(Tri{{id(i, j), id(i + 1, j), id(i + 1, j + 1)}});
+      faces.push_back(Tri{{id(i, j), id(i + 1, j + 1), id(i, j + 1)}});
+    }
+}
+
+/// the surface of a 5 x 3 slab of unit cubes with two holes (genus 2), each square two triangles
+void two_holed_slab(std::vector<P3>& points, std::vector<Tri>& faces)
+{
+  const std::vector<std::string> cells = {"#####", "#.#.#", "#####"};
+  std::map<std::array<int, 3>, std::size_t> index;
+  points.clear();
+  faces.clear();
+  auto vertex = [&](int x, int y, int z) {
+    const std::array<int, 3> key = {{x, y, z}};
+    const auto it = index.find(key);
+    if(it != index.end()) return it->second;
+    index[key] = points.size();
+    points.push_back(P3{{double(x), double(y), double(z)}});
+    return points.size() - 1;
+  };
+  const int ny = int(cells.size()), nx = int(cells[0].size());
+  auto full = [&](int x, int y, int z) { return z == 0 && y >= 0 && y < ny && x >= 0 && x < nx && cells[std::size_t(y)][std::size_t(x)] == '#'; };
+  for(int y = 0; y < ny; ++y)
+    for(int x = 0; x < nx; ++x) {
+      if(!full(x, y, 0)) continue;
+      const int c[3] = {x, y, 0};
+      for(int k = 0; k < 3; ++k)
+        for(int sg = -1; sg <= 1; sg += 2) {
+          int nb[3] = {x, y, 0};
+          nb[k] += sg;
+          if(full(nb[0], nb[1], nb[2])) continue;
+          const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+          auto corner = [&](int da, int db) {
+            int g[3];
+            g[k] = c[k] + (sg > 0 ? 1 : 0);
+            g[k1] = c[k1] + da;
+            g[k2] = c[k2] + db;
+            return vertex(g[0], g[1], g[2]);
+          };
+          const std::size_t p00 = corner(0, 0), p10 = corner(1, 0), p11 = corner(1, 1), p01 = corner(0, 1);
+          if(sg > 0) { faces.push_back(Tri{{p00, p10, p11}}); faces.push_back(Tri{{p00, p11, p01}}); }
+          else { faces.push_back(Tri{{p00, p11, p10}}); faces.push_back(Tri{{p00, p01, p11}}); }
+        }
+    }
+}
+
+/// an OBJ with `v`, `vt` and `f a/ta b/tb c/tc` (1-based)
+struct Textured
+{
+  bool parsed = false;
+  std::vector<P3> points;
+  std::vector<std::array<double, 2> > uv;
+  std::vector<Tri> faces, uv_faces;
+};
+
+Textured read_textured_obj(const std::string& path)
+{
+  Textured m;
+  std::ifstream in(path.c_str());
+  if(!in) return m;
+  std::string line;
+  while(std::getline(in, line)) {
+    std::istringstream ls(line);
+    std::string key;
+    if(!(ls >> key) || key[0] == '#') continue;
+    if(key == "v") {
+      P3 p;
+      if(!(ls >> p[0] >> p[1] >> p[2])) return m;
+      m.points.push_back(p);
+    } else if(key == "vt") {
+      std::array<double, 2> t;
+      if(!(ls >> t[0] >> t[1])) return m;
+      m.uv.push_back(t);
+    } else if(key == "f") {
+      Tri t, tt;
+      for(int k = 0; k < 3; ++k) {
+        std::string w;
+        if(!(ls >> w)) return m;
+        const std::size_t slash = w.find('/');
+        if(slash == std::string::npos) return m;
+        const long a = std::strtol(w.c_str(), nullptr, 10), b = std::strtol(w.c_str() + slash + 1, nullptr, 10);
+        if(a < 1 || b < 1 || std::size_t(a) > m.points.size() || std::size_t(b) > m.uv.size()) return m;
+        t[std::size_t(k)] = std::size_t(a - 1);
+        tt[std::size_t(k)] = std::size_t(b - 1);
+      }
+      m.faces.push_back(t);
+      m.uv_faces.push_back(tt);
+    } else if(key != "mtllib" && key != "usemtl" && key != "o" && key != "g" && key != "s")
+      return m;
+  }
+  m.parsed = true;
+  return m;
+}
+
+/// the report of uniformize at `path`, with the checks across keys: the command, an output
+/// exactly when OK, the genus-1 fields exactly for a torus, the genus-0 ones for a sphere
+Json load_uniformize_report(const std::string& path, const std::string& context, bool& ok)
+{
+  const Json j = report_checks::load_report("uniformize", path, context, ok);
+  if(!ok) return j;
+  RF_CHECK_MSG(str_of(j, "command") == "uniformize", context + ": command " + str_of(j, "command"));
+  const bool succeeded = str_of(j, "status") == "OK";
+  RF_CHECK_MSG(succeeded == !is_null(j, "output"), context + ": an output exactly when the status is OK");
+  if(succeeded) {
+    const bool torus = str_of(j, "geometry") == "euclidean";
+    RF_CHECK_MSG(torus == !is_null(j, "tau") && torus == !is_null(j, "periods") && torus == is_null(j, "infinity_vertex"),
+                 context + ": the torus fields exactly for a torus, the sphere fields exactly for a sphere");
+  }
+  return j;
+}
+
+double dist2(const std::array<double, 2>& a, const std::array<double, 2>& b) { return std::hypot(a[0] - b[0], a[1] - b[1]); }
+
+void test_uniformize()
+{
+  // usage and help
+  {
+    const Run a = run({"uniformize"});
+    RF_CHECK_MSG(a.exited && a.code == 2 && a.err.find("INPUT") != std::string::npos, "uniformize without INPUT: " + describe(a));
+    const Run b = run({"uniformize", data_dir + "/nefertiti.off", "--max-seconds", "-1"});
+    RF_CHECK_MSG(b.exited && b.code == 2 && b.err.find("--max-seconds") != std::string::npos, "uniformize --max-seconds -1: " + describe(b));
+    const Run h = run({"uniformize", "--help"});
+    RF_CHECK_MSG(h.exited && h.code == 0 && h.out.find("ricci_flow uniformize") != std::string::npos &&
+                 h.out.find("hyperbolic") != std::string::npos && h.out.find("--report") != std::string::npos,
+                 "uniformize --help: " + describe(h));
+  }
+  mkdir(tmp("uni").c_str(), 0777);
+  // the sphere: a Moebius image of the inscribed input
+  std::vector<P3> sp;
+  std::vector<Tri> sf;
+  inscribed_sphere(14, 24, sp, sf);
+  write_off(tmp("uni/sphere.off"), sp, sf);
+  {
+    const Run r = run({"uniformize", "uni/sphere.off", "-o", "uni/sphere_map.obj"});
+    RF_CHECK_MSG(r.exited && r.code == 0 && r.out.find("wrote") != std::string::npos, "uniformize sphere: " + describe(r));
+    bool ok = false;
+    const Json rep = load_uniformize_report(tmp("uni/sphere_map_report.json"), "uniformize sphere", ok);
+    if(ok)
+      RF_CHECK_MSG(str_of(rep, "status") == "OK" && str_of(rep, "geometry") == "spherical" && num_of(rep, "genus") == 0 &&
+                   num_of(rep, "inverted_faces") == 0 && num_of(rep, "input_faces_flipped") == 0 && num_of(rep, "max_curvature_error") <= 1e-9,
+                   "uniformize sphere: OK, spherical, nothing inverted: " + str_of(rep, "message"));
+    const Mesh out = read_obj(tmp("uni/sphere_map.obj"));
+    Mesh in;
+    in.parsed = true;
+    in.points = sp;
+    in.faces = sf;
+    if(same_connectivity(in, out, "uniformize sphere")) {
+      double off = 0;
+      std::size_t negative = 0;
+      for(const P3& p : out.points) off = (std::max)(off, std::abs(std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) - 1));
+      for(const Tri& t : out.faces) {
+        const P3 &a = out.points[t[0]], &b = out.points[t[1]], &c = out.points[t[2]];
+        const double det = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+        negative += det > 0 ? 0 : 1;
+      }
+      RF_CHECK_MSG(off <= 1e-14, "uniformize sphere: the OBJ's vertices on the unit sphere, off by " + std::to_string(off));
+      RF_CHECK_MSG(negative == 0, "uniformize sphere: " + std::to_string(negative) + " faces not positively oriented on the sphere");
+      // cross-ratios |x_i - x_j| |x_k - x_l| / (|x_i - x_k| |x_j - x_l|) of well-separated quadruples
+      double worst = 0;
+      std::size_t count = 0;
+      for(std::size_t i = 0; i < sp.size() && count < 3000; i += 3)
+        for(std::size_t j = i + 7; j < sp.size() && count < 3000; j += 11)
+          for(std::size_t k = j + 5; k < sp.size() && count < 3000; k += 13)
+            for(std::size_t l = k + 3; l < sp.size() && count < 3000; l += 17) {
+              const std::size_t q[4] = {i, j, k, l};
+              bool separated = true;
+              for(int a = 0; a < 4; ++a) for(int b = a + 1; b < 4; ++b) separated = separated && dist(sp[q[a]], sp[q[b]]) > 0.5;
+              if(!separated) continue;
+              ++count;
+              auto cr = [&](const std::vector<P3>& x) { return dist(x[i], x[j]) * dist(x[k], x[l]) / (dist(x[i], x[k]) * dist(x[j], x[l])); };
+              worst = (std::max)(worst, std::abs(cr(out.points) - cr(sp)) / cr(sp));
+            }
+      RF_CHECK_MSG(count >= 1000, "uniformize sphere: only " + std::to_string(count) + " quadruples");
+      RF_CHECK_MSG(worst <= 1e-8, "uniformize sphere: cross-ratio error " + std::to_string(worst));
+      std::printf("  uniformize sphere (%zu faces): cross-ratio error %.2e over %zu quadruples\n", sf.size(), worst, count);
+    }
+  }
+  // the torus of revolution (2, 1): tau = i sqrt(3)
+  std::vector<P3> tp;
+  std::vector<Tri> tf;
+  torus_of_revolution(2, 1, 60, 30, tp, tf);
+  write_off(tmp("uni/torus.off"), tp, tf);
+  {
+    const Run r = run({"uniformize", "uni/torus.off", "-o", "uni/torus_map.obj", "--report", "uni/torus.json", "--quiet"});
+    RF_CHECK_MSG(r.exited && r.code == 0 && r.out.empty(), "uniformize torus: " + describe(r));
+    bool ok = false;
+    const Json rep = report_checks::load_report("uniformize", tmp("uni/torus.json"), "uniformize torus", ok);
+    const Json& tr = member(rep, "tau_reduced");
+    const Json& w = member(rep, "periods");
+    if(ok && tr.is_array() && w.is_array() && w.size() == 2) {
+      const double e = std::hypot(tr[0].get<double>(), tr[1].get<double>() - std::sqrt(3.0)) / std::sqrt(3.0);
+      RF_CHECK_MSG(str_of(rep, "geometry") == "euclidean" && num_of(rep, "genus") == 1, "uniformize torus: euclidean, genus 1");
+      RF_CHECK_MSG(e <= 0.01, "uniformize torus: tau_reduced off i sqrt(3) by " + std::to_string(e));
+      std::printf("  uniformize torus (%zu faces): tau_reduced = %.6f + %.6f i, relative error %.2e\n", tf.size(), tr[0].get<double>(),
+                  tr[1].get<double>(), e);
+      const std::array<double, 2> w1 = {{w[0][0].get<double>(), w[0][1].get<double>()}}, w2 = {{w[1][0].get<double>(), w[1][1].get<double>()}};
+      const Textured out = read_textured_obj(tmp("uni/torus_map.obj"));
+      RF_CHECK_MSG(out.parsed && out.points.size() == tp.size() && out.faces == tf && out.uv.size() == 3 * tf.size(),
+                   "uniformize torus: the OBJ holds the input's vertices and faces and a vt per corner");
+      if(out.parsed && out.faces == tf && out.points.size() == tp.size()) {
+        double moved = 0;
+        for(std::size_t i = 0; i < tp.size(); ++i) moved = (std::max)(moved, dist(tp[i], out.points[i]));
+        RF_CHECK_MSG(moved <= 1e-14, "uniformize torus: v are the input positions");
+        // the seams: across every input edge, the vt of its two ends differ by one lattice vector m w1 + n w2
+        std::map<Edge, std::vector<std::array<std::array<double, 2>, 2> > > sides; // per edge (a < b): (uv of a, uv of b) per face
+        for(std::size_t f = 0; f < out.faces.size(); ++f)
+          for(int k = 0; k < 3; ++k) {
+            const std::size_t a = out.faces[f][std::size_t(k)], b = out.faces[f][std::size_t((k + 1) % 3)];
+            const auto& ua = out.uv[out.uv_faces[f][std::size_t(k)]];
+            const auto& ub = out.uv[out.uv_faces[f][std::size_t((k + 1) % 3)]];
+            if(a < b) sides[Edge(a, b)].push_back({{ua, ub}});
+            else sides[Edge(b, a)].push_back({{ub, ua}});
+          }
+        const double det = w1[0] * w2[1] - w1[1] * w2[0], size = std::hypot(w1[0], w1[1]);
+        double seam = 0, off_lattice = 0;
+        std::size_t seams = 0;
+        for(const auto& e : sides) {
+          if(e.second.size() != 2) { off_lattice = 1; continue; }
+          const std::array<double, 2> d0 = {{e.second[1][0][0] - e.second[0][0][0], e.second[1][0][1] - e.second[0][0][1]}};
+          const std::array<double, 2> d1 = {{e.second[1][1][0] - e.second[0][1][0], e.second[1][1][1] - e.second[0][1][1]}};
+          seam = (std::max)(seam, dist2(d0, d1) / size);
+          const double s = (d0[0] * w2[1] - d0[1] * w2[0]) / det, t = (w1[0] * d0[1] - w1[1] * d0[0]) / det;
+          off_lattice = (std::max)(off_lattice, (std::abs(s - std::round(s)) + std::abs(t - std::round(t))));
+          seams += (std::round(s) != 0 || std::round(t) != 0) ? 1 : 0;
+        }
+        RF_CHECK_MSG(seam <= 1e-8 && off_lattice <= 1e-8, "uniformize torus: seams " + std::to_string(seam) + ", off the lattice " +
+                                                            std::to_string(off_lattice));
+        RF_CHECK_MSG(seams > 0, "uniformize torus: the layout is cut (seams)");
+      }
+    } else
+      RF_CHECK_MSG(false, "uniformize torus: tau_reduced and periods in the report");
+  }
+  // genus 2: refused, with its report
+  std::vector<P3> gp;
+  std::vector<Tri> gf;
+  two_holed_slab(gp, gf);
+  write_off(tmp("uni/genus2.off"), gp, gf);
+  {
+    const Run r = run({"uniformize", "uni/genus2.off", "-o", "uni/genus2.obj"});
+    RF_CHECK_MSG(r.exited && r.code == 1 && r.err.find("WRONG_TOPOLOGY") != std::string::npos && r.err.find("hyperbolic") != std::string::npos,
+                 "uniformize genus 2: " + describe(r));
+    bool ok = false;
+    const Json rep = load_uniformize_report(tmp("uni/genus2_report.json"), "uniformize genus 2", ok);
+    if(ok)
+      RF_CHECK_MSG(str_of(rep, "status") == "WRONG_TOPOLOGY" && num_of(rep, "genus") == 2 && str_of(rep, "geometry") == "hyperbolic" &&
+                   str_of(rep, "message").find("genus >= 2 needs the hyperbolic flow") != std::string::npos,
+                   "uniformize genus 2: WRONG_TOPOLOGY, hyperbolic: " + str_of(rep, "message"));
+    RF_CHECK_MSG(!exists(tmp("uni/genus2.obj")), "uniformize genus 2: no OBJ");
+  }
+  // a disk: refused, naming the commands that take it
+  {
+    const Run r = run({"uniformize", data_dir + "/nefertiti.off", "-o", "uni/nef.obj"});
+    RF_CHECK_MSG(r.exited && r.code == 1, "uniformize disk: " + describe(r));
+    bool ok = false;
+    const Json rep = load_uniformize_report(tmp("uni/nef_report.json"), "uniformize disk", ok);
+    if(ok)
+      RF_CHECK_MSG(str_of(rep, "status") == "WRONG_TOPOLOGY" && is_null(rep, "geometry") && num_of(rep, "boundaries") == 1 &&
+                   str_of(rep, "message").find("ricci_flow disk") != std::string::npos &&
+                   str_of(rep, "message").find("ricci_flow cap") != std::string::npos,
+                   "uniformize disk: WRONG_TOPOLOGY naming disk and cap: " + str_of(rep, "message"));
+    RF_CHECK_MSG(!exists(tmp("uni/nef.obj")), "uniformize disk: no OBJ");
+  }
+  // batch uniformize over the three closed surfaces
+  {
+    const Run r = run({"batch", "uniformize", "uni/sphere.off", "uni/torus.off", "uni/genus2.off", "-o", "uni/batch"}, 300);
+    RF_CHECK_MSG(r.exited && r.code == 0, "batch uniformize: " + describe(r));
+    const std::string csv = report_checks::read_all(tmp("uni/batch/batch.csv"));
+    RF_CHECK_MSG(csv.find("geometry,tau_reduced_re,tau_reduced_im") != std::string::npos && csv.find("uni/sphere.off,OK,") != std::string::npos &&
+                 csv.find("uni/torus.off,OK,") != std::string::npos && csv.find("uni/genus2.off,WRONG_TOPOLOGY,") != std::string::npos,
+                 "batch uniformize: batch.csv: " + csv);
+    RF_CHECK_MSG(exists(tmp("uni/batch/sphere.obj")) && exists(tmp("uni/batch/torus.obj")) && !exists(tmp("uni/batch/genus2.obj")),
+                 "batch uniformize: the OBJs of the successes only");
+  }
+}
+
 void test_corpus_caps()
 {
   const std::string hemisphere = ricci_flow_test::corpus_path("disk/bff_hemisphere.obj");
@@ -605,6 +947,7 @@ int main(int argc, char** argv)
     Section{"overhanging cap", [] { test_overhanging_cap(); }},
     Section{"nefertiti flow", [] { test_nefertiti_flow("0.2"); }},
     Section{"deform", [] { test_deform("0.2"); }},
+    Section{"uniformize", [] { test_uniformize(); }},
     Section{"corpus caps", [] { test_corpus_caps(); }, ricci_flow_test::Needs::CORPUS},
   }, [] { report_checks::validate_recorded_reports(); });
   if(code != 1) {

@@ -39,7 +39,7 @@ const char* const batch_description =
   "Runs one command over many meshes: files, folders (every mesh file in them and in their\n"
   "subfolders, sorted by path) and list files (@LIST: one path a line, '#' starts a comment),\n"
   "in the order given. Each mesh runs in a child process; OUTDIR/<name>.json is its report and\n"
-  "its outputs lie beside it (disk, cap: <name>.obj; deform: the folder <name>/), where <name> is\n"
+  "its outputs lie beside it (disk, cap, uniformize: <name>.obj; deform: the folder <name>/), where <name> is\n"
   "the mesh's file name without extensions (<name>-<k> for the k-th of several meshes with one\n"
   "name). OUTDIR/batch.csv has one line per mesh, the header first; a mesh that fails is a line\n"
   "with its status (a child that crashed or passed --timeout: INTERNAL_ERROR or\n"
@@ -520,7 +520,7 @@ std::function<int()> add_batch_command(CLI::App& app)
         }
         return run_batch(*e.command, e.options, forwarded);
       }
-    throw CLI::ValidationError("batch needs a COMMAND (" + std::string("disk, cap or deform") + ") or --merge");
+    throw CLI::ValidationError("batch needs a COMMAND (" + std::string("disk, cap, deform or uniformize") + ") or --merge");
   };
 }
 

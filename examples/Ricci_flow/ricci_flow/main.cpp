@@ -83,7 +83,7 @@ int run_program(int argc, char** argv)
     r.app->add_option("-o,--output", r.paths.output,
                       deform ? "output directory (default ricci_flow_output/<stem>_deform)"
                              : std::string("output mesh (default ricci_flow_output/<stem>") +
-                                 (std::string(r.command->name()) == "cap" ? "_cap" : "") + ".obj)")
+                                 (std::string(r.command->name()) == "cap" ? "_cap" : std::string(r.command->name()) == "uniformize" ? "_uniformized" : "") + ".obj)")
       ->type_name(deform ? "DIR" : "OUT.obj");
     r.app->add_option("--report", r.paths.report,
                       deform ? "report (default DIR/REPORT.json)"
@@ -140,7 +140,7 @@ int run_program(int argc, char** argv)
   } catch(const CLI::ParseError& e) {
     if(app.get_subcommands().empty() && !args.empty() && !args.front().empty() && args.front()[0] != '-') {
       // CLI11 would only say that a subcommand is required
-      std::fprintf(stderr, "ricci_flow: unknown command '%s' (the commands: disk, cap, deform, batch)\nsee 'ricci_flow --help'\n",
+      std::fprintf(stderr, "ricci_flow: unknown command '%s' (the commands: disk, cap, deform, uniformize, batch)\nsee 'ricci_flow --help'\n",
                    args.front().c_str());
       return 2;
     }

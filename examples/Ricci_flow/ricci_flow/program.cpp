@@ -468,13 +468,14 @@ std::string Command::csv_flips(const Json& report) const
   return report.contains("flips") ? csv_text(report["flips"]) : std::string();
 }
 
-std::vector<std::string> command_names() { return {"disk", "cap", "deform"}; }
+std::vector<std::string> command_names() { return {"disk", "cap", "deform", "uniformize"}; }
 
 std::unique_ptr<Command> make_command(const std::string& name)
 {
   if(name == "disk") return make_disk_command();
   if(name == "cap") return make_cap_command();
   if(name == "deform") return make_deform_command();
+  if(name == "uniformize") return make_uniformize_command();
   return nullptr;
 }
 

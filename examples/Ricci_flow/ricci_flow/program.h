@@ -4,7 +4,7 @@
 // Author(s): Ricci_flow developers
 //
 // program.h: what the commands of the `ricci_flow` program share: the command interface (each
-// command is one source file: disk.cpp, cap.cpp, deform.cpp, batch.cpp), option validators for
+// command is one source file: disk.cpp, cap.cpp, deform.cpp, uniformize.cpp, batch.cpp), option validators for
 // CLI11, output paths, atomic file writing, the JSON report, progress lines, Ctrl-C, and reading
 // a mesh file (the package's reader, CGAL's for other formats, and the --repair step). Part of
 // the program, not of the library.
@@ -179,7 +179,7 @@ std::size_t count_unreferenced(const RF::Polygon_soup& soup);
 struct Run_paths
 {
   std::string input;
-  std::string output;  // disk, cap: OUT.obj; deform: DIR; empty: the command's default
+  std::string output;  // disk, cap, uniformize: OUT.obj; deform: DIR; empty: the command's default
   std::string report;  // empty: the command's default
 };
 
@@ -226,6 +226,7 @@ public:
 std::unique_ptr<Command> make_disk_command();
 std::unique_ptr<Command> make_cap_command();
 std::unique_ptr<Command> make_deform_command();
+std::unique_ptr<Command> make_uniformize_command();
 /// the names of the commands batch can run, and the command of a name (null if unknown)
 std::vector<std::string> command_names();
 std::unique_ptr<Command> make_command(const std::string& name);

@@ -173,7 +173,7 @@ public:
     mkdir(dir_.c_str(), 0777);
   }
 
-  /// records the report at `path` (if it exists) for `command` (disk, cap, deform, batch), with a
+  /// records the report at `path` (if it exists) for `command` (disk, cap, deform, uniformize, batch), with a
   /// copy of its bytes now; the same bytes at the same path are recorded once
   void record(const std::string& command, const std::string& path, const std::string& context)
   {
@@ -256,8 +256,8 @@ public:
       RF_CHECK_MSG(it->second.empty(), what + ": " + it->second);
       valid += it->second.empty();
     }
-    std::printf("validated %zu reports against their JSON Schemas (disk %zu, cap %zu, deform %zu, batch %zu): %zu valid\n",
-                entries_.size(), count("disk"), count("cap"), count("deform"), count("batch"), valid);
+    std::printf("validated %zu reports against their JSON Schemas (disk %zu, cap %zu, deform %zu, uniformize %zu, batch %zu): %zu valid\n",
+                entries_.size(), count("disk"), count("cap"), count("deform"), count("uniformize"), count("batch"), valid);
     std::fflush(stdout);
   }
 
@@ -379,8 +379,8 @@ public:
     if(positional.empty()) return;
     const std::string stem = stem_of(positional[0]);
     std::string path;
-    if(command_ == "disk" || command_ == "cap") {
-      const std::string name = command_ == "cap" ? stem + "_cap" : stem;
+    if(command_ == "disk" || command_ == "cap" || command_ == "uniformize") {
+      const std::string name = command_ == "cap" ? stem + "_cap" : command_ == "uniformize" ? stem + "_uniformized" : stem;
       if(output.empty()) path = report.empty() ? "ricci_flow_output/" + name + "_report.json" : report;
       else path = report.empty() ? without_extension(output) + "_report.json" : report;
     } else if(command_ == "deform") {
