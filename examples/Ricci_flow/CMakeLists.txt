@@ -9,7 +9,8 @@ set(RICCI_FLOW_EXAMPLES
   convex_cap
   circle_packing
   deformation_sequence
-  hyperbolic_flips)
+  hyperbolic_flips
+  closed_surfaces)
 foreach(ex ${RICCI_FLOW_EXAMPLES})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${ex}.cpp)
     add_executable(${ex} ${ex}.cpp)

@@ -51,12 +51,17 @@ struct Sphere_uniformization_result
   std::size_t input_faces_flipped = 0; ///< input faces not positively oriented when drawn with `positions` (exact)
   double covering_degree = 0;          ///< sum of the spherical areas of `faces` over 4 pi (1 for a map onto the sphere)
   bool injective = false;              ///< no inverted face and covering degree 1: a homeomorphism onto the sphere
+  std::size_t infinity_attempts = 0;   ///< vertices tried at infinity (the last is `infinity_vertex`)
   std::size_t mobius_iterations = 0;   ///< Newton steps of the Moebius normalisation
   double mobius_residual = 0;          ///< |area-weighted centre| after it
   explicit operator bool() const { return status == Status::OK; } ///< `status == Status::OK`
 };
 
 namespace internal {
+
+/// how many vertices `uniformize_sphere()` tries at infinity before it gives up: each failed try
+/// costs one flow, and on the corpus meshes where the first fails the next ones fail as well
+const std::size_t infinity_attempts = 4;
 
 /// the default vertex at infinity: the one whose edges (spokes) are most nearly of one length
 /// (smallest longest/shortest ratio; smallest index on ties), so that its star is round
@@ -172,56 +177,75 @@ inline Sphere_uniformization_result uniformize_sphere(const Intrinsic_triangulat
     return fail(Status::WRONG_TOPOLOGY, " (the sphere map needs a closed genus-0 surface; found genus " + std::to_string(top.genus) +
                                         " and " + std::to_string(top.boundary_loops) + " boundary loops)");
   try {
-    Intrinsic_triangulation D;
+    // the vertices tried at infinity: the given one, or the first candidates whose star leaves a
+    // disk. The flat image of the punctured surface must be convex at the link of the vertex at
+    // infinity (the faces at infinity are half-planes) and the flow cannot flip the spokes, so a
+    // flow stopped by a degenerating face is tried again from the next candidate
+    std::vector<Index> tries;
     if(infinity_vertex != Intrinsic_triangulation::null()) {
       if(infinity_vertex >= itr.number_of_vertices()) return fail(Status::INVALID_PARAMETER, " (the vertex at infinity does not exist)");
-      if(!internal::puncture(itr, infinity_vertex, D))
-        return fail(Status::WRONG_TOPOLOGY, " (the surface without the star of the vertex at infinity is not a disk)");
+      tries.push_back(infinity_vertex);
     } else {
-      for(Index w : internal::infinity_candidates(itr))
-        if(internal::puncture(itr, w, D)) { infinity_vertex = w; break; }
-      if(infinity_vertex == Intrinsic_triangulation::null())
-        return fail(Status::WRONG_TOPOLOGY, " (no vertex whose star leaves a disk)");
-    }
-    r.infinity_vertex = infinity_vertex;
-    const Index w = infinity_vertex;
-    // Dirichlet condition u_a = -2 log l_wa + c on the link of w (c: u near 0), flat inside
-    std::vector<double> spoke(D.number_of_vertices(), 0.0);
-    {
-      std::vector<double> by_vertex(itr.number_of_vertices(), 0.0);
-      itr.for_each_outgoing(w, [&](Index h) { by_vertex[itr.target(h)] = itr.length(itr.edge(h)); });
-      for(Index d = 0; d < Index(D.number_of_vertices()); ++d) spoke[d] = by_vertex[D.input_vertex(d)];
-    }
-    double log_mean = 0;
-    std::size_t m = 0;
-    for(Index d = 0; d < Index(D.number_of_vertices()); ++d) if(D.is_boundary_vertex(d)) { log_mean += std::log(spoke[d]); ++m; }
-    log_mean /= double(m);
-    Flow_target target = make_free_boundary_target(D);
-    for(Index d = 0; d < Index(D.number_of_vertices()); ++d)
-      if(D.is_boundary_vertex(d)) target.value[d] = -2 * (std::log(spoke[d]) - log_mean);
-    // the start: the vertex scaling of an inversion centred at w, exp(u_i/2) = 1/d_i with d_i the
-    // distance to w (Euclidean with `input_points`: the inverted points then realise the start, so
-    // every triangle inequality holds; else along the edges); it meets the Dirichlet values on the link
-    std::vector<double> u(D.number_of_vertices(), 0.0);
-    {
-      std::vector<double> d(itr.number_of_vertices(), std::numeric_limits<double>::infinity());
-      if(input_points && input_points->size() == itr.number_of_vertices()) {
-        const std::array<double, 3>& o = (*input_points)[w];
-        for(Index v = 0; v < Index(d.size()); ++v) {
-          const std::array<double, 3>& p = (*input_points)[v];
-          d[v] = std::sqrt((p[0] - o[0]) * (p[0] - o[0]) + (p[1] - o[1]) * (p[1] - o[1]) + (p[2] - o[2]) * (p[2] - o[2]));
-        }
-      } else {
-        Homotopy_basis tree; // (only its shortest-path distances; the surface is closed)
-        if(compute_homotopy_basis(itr, itr.lengths(), w, tree) == Status::OK) d = tree.distance;
+      Intrinsic_triangulation probe;
+      for(Index w : internal::infinity_candidates(itr)) {
+        if(tries.size() == internal::infinity_attempts) break;
+        if(internal::puncture(itr, w, probe)) tries.push_back(w);
       }
-      for(Index v = 0; v < Index(D.number_of_vertices()); ++v) {
-        const double dv = D.is_boundary_vertex(v) ? spoke[v] : d[D.input_vertex(v)];
-        u[v] = (dv > 0 && std::isfinite(dv)) ? -2 * (std::log(dv) - log_mean) : 0.0;
-      }
+      if(tries.empty()) return fail(Status::WRONG_TOPOLOGY, " (no vertex whose star leaves a disk)");
     }
+    Intrinsic_triangulation D;
     Flow_geometry g;
-    r.flow = compute_ricci_flow(D, target, u, settings, callbacks, nullptr, &g);
+    std::size_t earlier_flips = 0, earlier_iterations = 0;
+    for(std::size_t attempt = 0; attempt < tries.size(); ++attempt) {
+      const Index w = tries[attempt];
+      if(!internal::puncture(itr, w, D))
+        return fail(Status::WRONG_TOPOLOGY, " (the surface without the star of the vertex at infinity is not a disk)");
+      r.infinity_vertex = infinity_vertex = w;
+      r.infinity_attempts = attempt + 1;
+      // Dirichlet condition u_a = -2 log l_wa + c on the link of w (c: u near 0), flat inside
+      std::vector<double> spoke(D.number_of_vertices(), 0.0);
+      {
+        std::vector<double> by_vertex(itr.number_of_vertices(), 0.0);
+        itr.for_each_outgoing(w, [&](Index h) { by_vertex[itr.target(h)] = itr.length(itr.edge(h)); });
+        for(Index d = 0; d < Index(D.number_of_vertices()); ++d) spoke[d] = by_vertex[D.input_vertex(d)];
+      }
+      double log_mean = 0;
+      std::size_t m = 0;
+      for(Index d = 0; d < Index(D.number_of_vertices()); ++d) if(D.is_boundary_vertex(d)) { log_mean += std::log(spoke[d]); ++m; }
+      log_mean /= double(m);
+      Flow_target target = make_free_boundary_target(D);
+      for(Index d = 0; d < Index(D.number_of_vertices()); ++d)
+        if(D.is_boundary_vertex(d)) target.value[d] = -2 * (std::log(spoke[d]) - log_mean);
+      // the start: the vertex scaling of an inversion centred at w, exp(u_i/2) = 1/d_i with d_i the
+      // distance to w (Euclidean with `input_points`: the inverted points then realise the start, so
+      // every triangle inequality holds; else along the edges); it meets the Dirichlet values on the link
+      std::vector<double> u(D.number_of_vertices(), 0.0);
+      {
+        std::vector<double> d(itr.number_of_vertices(), std::numeric_limits<double>::infinity());
+        if(input_points && input_points->size() == itr.number_of_vertices()) {
+          const std::array<double, 3>& o = (*input_points)[w];
+          for(Index v = 0; v < Index(d.size()); ++v) {
+            const std::array<double, 3>& p = (*input_points)[v];
+            d[v] = std::sqrt((p[0] - o[0]) * (p[0] - o[0]) + (p[1] - o[1]) * (p[1] - o[1]) + (p[2] - o[2]) * (p[2] - o[2]));
+          }
+        } else {
+          Homotopy_basis tree; // (only its shortest-path distances; the surface is closed)
+          if(compute_homotopy_basis(itr, itr.lengths(), w, tree) == Status::OK) d = tree.distance;
+        }
+        for(Index v = 0; v < Index(D.number_of_vertices()); ++v) {
+          const double dv = D.is_boundary_vertex(v) ? spoke[v] : d[D.input_vertex(v)];
+          u[v] = (dv > 0 && std::isfinite(dv)) ? -2 * (std::log(dv) - log_mean) : 0.0;
+        }
+      }
+      g = Flow_geometry();
+      r.flow = compute_ricci_flow(D, target, u, settings, callbacks, nullptr, &g);
+      r.flow.flips += earlier_flips;
+      r.flow.iterations += earlier_iterations;
+      earlier_flips = r.flow.flips;
+      earlier_iterations = r.flow.iterations;
+      if(r.flow.status != Status::TRIANGLE_INEQUALITY_VIOLATED) break;
+    }
+    const Index w = infinity_vertex;
     if(!r.flow) return fail_with(r.flow.status, r.flow.message);
     const Intrinsic_triangulation& T = g.triangulation;
     std::vector<std::array<double, 2> > corner_uv;
