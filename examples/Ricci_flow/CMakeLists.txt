@@ -9,7 +9,8 @@ set(RICCI_FLOW_EXAMPLES
   convex_cap
   circle_packing
   deformation_sequence
-  hyperbolic_flips)
+  hyperbolic_flips
+  closed_surfaces)
 foreach(ex ${RICCI_FLOW_EXAMPLES})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${ex}.cpp)
     add_executable(${ex} ${ex}.cpp)
@@ -25,7 +26,7 @@ find_package(nlohmann_json 3.2 REQUIRED CONFIG)
 configure_file(${PROJECT_SOURCE_DIR}/cmake/ricci_flow_version.h.in ${PROJECT_BINARY_DIR}/generated/ricci_flow_version.h @ONLY)
 add_executable(ricci_flow
   ricci_flow/main.cpp ricci_flow/program.cpp ricci_flow/disk.cpp ricci_flow/cap.cpp ricci_flow/deform.cpp
-  ricci_flow/batch.cpp ricci_flow/visual_outputs.cpp ricci_flow/gallery.cpp)
+  ricci_flow/uniformize.cpp ricci_flow/batch.cpp ricci_flow/visual_outputs.cpp ricci_flow/gallery.cpp)
 # the gallery finds the bundled meshes and node_modules/three of the source tree (or --data, --three)
 set_source_files_properties(ricci_flow/gallery.cpp PROPERTIES COMPILE_DEFINITIONS RICCI_FLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(ricci_flow PRIVATE ${PROJECT_BINARY_DIR}/generated)
