@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Copyright (c) 2026 Ricci_flow contributors.
-# SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+# SPDX-License-Identifier: GPL-3.0-or-later
 #
 # Mutation check of the test suite (not in CI: slow). Applies, one at a time, the single-line
 # mutations of the mathematics listed in scripts/mutations.txt, rebuilds only the test programs
