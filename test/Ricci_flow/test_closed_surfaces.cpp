@@ -473,10 +473,12 @@ std::vector<std::string> corpus_files(const std::string& folder)
   return out;
 }
 
-/// the genus-0 corpus meshes whose sphere map needs flips of the edges at the vertex at infinity
+/// the genus-0 corpus meshes whose sphere map needs flips of the edges at the vertex at infinity:
+/// every one of the four vertices tried at infinity leaves a degenerating face (brain and
+/// nefertiti, once in this list, map injectively from their second or third try)
 bool sphere_needs_spoke_flips(const std::string& name)
 {
-  for(const char* n : {"brain.obj", "c3d_nefertiti.obj", "c3d_spot.obj", "cgal_armadillo.off", "cgal_sphere966.off"})
+  for(const char* n : {"c3d_spot.obj", "cgal_armadillo.off", "cgal_sphere966.off"})
     if(name == n) return true;
   return false;
 }
