@@ -289,6 +289,7 @@ void check_sphere_result(const RF::Sphere_uniformization_result& r, const std::v
 {
   RF_CHECK_MSG(bool(r), r.message);
   RF_CHECK(r.positions.size() == itr.number_of_vertices());
+  if(r.positions.size() != itr.number_of_vertices()) return; // (a failed map: nothing more to check)
   double off = 0;
   for(const P3& p : r.positions) off = (std::max)(off, std::abs(std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) - 1));
   RF_CHECK_LE(off, 1e-14);
@@ -336,12 +337,12 @@ void sphere_moebius_oracle()
     const RF::Sphere_uniformization_result r = RF::uniformize_sphere(itr, flow_settings(), RF::Flow_callbacks(), &input);
     const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     check_sphere_result(r, input, itr);
-    const double e = cross_ratio_error(input, r.positions, 3, 2000);
+    const double e = r.positions.size() == input.size() ? cross_ratio_error(input, r.positions, 3, 2000) : 1.0; // (1: a failed map)
     RF_CHECK_LE(e, 1e-8);
     // another vertex at infinity gives the same map up to a rotation: the same cross-ratios
     const RF::Sphere_uniformization_result r2 = RF::uniformize_sphere(itr, flow_settings(), RF::Flow_callbacks(), &input, Index(n / 3));
     RF_CHECK_MSG(bool(r2), r2.message);
-    const double e2 = r2 ? cross_ratio_error(input, r2.positions, 5, 2000) : 1.0;
+    const double e2 = r2 && r2.positions.size() == input.size() ? cross_ratio_error(input, r2.positions, 5, 2000) : 1.0;
     RF_CHECK_LE(e2, 1e-8);
     // intrinsically (no positions): the start is the vertex scaling of an inversion with the
     // distances along the edges, which is not realised by points; the faces at the link of the
@@ -441,10 +442,28 @@ void torus_of_revolution_modulus()
   // a polycube ring (flat away from its corners), and the wrong topology
   torus(polycube({"###", "#.#", "###"}, 4));
   RF_CHECK(RF::uniformize_torus(build(polycube({"#"}, 2))).status == Status::WRONG_TOPOLOGY);
-  // the modular reduction on its own
-  std::array<std::array<long, 2>, 2> m;
-  const std::complex<double> t = RF::internal::reduce_modulus(std::complex<double>(3.3, 0.01), m);
-  RF_CHECK(std::abs(t.real()) <= 0.5 && std::abs(t) >= 1);
+  // the modular reduction on its own, against the Lagrange-Gauss reduction of the lattice (1, tau)
+  // (an independent derivation: the reduced basis u, v has |u| <= |v| and |Re(v/u)| <= 1/2, so v/u,
+  // or -v/u for Im > 0, is the reduced modulus), and its matrix: (a tau + b)/(c tau + d) = tau_reduced
+  for(const std::complex<double> tau0 : {std::complex<double>(3.3, 0.01), std::complex<double>(2.3, 0.4), std::complex<double>(-1.7, 0.05),
+                                         std::complex<double>(0.45, 0.3)}) {
+    std::array<std::array<long, 2>, 2> m;
+    const std::complex<double> t = RF::internal::reduce_modulus(tau0, m);
+    RF_CHECK(std::abs(t.real()) <= 0.5 && std::abs(t) >= 1);
+    std::complex<double> u(1, 0), v = tau0;
+    for(int step = 0; step < 1000; ++step) {
+      if(std::norm(v) < std::norm(u)) std::swap(u, v);
+      const double mu = std::round((v / u).real());
+      if(mu == 0) break;
+      v -= mu * u;
+    }
+    std::complex<double> gauss = v / u;
+    if(gauss.imag() < 0) gauss = -gauss;
+    RF_CHECK_LE(std::abs(t - gauss), 1e-9);
+    RF_CHECK(m[0][0] * m[1][1] - m[0][1] * m[1][0] == 1);
+    const std::complex<double> mt = (double(m[0][0]) * tau0 + double(m[0][1])) / (double(m[1][0]) * tau0 + double(m[1][1]));
+    RF_CHECK_LE(std::abs(mt - t), 1e-9 * std::abs(t));
+  }
   // the mesh-level wrapper writes a uv per halfedge
   Surface_mesh sm;
   const RF::Polygon_soup s = torus_of_revolution(R, rr, 30, 15, false);
