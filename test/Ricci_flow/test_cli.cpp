@@ -739,11 +739,179 @@ void test_pictures(const Mesh& nef)
   RF_CHECK(list_directory(tmp("pictures")).size() == 2 + 2 * 5);
 }
 
+/// a .glb read back: its JSON chunk and its binary chunk (empty JSON if the file is not a glb)
+struct Glb_file
+{
+  Json json;
+  std::string bin;
+  /// the float accessor `a` (every component, in order)
+  std::vector<float> floats(int a) const
+  {
+    std::vector<float> out;
+    if(!json.contains("accessors") || a < 0 || a >= int(json["accessors"].size())) return out;
+    const Json& acc = json["accessors"][std::size_t(a)];
+    const Json& view = json["bufferViews"][std::size_t(acc["bufferView"].get<int>())];
+    const std::size_t components = acc["type"] == "SCALAR" ? 1 : acc["type"] == "VEC2" ? 2 : 3;
+    const std::size_t offset = view.value("byteOffset", std::size_t(0)) + acc.value("byteOffset", std::size_t(0));
+    const std::size_t n = acc["count"].get<std::size_t>() * components;
+    if(acc["componentType"] != 5126 || offset + 4 * n > bin.size()) return out;
+    out.resize(n);
+    std::memcpy(out.data(), bin.data() + offset, 4 * n);
+    return out;
+  }
+  /// the 32-bit index accessor `a`
+  std::vector<std::uint32_t> indices(int a) const
+  {
+    std::vector<std::uint32_t> out;
+    if(!json.contains("accessors") || a < 0 || a >= int(json["accessors"].size())) return out;
+    const Json& acc = json["accessors"][std::size_t(a)];
+    const Json& view = json["bufferViews"][std::size_t(acc["bufferView"].get<int>())];
+    const std::size_t offset = view.value("byteOffset", std::size_t(0)) + acc.value("byteOffset", std::size_t(0));
+    const std::size_t n = acc["count"].get<std::size_t>();
+    if(acc["componentType"] != 5125 || offset + 4 * n > bin.size()) return out;
+    out.resize(n);
+    std::memcpy(out.data(), bin.data() + offset, 4 * n);
+    return out;
+  }
+  /// the first primitive's attribute `name` (-1: none)
+  int attribute(const std::string& name) const
+  {
+    if(!json.contains("meshes")) return -1;
+    const Json& a = json["meshes"][0]["primitives"][0]["attributes"];
+    return a.contains(name) ? a[name].get<int>() : -1;
+  }
+};
+
+Glb_file read_glb(const std::string& path)
+{
+  Glb_file g;
+  const std::string s = read_bytes(path);
+  auto u32 = [&](std::size_t i) { std::uint32_t x = 0; if(i + 4 <= s.size()) std::memcpy(&x, s.data() + i, 4); return x; };
+  if(s.size() < 20 || u32(0) != 0x46546C67u || u32(16) != 0x4E4F534Au) return g;
+  const std::size_t jl = u32(12);
+  if(20 + jl > s.size()) return g;
+  try { g.json = Json::parse(s.substr(20, jl)); } catch(...) { return g; }
+  if(20 + jl + 8 <= s.size() && u32(20 + jl + 4) == 0x004E4942u) g.bin = s.substr(20 + jl + 8, u32(20 + jl));
+  return g;
+}
+
+/// the area-weighted mean over the triangles of the aspect ratio sigma_max / sigma_min of the
+/// texture map (the affine map of each texture triangle onto its triangle in space) of a glb mesh
+double glb_mean_aspect_ratio(const Glb_file& g, std::size_t& triangles)
+{
+  const std::vector<float> p = g.floats(g.attribute("POSITION")), t = g.floats(g.attribute("TEXCOORD_0"));
+  const std::vector<std::uint32_t> idx = g.indices(g.json.contains("meshes") ? g.json["meshes"][0]["primitives"][0].value("indices", -1) : -1);
+  triangles = idx.size() / 3;
+  double sum = 0, area = 0;
+  for(std::size_t f = 0; 3 * f + 2 < idx.size(); ++f) {
+    const std::uint32_t a = idx[3 * f], b = idx[3 * f + 1], c = idx[3 * f + 2];
+    if(3 * std::size_t((std::max)({a, b, c})) + 2 >= p.size() || 2 * std::size_t((std::max)({a, b, c})) + 1 >= t.size()) return 0;
+    double P[3][2], Q[2][2];
+    for(int k = 0; k < 3; ++k) { P[k][0] = double(p[3 * b + k]) - p[3 * a + k]; P[k][1] = double(p[3 * c + k]) - p[3 * a + k]; }
+    for(int k = 0; k < 2; ++k) { Q[k][0] = double(t[2 * b + k]) - t[2 * a + k]; Q[k][1] = double(t[2 * c + k]) - t[2 * a + k]; }
+    const double det = Q[0][0] * Q[1][1] - Q[0][1] * Q[1][0];
+    if(det == 0) continue;
+    double J[3][2];
+    for(int k = 0; k < 3; ++k) {
+      J[k][0] = (P[k][0] * Q[1][1] - P[k][1] * Q[1][0]) / det;
+      J[k][1] = (-P[k][0] * Q[0][1] + P[k][1] * Q[0][0]) / det;
+    }
+    double g11 = 0, g12 = 0, g22 = 0;
+    for(int k = 0; k < 3; ++k) { g11 += J[k][0] * J[k][0]; g12 += J[k][0] * J[k][1]; g22 += J[k][1] * J[k][1]; }
+    const double h = std::sqrt(0.25 * (g11 - g22) * (g11 - g22) + g12 * g12), lmax = 0.5 * (g11 + g22) + h, lmin = 0.5 * (g11 + g22) - h;
+    const double cx = P[1][0] * P[2][1] - P[2][0] * P[1][1], cy = P[2][0] * P[0][1] - P[0][0] * P[2][1], cz = P[0][0] * P[1][1] - P[1][0] * P[0][1];
+    const double A = 0.5 * std::sqrt(cx * cx + cy * cy + cz * cz);
+    if(!(lmin > 0) || !(A > 0)) continue;
+    sum += A * std::sqrt(lmax / lmin);
+    area += A;
+  }
+  return area > 0 ? sum / area : 0;
+}
+
+/// figure 3: the last morph target of the sphere map puts every vertex on the unit sphere (to
+/// 1e-6, the glb's single precision), the first frame is the surface (RMS radius 1 about its
+/// centroid, not a sphere), and the baked shading varies
+void check_gallery_sphere(const std::string& path)
+{
+  const Glb_file g = read_glb(path);
+  RF_CHECK_MSG(!g.json.is_null() && !g.bin.empty(), "gallery fig3: " + path + " is not a glb");
+  if(g.json.is_null() || g.bin.empty()) return;
+  const std::vector<float> base = g.floats(g.attribute("POSITION")), colour = g.floats(g.attribute("COLOR_0"));
+  const Json& targets = g.json["meshes"][0]["primitives"][0].value("targets", Json::array());
+  RF_CHECK_MSG(targets.size() == 2 && base.size() >= 3 * 100, "gallery fig3: two morph targets over at least 100 vertices");
+  if(targets.size() != 2) return;
+  const std::vector<float> d = g.floats(targets[1]["POSITION"].get<int>());
+  RF_CHECK_MSG(d.size() == base.size(), "gallery fig3: the sphere's morph target has one position per vertex");
+  if(d.size() != base.size()) return;
+  const std::size_t n = base.size() / 3;
+  double worst = 0, spread = 0, c[3] = {0, 0, 0}, rms = 0;
+  for(std::size_t v = 0; v < n; ++v) {
+    double r = 0;
+    for(int k = 0; k < 3; ++k) { const double x = double(base[3 * v + k]) + double(d[3 * v + k]); r += x * x; c[k] += base[3 * v + k] / double(n); }
+    worst = (std::max)(worst, std::abs(std::sqrt(r) - 1));
+  }
+  double lo = 1e300, hi = 0;
+  for(std::size_t v = 0; v < n; ++v) {
+    double r = 0;
+    for(int k = 0; k < 3; ++k) r += (base[3 * v + k] - c[k]) * (base[3 * v + k] - c[k]);
+    rms += r / double(n);
+    lo = (std::min)(lo, std::sqrt(r));
+    hi = (std::max)(hi, std::sqrt(r));
+  }
+  RF_CHECK_MSG(worst < 1e-6, "gallery fig3: a sphere vertex at | |x| - 1 | = " + std::to_string(worst));
+  RF_CHECK_MSG(std::abs(std::sqrt(rms) - 1) < 1e-5 && hi - lo > 0.1, "gallery fig3: the surface is not the input moved to RMS radius 1 (or is a sphere)");
+  float cmin = 1, cmax = 0;
+  for(float x : colour) { cmin = (std::min)(cmin, x); cmax = (std::max)(cmax, x); }
+  spread = double(cmax) - double(cmin);
+  RF_CHECK_MSG(colour.size() == base.size() && spread > 0.3, "gallery fig3: the shading does not vary (" + std::to_string(spread) + ")");
+}
+
+/// figure 7: the conformal checkerboard's squares stay squares on the torus (mean aspect ratio of
+/// the texture map near 1, from the glb itself), the skewed one's do not (near the shear's ratio on
+/// a flat surface); the statistics file agrees, and tau is the torus of revolution's
+void check_gallery_torus(const std::string& dir)
+{
+  std::size_t tc = 0, ts = 0;
+  const double conformal = glb_mean_aspect_ratio(read_glb(dir + "/fig7/torus_conformal.glb"), tc);
+  const double skewed = glb_mean_aspect_ratio(read_glb(dir + "/fig7/torus_skewed.glb"), ts);
+  RF_CHECK_MSG(tc >= 1000 && ts == tc, "gallery fig7: the two tori have " + std::to_string(tc) + " and " + std::to_string(ts) + " triangles");
+  RF_CHECK_MSG(conformal > 0.999 && conformal < 1.05, "gallery fig7: conformal mean aspect ratio " + std::to_string(conformal));
+  RF_CHECK_MSG(skewed > 1.4, "gallery fig7: skewed mean aspect ratio " + std::to_string(skewed));
+  // checkerboard_statistics.csv: a header and the rows conformal, skewed
+  std::map<std::string, std::map<std::string, double> > row;
+  {
+    std::istringstream in(read_bytes(dir + "/fig7/checkerboard_statistics.csv"));
+    std::string line;
+    std::vector<std::string> header;
+    while(std::getline(in, line)) {
+      std::vector<std::string> cells;
+      std::stringstream ls(line);
+      std::string cell;
+      while(std::getline(ls, cell, ',')) cells.push_back(cell);
+      if(header.empty()) { header = cells; continue; }
+      if(cells.size() != header.size()) continue;
+      for(std::size_t i = 1; i < cells.size(); ++i) row[cells[0]][header[i]] = std::strtod(cells[i].c_str(), nullptr);
+    }
+  }
+  RF_CHECK_MSG(row.count("conformal") && row.count("skewed"), "gallery fig7: checkerboard_statistics.csv has no rows conformal and skewed");
+  if(!row.count("conformal") || !row.count("skewed")) return;
+  const double expected = row["skewed"]["flat_aspect_ratio_of_the_shear"];
+  RF_CHECK_MSG(std::abs(skewed - expected) < 0.1 * expected, "gallery fig7: skewed mean aspect ratio " + std::to_string(skewed) +
+                                                                  ", the shear gives " + std::to_string(expected) + " on a flat surface");
+  RF_CHECK_MSG(std::abs(row["conformal"]["mean_aspect_ratio"] - conformal) < 1e-3 && std::abs(row["skewed"]["mean_aspect_ratio"] - skewed) < 1e-3,
+               "gallery fig7: the statistics file disagrees with the glb files");
+  const double re = row["conformal"]["tau_reduced_re"], im = row["conformal"]["tau_reduced_im"], exact = row["conformal"]["tau_exact_im"];
+  RF_CHECK_MSG(std::abs(exact - std::sqrt(3.0)) < 1e-12 && std::abs(re) < 0.01 && std::abs(im - exact) < 0.02 * exact,
+               "gallery fig7: tau reduced " + std::to_string(re) + " + " + std::to_string(im) + " i, exact i sqrt(3)");
+}
+
 /// `gallery --quick -o DIR`: progress per figure, the page's path printed last; every figure's
 /// files (the PNGs decode and are not blank, the SVGs are well-formed drawings, the .glb files pass
 /// the Khronos validator), the page names them (the 3D ones in viewers, three.js from the local
-/// copy, nothing from the network) and lists the figures of closed surfaces as not yet available;
-/// the deformation's report is the deform command's. The page in a browser: ctest -L browser.
+/// copy, nothing from the network) and lists figures 1 and 6 (genus 2) as not yet available; the
+/// closed surfaces' figures checked from their files (fig3: the sphere map's vertices on the unit
+/// sphere; fig7: the conformal checkerboard square on the torus, the skewed one not, and tau); the
+/// deformation's report is the deform command's. The page in a browser: ctest -L browser.
 void test_gallery()
 {
   const std::string dir = tmp("gallery/out");
@@ -752,12 +920,13 @@ void test_gallery()
   std::string out = r.out;
   while(!out.empty() && out.back() == '\n') out.pop_back();
   RF_CHECK_MSG(out.substr(out.find_last_of('\n') + 1) == dir + "/index.html", "gallery: the last line is not the page: " + out);
-  for(const char* f : {"4", "5, 9d", "8", "9a-b", "10-13"})
+  for(const char* f : {"3", "4", "5, 9d", "7", "8", "9a-b", "10-13"})
     RF_CHECK_MSG(r.err.find(std::string(": ") + f + " (") != std::string::npos, std::string("gallery: no progress line of figure ") + f);
-  const std::vector<std::string> pngs = {"fig4/curvature_frames.png", "fig5/curvature_flow_texture.png", "fig10/frames/texture_checker.png"};
+  const std::vector<std::string> pngs = {"fig3/surface_and_sphere.png", "fig4/curvature_frames.png", "fig5/curvature_flow_texture.png", "fig7/torus_conformal_texture.png",
+                                         "fig7/torus_skewed_texture.png", "fig7/torus_conformal_domain.png", "fig7/torus_skewed_domain.png", "fig10/frames/texture_checker.png"};
   const std::vector<std::string> svgs = {"fig4/frame_00.svg", "fig4/frame_01.svg", "fig4/frame_02.svg", "fig4/frame_03.svg",
                                          "fig8/potential_layout.svg", "fig9/conformal_lines_layout.svg"};
-  const std::vector<std::string> glbs = {"fig4/curvature_flow.glb", "fig5/curvature_flow_texture.glb", "fig8/potential_surface.glb",
+  const std::vector<std::string> glbs = {"fig3/sphere_map.glb", "fig7/torus_conformal.glb", "fig7/torus_skewed.glb", "fig4/curvature_flow.glb", "fig5/curvature_flow_texture.glb", "fig8/potential_surface.glb",
                                          "fig9/conformal_lines_surface.glb", "fig10/deformation.glb"};
   const std::string page = read_bytes(dir + "/index.html");
   RF_CHECK_MSG(!page.empty(), "gallery: no index.html");
@@ -777,12 +946,20 @@ void test_gallery()
     RF_CHECK_MSG(page.find("data-glb=\"" + f + "\"") != std::string::npos, "gallery: " + f + " is not in a viewer");
   }
   visual_checks::check_glb(glb_paths, "gallery");
-  // every figure made; the closed surfaces listed as not yet available
+  // every figure made, the closed surfaces 3 and 7 among them; genus 2 (1 and 6) listed as not yet available
   RF_CHECK_MSG(page.find("data-status=\"failed\"") == std::string::npos, "gallery: a figure failed");
+  for(const char* id : {"fig3", "fig4", "fig5", "fig7", "fig8", "fig9", "fig10"})
+    RF_CHECK_MSG(page.find(std::string("id=\"") + id + "\" data-status=\"ok\"") != std::string::npos, std::string("gallery: no figure ") + id);
   const std::size_t not_yet = page.find("id=\"not-yet\"");
   RF_CHECK_MSG(not_yet != std::string::npos, "gallery: no list of the figures not yet available");
-  for(const char* f : {"Figure 1:", "Figure 3:", "Figure 6:", "Figure 7:"})
+  for(const char* f : {"Figure 1:", "Figure 6:"})
     RF_CHECK_MSG(not_yet != std::string::npos && page.find(f, not_yet) != std::string::npos, std::string("gallery: ") + f + " is not listed");
+  for(const char* f : {"Figure 3:", "Figure 7:"})
+    RF_CHECK_MSG(not_yet == std::string::npos || page.find(f, not_yet) == std::string::npos, std::string("gallery: ") + f + " is still listed as not yet available");
+  RF_CHECK_MSG(not_yet == std::string::npos || page.find("hyperbolic flow", not_yet) != std::string::npos, "gallery: the reason (the hyperbolic flow) is not given");
+  // the closed surfaces' mathematics, from their files
+  check_gallery_sphere(dir + "/fig3/sphere_map.glb");
+  check_gallery_torus(dir);
   // three.js from the local copy, nothing from the network
   RF_CHECK_MSG(page.find("src=\"http") == std::string::npos && page.find("href=\"http") == std::string::npos &&
                page.find("\"https:") == std::string::npos && page.find("\"http:") == std::string::npos,

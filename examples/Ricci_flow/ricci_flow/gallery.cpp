@@ -15,15 +15,21 @@
 #include <CGAL/Ricci_flow/checkerboard.h>
 #include <CGAL/Ricci_flow/ibfv.h>
 #include <CGAL/Ricci_flow/potential_lines.h>
+#include <CGAL/Ricci_flow/uniformize_sphere.h>
+#include <CGAL/Ricci_flow/uniformize_torus.h>
 #include <CGAL/Ricci_flow/visual_quantities.h>
 #include <CGAL/Ricci_flow/IO/write_glb.h>
 #include <CGAL/Ricci_flow/IO/write_png.h>
 #include <CGAL/Ricci_flow/IO/write_svg.h>
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -43,14 +49,16 @@ typedef std::array<double, 2> P2;
 
 const char* const gallery_description =
   "Regenerates the figures of the paper (Visualization of 2-Dimensional Ricci Flow) that the\n"
-  "package can make: 4 (curvature diffusion along the flow to the flat disk), 5 and 9d (the\n"
-  "curvature flow as an image-based flow visualization texture), 8 and 9a-b (equipotential and\n"
-  "gradient lines), 10-13 (a conformal deformation to a convex cap with the checkerboard), from\n"
-  "the bundled meshes (and, without --quick, a corpus face where ../shared/meshes or --corpus\n"
-  "holds it). Each figure's files go to DIR/<figure>/; DIR/index.html shows them all: the 2D\n"
-  "figures inline, the 3D ones (glTF binary files) in a viewer that plays their animations, with\n"
-  "three.js copied from node_modules/three into DIR/vendor/. Figures 1, 3, 6 and 7 (closed\n"
-  "surfaces) are listed as not yet available.";
+  "package can make: 3 (a genus-0 surface mapped onto the sphere, its shading carried over), 4\n"
+  "(curvature diffusion along the flow to the flat disk), 5 and 9d (the curvature flow as an\n"
+  "image-based flow visualization texture), 7 (a torus of revolution, conformal against skewed\n"
+  "checkerboard, with tau), 8 and 9a-b (equipotential and gradient lines), 10-13 (a conformal\n"
+  "deformation to a convex cap with the checkerboard), from the bundled meshes and meshes made\n"
+  "here (and, without --quick, corpus meshes, a face and the bunny, where ../shared/meshes or\n"
+  "--corpus holds them). Each figure's files go to DIR/<figure>/; DIR/index.html shows them all:\n"
+  "the 2D figures inline, the 3D ones (glTF binary files) in a viewer that plays their\n"
+  "animations, with three.js copied from node_modules/three into DIR/vendor/. Figures 1 and 6\n"
+  "(genus 2: the hyperbolic flow) are listed as not yet available.";
 
 const char* const gallery_footer =
   "The page loads its files as ES modules and glTF files, which browsers refuse from file://:\n"
@@ -75,7 +83,9 @@ struct Panel
   std::string file;     // relative to DIR
   std::string caption;
   double still = 0;     // 3D: the animation time (seconds) of the still picture
-  std::string view;     // 3D: "" (along the mean normal) or "oblique" (45 degrees off it)
+  std::string view;     // 3D: "" (along the mean normal), "oblique" (45 degrees off it), "front" (along +z, y up:
+                        // closed surfaces, whose mean normal is 0) or "tilted" (50 degrees from +z towards -y)
+  std::string lighting; // 3D: "" (the viewer's lights) or "none" (the colours as they are: baked shading)
   Panel(const std::string& i, const std::string& k, const std::string& f, const std::string& c, double s)
     : id(i), kind(k), file(f), caption(c), still(s) {}
 };
@@ -584,6 +594,428 @@ bool figure_10(Gallery& g, Figure& f, const std::string& mesh)
   return true;
 }
 
+// figures 3 and 7: closed surfaces ---------------------------------------------------------------
+
+/// a closed surface, read from a file or made here, with its intrinsic triangulation
+struct Closed
+{
+  std::string name;
+  Mesh_input mesh;
+  RF::Input_report check;
+  Itr itr;
+  std::vector<P3> positions; // per intrinsic vertex
+};
+
+/// checks `c.mesh` (one component, no boundary, unreferenced vertices allowed) and builds its
+/// intrinsic triangulation and positions; `OK` or the refusal with its message
+RF::Status check_closed(Closed& c, int genus, std::string& message)
+{
+  RF::Input_check_options options;
+  options.allow_isolated_vertices = true;
+  options.allow_multiple_components = false;
+  c.check = RF::make_intrinsic_triangulation(c.mesh.soup, c.itr, options);
+  if(!c.check) { message = c.check.message; return c.check.status; }
+  if(c.check.boundary_loops != 0 || c.check.genus != genus) {
+    message = std::string(RF::status_message(RF::Status::WRONG_TOPOLOGY)) + " (a closed surface of genus " + std::to_string(genus) +
+              " is needed: " + std::to_string(c.check.boundary_loops) + " boundary loops, genus " + std::to_string(c.check.genus) + ")";
+    return RF::Status::WRONG_TOPOLOGY;
+  }
+  c.positions.resize(c.itr.number_of_vertices());
+  for(Index v = 0; v < Index(c.positions.size()); ++v) c.positions[v] = c.mesh.soup.points[c.itr.input_vertex(v)];
+  return RF::Status::OK;
+}
+
+/// `c.mesh` from the points and triangles made here
+void set_soup(Closed& c, const std::vector<P3>& points, const std::vector<std::array<std::size_t, 3> >& triangles)
+{
+  c.mesh.have_soup = true;
+  c.mesh.soup.points = points;
+  c.mesh.soup.polygons.clear();
+  for(const auto& t : triangles) c.mesh.soup.polygons.push_back(std::vector<std::size_t>(t.begin(), t.end()));
+  c.mesh.file_vertices = points.size();
+  c.mesh.file_faces = triangles.size();
+}
+
+const double pi = 3.14159265358979323846;
+
+/// a star-shaped bumpy sphere: the icosahedron subdivided `levels` times (its vertices on the unit
+/// sphere, 20 4^levels faces), every vertex moved to the radius 1 + 0.2 sin(3 theta) cos(2 phi)
+/// (theta the polar angle, phi the azimuth)
+void bumpy_sphere(Closed& c, int levels)
+{
+  const double t = (1 + std::sqrt(5.0)) / 2;
+  std::vector<P3> p = {{{-1, t, 0}}, {{1, t, 0}}, {{-1, -t, 0}}, {{1, -t, 0}}, {{0, -1, t}}, {{0, 1, t}},
+                       {{0, -1, -t}}, {{0, 1, -t}}, {{t, 0, -1}}, {{t, 0, 1}}, {{-t, 0, -1}}, {{-t, 0, 1}}};
+  std::vector<std::array<std::size_t, 3> > f = {{{0, 11, 5}}, {{0, 5, 1}}, {{0, 1, 7}}, {{0, 7, 10}}, {{0, 10, 11}}, {{1, 5, 9}}, {{5, 11, 4}},
+                                                {{11, 10, 2}}, {{10, 7, 6}}, {{7, 1, 8}}, {{3, 9, 4}}, {{3, 4, 2}}, {{3, 2, 6}}, {{3, 6, 8}},
+                                                {{3, 8, 9}}, {{4, 9, 5}}, {{2, 4, 11}}, {{6, 2, 10}}, {{8, 6, 7}}, {{9, 8, 1}}};
+  auto unit = [](P3 q) { const double l = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]); for(double& x : q) x /= l; return q; };
+  for(P3& q : p) q = unit(q);
+  for(int level = 0; level < levels; ++level) {
+    std::map<std::pair<std::size_t, std::size_t>, std::size_t> middle;
+    auto mid = [&](std::size_t a, std::size_t b) {
+      const std::pair<std::size_t, std::size_t> key((std::min)(a, b), (std::max)(a, b));
+      const auto it = middle.find(key);
+      if(it != middle.end()) return it->second;
+      p.push_back(unit(P3{{p[a][0] + p[b][0], p[a][1] + p[b][1], p[a][2] + p[b][2]}}));
+      middle[key] = p.size() - 1;
+      return p.size() - 1;
+    };
+    std::vector<std::array<std::size_t, 3> > g;
+    for(const auto& x : f) {
+      const std::size_t ab = mid(x[0], x[1]), bc = mid(x[1], x[2]), ca = mid(x[2], x[0]);
+      g.push_back({{x[0], ab, ca}});
+      g.push_back({{x[1], bc, ab}});
+      g.push_back({{x[2], ca, bc}});
+      g.push_back({{ab, bc, ca}});
+    }
+    f.swap(g);
+  }
+  for(P3& q : p) {
+    const double theta = std::acos((std::max)(-1.0, (std::min)(1.0, q[2]))), phi = std::atan2(q[1], q[0]);
+    const double r = 1 + 0.2 * std::sin(3 * theta) * std::cos(2 * phi);
+    for(double& x : q) x *= r;
+  }
+  c.name = "bumpy sphere";
+  set_soup(c, p, f);
+}
+
+/// a torus of revolution about the z axis (radii `R` and `r`): `nu` steps around the axis, `nv`
+/// around the tube, 2 nu nv faces
+void torus_of_revolution(Closed& c, double R, double r, std::size_t nu, std::size_t nv)
+{
+  std::vector<P3> p;
+  for(std::size_t i = 0; i < nu; ++i)
+    for(std::size_t j = 0; j < nv; ++j) {
+      const double a = 2 * pi * double(i) / double(nu), b = 2 * pi * double(j) / double(nv);
+      p.push_back(P3{{(R + r * std::cos(b)) * std::cos(a), (R + r * std::cos(b)) * std::sin(a), r * std::sin(b)}});
+    }
+  auto id = [&](std::size_t i, std::size_t j) { return (i % nu) * nv + (j % nv); };
+  std::vector<std::array<std::size_t, 3> > f;
+  for(std::size_t i = 0; i < nu; ++i)
+    for(std::size_t j = 0; j < nv; ++j) {
+      f.push_back({{id(i, j), id(i + 1, j), id(i + 1, j + 1)}});
+      f.push_back({{id(i, j), id(i + 1, j + 1), id(i, j + 1)}});
+    }
+  c.name = "torus (R, r) = (" + number(R) + ", " + number(r) + ")";
+  set_soup(c, p, f);
+}
+
+/// per vertex, the unit normal (the sum of the area vectors of the incident faces)
+std::vector<P3> vertex_normals(const Itr& itr, const std::vector<P3>& x)
+{
+  std::vector<P3> n(itr.number_of_vertices(), P3{{0.0, 0.0, 0.0}});
+  for(Index f = 0; f < Index(itr.number_of_faces()); ++f) {
+    const P3& a = x[itr.origin(3 * f)];
+    const P3& b = x[itr.origin(3 * f + 1)];
+    const P3& c = x[itr.origin(3 * f + 2)];
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double w[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    for(int k = 0; k < 3; ++k)
+      for(int i = 0; i < 3; ++i) n[itr.origin(3 * f + Index(k))][std::size_t(i)] += w[i];
+  }
+  for(P3& m : n) {
+    const double l = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
+    for(double& y : m) y = l > 0 ? y / l : 0;
+  }
+  return n;
+}
+
+/// an orthographic picture (`size` pixels high, the view along -z with y up, a depth buffer) of
+/// the triangles `faces` over the points `x` with the vertex colours `colour` (interpolated), the
+/// points' bounding square filling the picture
+RF::Image orthographic_picture(const Itr& itr, const std::vector<P3>& x, const std::vector<RF::Rgb8>& colour, std::size_t size)
+{
+  double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+  for(const P3& p : x) for(int k = 0; k < 2; ++k) { lo[k] = (std::min)(lo[k], p[k]); hi[k] = (std::max)(hi[k], p[k]); }
+  const double side = 1.06 * (std::max)(hi[0] - lo[0], hi[1] - lo[1]), s = side > 0 ? double(size) / side : 1;
+  const double cx = 0.5 * (lo[0] + hi[0]), cy = 0.5 * (lo[1] + hi[1]);
+  RF::Image im(size, size);
+  std::vector<double> depth(size * size, -1e300);
+  for(Index t = 0; t < Index(itr.number_of_faces()); ++t) {
+    double px[3], py[3], pz[3];
+    for(int k = 0; k < 3; ++k) {
+      const P3& p = x[itr.origin(3 * t + Index(k))];
+      px[k] = 0.5 * double(size) + s * (p[0] - cx);
+      py[k] = 0.5 * double(size) - s * (p[1] - cy);
+      pz[k] = p[2];
+    }
+    const double det = (px[1] - px[0]) * (py[2] - py[0]) - (px[2] - px[0]) * (py[1] - py[0]);
+    if(!(std::abs(det) > 1e-12)) continue;
+    const long x0 = (std::max)(0L, long(std::floor((std::min)({px[0], px[1], px[2]})))),
+               x1 = (std::min)(long(size) - 1, long(std::ceil((std::max)({px[0], px[1], px[2]})))),
+               y0 = (std::max)(0L, long(std::floor((std::min)({py[0], py[1], py[2]})))),
+               y1 = (std::min)(long(size) - 1, long(std::ceil((std::max)({py[0], py[1], py[2]}))));
+    for(long yy = y0; yy <= y1; ++yy)
+      for(long xx = x0; xx <= x1; ++xx) {
+        const double qx = double(xx) + 0.5, qy = double(yy) + 0.5;
+        const double b1 = ((qx - px[0]) * (py[2] - py[0]) - (px[2] - px[0]) * (qy - py[0])) / det;
+        const double b2 = ((px[1] - px[0]) * (qy - py[0]) - (qx - px[0]) * (py[1] - py[0])) / det, b0 = 1 - b1 - b2;
+        if(b0 < 0 || b1 < 0 || b2 < 0) continue;
+        const double z = b0 * pz[0] + b1 * pz[1] + b2 * pz[2];
+        double& d = depth[std::size_t(yy) * size + std::size_t(xx)];
+        if(z <= d) continue;
+        d = z;
+        RF::Rgb8 c;
+        for(int k = 0; k < 3; ++k)
+          c[std::size_t(k)] = (unsigned char)(std::lround(b0 * colour[itr.origin(3 * t)][std::size_t(k)] + b1 * colour[itr.origin(3 * t + 1)][std::size_t(k)] +
+                                                          b2 * colour[itr.origin(3 * t + 2)][std::size_t(k)]));
+        im.set(std::size_t(xx), std::size_t(yy), c);
+      }
+  }
+  return im;
+}
+
+bool figure_3(Gallery& g, Figure& f, Closed& c)
+{
+  const Itr& itr = c.itr;
+  const std::size_t n = itr.number_of_vertices();
+  RF::Flow_settings st;
+  st.edge_flips = true;
+  const RF::Sphere_uniformization_result r = RF::uniformize_sphere(itr, st, RF::Flow_callbacks(), &c.positions);
+  if(interrupt_requested()) { f.message = interrupt_message(); return false; }
+  if(!r || r.positions.size() != n) { f.message = "the sphere map failed: " + r.message; return false; }
+  if(!r.injective) { f.message = "the sphere map is not injective (" + std::to_string(r.inverted_faces) + " faces inverted)"; return false; }
+
+  // the input's own shading: Lambert from its vertex normals under a light fixed in space (from
+  // the upper left front), baked as vertex colours, which the sphere keeps
+  const std::vector<P3> normal = vertex_normals(itr, c.positions);
+  const double L[3] = {-0.45, 0.55, 0.70}, ll = std::sqrt(L[0] * L[0] + L[1] * L[1] + L[2] * L[2]);
+  std::vector<RF::Rgb8> shade(n);
+  for(Index v = 0; v < Index(n); ++v) {
+    const double d = (normal[v][0] * L[0] + normal[v][1] * L[1] + normal[v][2] * L[2]) / ll;
+    const double s = 0.12 + 0.88 * (std::max)(0.0, d);
+    const double albedo[3] = {240, 205, 150};
+    for(int k = 0; k < 3; ++k) shade[v][std::size_t(k)] = (unsigned char)(std::lround((std::min)(255.0, albedo[k] * s)));
+  }
+  // the input moved and scaled to its centroid and an RMS radius of 1, the size of the sphere
+  P3 m{{0.0, 0.0, 0.0}};
+  for(const P3& p : c.positions) for(int k = 0; k < 3; ++k) m[k] += p[k] / double(n);
+  double rms = 0;
+  for(const P3& p : c.positions) rms += ((p[0] - m[0]) * (p[0] - m[0]) + (p[1] - m[1]) * (p[1] - m[1]) + (p[2] - m[2]) * (p[2] - m[2])) / double(n);
+  rms = std::sqrt(rms);
+  std::vector<P3> surface(n);
+  for(Index v = 0; v < Index(n); ++v)
+    for(int k = 0; k < 3; ++k) surface[v][k] = (c.positions[v][k] - m[k]) / (rms > 0 ? rms : 1);
+
+  // the sphere turned to fit the surface best (the rotation of least squares, Kabsch: the
+  // principal axes leave their signs open, and the morph should not turn the surface inside out)
+  std::vector<P3> sphere = r.positions;
+  {
+    Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+    for(Index v = 0; v < Index(n); ++v)
+      for(int a = 0; a < 3; ++a)
+        for(int b = 0; b < 3; ++b) H(a, b) += r.positions[v][a] * surface[v][b];
+    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
+    D(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1 : 1;
+    const Eigen::Matrix3d Q = svd.matrixV() * D * svd.matrixU().transpose();
+    for(Index v = 0; v < Index(n); ++v) {
+      const Eigen::Vector3d y = Q * Eigen::Vector3d(r.positions[v][0], r.positions[v][1], r.positions[v][2]);
+      sphere[v] = P3{{y[0], y[1], y[2]}};
+    }
+  }
+  // one mesh over the intrinsic vertices and the input faces: the surface, held, then morphed
+  // onto the unit sphere (the last frame)
+  RF::IO::Glb_mesh glb;
+  glb.name = c.name + " to the sphere";
+  glb.positions = surface;
+  for(Index t = 0; t < Index(itr.number_of_faces()); ++t)
+    glb.triangles.push_back({{std::size_t(itr.origin(3 * t)), std::size_t(itr.origin(3 * t + 1)), std::size_t(itr.origin(3 * t + 2))}});
+  glb.colors = shade;
+  glb.frame_positions = {surface, surface, sphere};
+  glb.seconds_per_frame = 1.5;
+  if(!g.write_glb(f, "fig3/sphere_map.glb", glb)) return false;
+  // the still: the surface and the sphere seen from +z, the colours as they are
+  if(!g.write_png(f, "fig3/surface_and_sphere.png",
+                  side_by_side({orthographic_picture(itr, surface, shade, 360), orthographic_picture(itr, sphere, shade, 360)}, 16)))
+    return false;
+
+  f.panels.push_back(Panel{"fig3_surface", "3d", "fig3/sphere_map.glb",
+                           "the surface with its own shading (Lambert, a light fixed in space, baked into the vertex colours)", 0});
+  f.panels.back().view = "front";
+  f.panels.back().lighting = "none";
+  f.panels.push_back(Panel{"fig3_sphere", "3d", "fig3/sphere_map.glb",
+                           "the conformal map onto the unit sphere, the shading carried over (the end of the animation)", 2 * glb.seconds_per_frame});
+  f.panels.back().view = "front";
+  f.panels.back().lighting = "none";
+  f.panels.push_back(Panel{"fig3_still", "image", "fig3/surface_and_sphere.png",
+                           "the same, drawn by the program: the surface and the sphere seen from +z (orthographic)", 0});
+  f.text = "uniformize_sphere() of " + c.name + " (" + std::to_string(n) + " vertices, " + std::to_string(itr.number_of_faces()) +
+           " faces): a vertex sent to infinity, the rest flattened by the vertex-scaling flow with flips (" +
+           std::to_string(r.flow.iterations) + " Newton steps, " + std::to_string(r.flow.flips) + " flips), the inverse stereographic "
+           "projection, the Moebius normalisation (|centre| = " + number(r.mobius_residual, 2) + ") and the principal axes of the input, "
+           "then the rotation that fits the sphere to the surface best; "
+           "no face inverted, covering degree " + number(r.covering_degree, 12) + ". The colours are the input's Lambert shading, "
+           "drawn without the viewer's lights: on the sphere they show where the bumps and hollows of the surface went. The "
+           "animation morphs the surface (moved to its centroid, RMS radius 1) onto the sphere.";
+  return true;
+}
+
+/// the nearest integers (a', b') to (a, b) with a' + b' even (a checkerboard's translations)
+std::pair<long, long> nearest_even_pair(double a, double b, double& error)
+{
+  long ia = std::lround(a), ib = std::lround(b);
+  if(((ia + ib) % 2 + 2) % 2 != 0) {
+    const double ea = std::abs(a - double(ia)), eb = std::abs(b - double(ib));
+    if(0.5 - ea < 0.5 - eb) ia += a > double(ia) ? 1 : -1; // (the one nearer its half moves)
+    else ib += b > double(ib) ? 1 : -1;
+  }
+  error = std::abs(a - double(ia)) + std::abs(b - double(ib));
+  return std::make_pair(ia, ib);
+}
+
+/// one checkerboard of the torus: texture coordinates per corner, its picture, its distortion
+struct Torus_texture
+{
+  std::vector<P2> corner_uv;     // per corner of the triangulation, in the unit square
+  std::size_t squares = 0;       // of the image, per side
+  RF::Texture_distortion distortion;
+};
+
+bool figure_7(Gallery& g, Figure& f, Closed& c, double R, double r_tube)
+{
+  const Itr& itr = c.itr;
+  RF::Flow_settings st;
+  st.edge_flips = true;
+  const RF::Torus_uniformization_result t = RF::uniformize_torus(itr, st);
+  if(interrupt_requested()) { f.message = interrupt_message(); return false; }
+  if(!t || t.input_corner_uv.size() != itr.number_of_halfedges()) { f.message = "the flat torus failed: " + t.message; return false; }
+
+  // the layout turned so that the first period is along the u axis, and a square size that fits
+  // both periods with whole squares (the first exactly, the second as nearly as 6..24 squares
+  // along the first allow), so that the checkerboard meets itself across the seams
+  typedef std::complex<double> C;
+  const C w1 = t.periods[0], w2 = t.periods[1], turn = std::conj(w1) / std::abs(w1), v2 = w2 * turn;
+  std::size_t best_n = 0;
+  double best = 1e300;
+  std::pair<long, long> best_pair(0, 0);
+  for(std::size_t n = 6; n <= 24; n += 2) {
+    const double cell = std::abs(w1) / double(n);
+    double e = 0;
+    const std::pair<long, long> q = nearest_even_pair(v2.real() / cell, v2.imag() / cell, e);
+    if(e < best - 1e-9) { best = e; best_n = n; best_pair = q; }
+  }
+  const double cell = std::abs(w1) / double(best_n);
+  // the skewed map: the same layout sheared, (u, v) -> (u + s v, v), s near 0.6 and such that
+  // the second period still takes whole squares
+  const double k0 = (v2.real() + 0.6 * v2.imag()) / cell;
+  long k = std::lround(k0);
+  if(((k + best_pair.second) % 2 + 2) % 2 != 0) k += k0 > double(k) ? 1 : -1;
+  const double shear = (double(k) * cell - v2.real()) / v2.imag();
+
+  auto texture = [&](double s) {
+    Torus_texture x;
+    std::vector<P2> p(itr.number_of_halfedges());
+    for(Index h = 0; h < Index(p.size()); ++h) {
+      const C z = (C(t.input_corner_uv[h][0], t.input_corner_uv[h][1]) - C(t.input_corner_uv[0][0], t.input_corner_uv[0][1])) * turn;
+      p[h] = P2{{z.real() + s * z.imag(), z.imag()}};
+    }
+    double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+    for(const P2& q : p) for(int i = 0; i < 2; ++i) { lo[i] = (std::min)(lo[i], q[i]); hi[i] = (std::max)(hi[i], q[i]); }
+    for(int i = 0; i < 2; ++i) lo[i] = cell * std::floor(lo[i] / cell); // (a corner of a square)
+    x.squares = std::size_t(std::ceil((std::max)(hi[0] - lo[0], hi[1] - lo[1]) / cell - 1e-9));
+    if(x.squares % 2 == 1) ++x.squares; // (the image's bottom left square is dark: an even count keeps the parity)
+    const double side = double(x.squares) * cell;
+    x.corner_uv.resize(p.size());
+    for(std::size_t h = 0; h < p.size(); ++h) x.corner_uv[h] = P2{{(p[h][0] - lo[0]) / side, (p[h][1] - lo[1]) / side}};
+    x.distortion = RF::texture_distortion(itr, c.positions, x.corner_uv);
+    return x;
+  };
+  const Torus_texture tex[2] = {texture(0), texture(shear)};
+  const char* names[2] = {"conformal", "skewed"};
+  for(int which = 0; which < 2; ++which) {
+    const Torus_texture& x = tex[which];
+    const RF::Image im = RF::checkerboard_image(1024, x.squares);
+    const std::string stem = std::string("fig7/torus_") + names[which];
+    if(!g.write_png(f, stem + "_texture.png", im)) return false;
+    // the mesh: one vertex per (vertex, texture point) pair: the vertices on the seams are split
+    RF::IO::Glb_mesh m;
+    m.name = c.name + " " + names[which] + " checkerboard";
+    std::map<std::pair<Index, std::pair<double, double> >, std::size_t> id;
+    for(Index t3 = 0; t3 < Index(itr.number_of_faces()); ++t3) {
+      std::array<std::size_t, 3> tri;
+      for(int j = 0; j < 3; ++j) {
+        const Index h = 3 * t3 + Index(j), v = itr.origin(h);
+        const auto key = std::make_pair(v, std::make_pair(x.corner_uv[h][0], x.corner_uv[h][1]));
+        const auto it = id.find(key);
+        if(it != id.end()) tri[std::size_t(j)] = it->second;
+        else {
+          id[key] = m.positions.size();
+          tri[std::size_t(j)] = m.positions.size();
+          m.positions.push_back(c.positions[v]);
+          m.uvs.push_back(x.corner_uv[h]);
+        }
+      }
+      m.triangles.push_back(tri);
+    }
+    if(!RF::IO::encode_png(im, m.texture_png)) { f.message = "the texture could not be encoded"; return false; }
+    if(!g.write_glb(f, stem + ".glb", m)) return false;
+    // the fundamental domain in the texture: the checkerboard where the domain covers it
+    const std::size_t side = 480;
+    const RF::Image board = RF::checkerboard_image(side, x.squares);
+    const RF::Texture_raster raster = RF::rasterize_texture(itr, x.corner_uv, side, side);
+    std::size_t x0 = side, x1 = 0, y0 = side, y1 = 0; // (the picture cropped to the domain, 4 pixels around it)
+    for(std::size_t i = 0; i < raster.face.size(); ++i)
+      if(raster.face[i] != Itr::null()) {
+        x0 = (std::min)(x0, i % side); x1 = (std::max)(x1, i % side);
+        y0 = (std::min)(y0, i / side); y1 = (std::max)(y1, i / side);
+      }
+    if(x0 > x1 || y0 > y1) { f.message = "the fundamental domain covers no pixel of its texture"; return false; }
+    x0 = x0 >= 4 ? x0 - 4 : 0; y0 = y0 >= 4 ? y0 - 4 : 0;
+    x1 = (std::min)(side - 1, x1 + 4); y1 = (std::min)(side - 1, y1 + 4);
+    RF::Image domain(x1 - x0 + 1, y1 - y0 + 1, RF::Rgb8{{255, 255, 255}});
+    for(std::size_t i = 0; i < raster.face.size(); ++i)
+      if(raster.face[i] != Itr::null() && i % side >= x0 && i % side <= x1 && i / side >= y0 && i / side <= y1)
+        domain.set(i % side - x0, i / side - y0, board.at(i % side, i / side));
+    if(!g.write_png(f, stem + "_domain.png", domain)) return false;
+  }
+  // the statistics, for the page and the tests: one row per texture
+  const C exact(0, std::sqrt(R * R - r_tube * r_tube) / r_tube);
+  const double expected = std::pow((std::sqrt(shear * shear + 4) + std::abs(shear)) / 2, 2);
+  std::string csv = "texture,shear,squares,mean_aspect_ratio,median_aspect_ratio,max_aspect_ratio,mean_angle_error_degrees,"
+                    "degenerate_faces,flat_aspect_ratio_of_the_shear,tau_re,tau_im,tau_reduced_re,tau_reduced_im,tau_exact_im\n";
+  for(int which = 0; which < 2; ++which) {
+    const RF::Texture_distortion& d = tex[which].distortion;
+    const double s = which == 0 ? 0.0 : shear;
+    csv += std::string(names[which]) + "," + shortest(s) + "," + std::to_string(tex[which].squares) + "," + shortest(d.mean_aspect_ratio) +
+           "," + shortest(d.median_aspect_ratio) + "," + shortest(d.max_aspect_ratio) + "," + shortest(d.mean_angle_error) + "," +
+           std::to_string(d.degenerate_faces) + "," + shortest(which == 0 ? 1.0 : expected) + "," + shortest(t.tau.real()) + "," +
+           shortest(t.tau.imag()) + "," + shortest(t.tau_reduced.real()) + "," + shortest(t.tau_reduced.imag()) + "," +
+           shortest(exact.imag()) + "\n";
+  }
+  std::string error;
+  if(!write_text_file(g.path("fig7/checkerboard_statistics.csv"), csv, error)) { f.message = not_writable(error); return false; }
+  f.files.push_back("fig7/checkerboard_statistics.csv");
+
+  const RF::Texture_distortion& a = tex[0].distortion;
+  const RF::Texture_distortion& b = tex[1].distortion;
+  f.panels.push_back(Panel{"fig7_conformal", "3d", "fig7/torus_conformal.glb",
+                           "conformal: the checkerboard of the flat torus's layout, its squares stay squares (mean aspect ratio " +
+                           number(a.mean_aspect_ratio, 4) + ")", 0});
+  f.panels.back().view = "tilted";
+  f.panels.push_back(Panel{"fig7_skewed", "3d", "fig7/torus_skewed.glb",
+                           "skewed: the same layout sheared by " + number(shear, 3) + ", the squares become parallelograms (mean aspect ratio " +
+                           number(b.mean_aspect_ratio, 4) + ")", 0});
+  f.panels.back().view = "tilted";
+  f.panels.push_back(Panel{"fig7_conformal_domain", "image", "fig7/torus_conformal_domain.png",
+                           "the fundamental domain in the conformal texture (" + std::to_string(tex[0].squares) + " squares a side)", 0});
+  f.panels.push_back(Panel{"fig7_skewed_domain", "image", "fig7/torus_skewed_domain.png",
+                           "the sheared fundamental domain in the skewed texture", 0});
+  f.text = "uniformize_torus() of the " + c.name + " (" + std::to_string(itr.number_of_faces()) + " faces): the flat metric (vertex "
+           "scaling with flips, " + std::to_string(t.flow.iterations) + " Newton steps), cut along a shortest homotopy basis and laid "
+           "out as a fundamental domain; tau = " + number(t.tau.real(), 6) + " + " + number(t.tau.imag(), 6) + " i, reduced " +
+           number(t.tau_reduced.real(), 6) + " + " + number(t.tau_reduced.imag(), 6) + " i (exact for a torus of revolution: i sqrt(R^2 - r^2) / r = " +
+           number(exact.imag(), 6) + " i). The checkerboard's squares fit both periods (up to " + number(best, 2) + " square across "
+           "the second seam). Aspect ratio sigma_max / sigma_min of the texture map per face (area-weighted, texture_distortion()): "
+           "conformal mean " + number(a.mean_aspect_ratio, 4) + ", median " + number(a.median_aspect_ratio, 4) + ", max " +
+           number(a.max_aspect_ratio, 4) + ", mean angle error " + number(a.mean_angle_error, 2) + " deg; skewed (shear " +
+           number(shear, 3) + ", " + number(expected, 4) + " on a flat surface) mean " + number(b.mean_aspect_ratio, 4) + ", median " +
+           number(b.median_aspect_ratio, 4) + ", max " + number(b.max_aspect_ratio, 4) + ", mean angle error " +
+           number(b.mean_angle_error, 2) + " deg.";
+  return true;
+}
+
 // ------------------------------------------------------------------------------------------------
 // the page
 
@@ -617,7 +1049,8 @@ std::string page(const Gallery& g, bool have_three)
       for(const Panel& p : f.panels) {
         h += "<figure class=\"panel\" id=\"" + p.id + "\" data-kind=\"" + p.kind + "\">";
         if(p.kind == "3d")
-          h += "<div class=\"viewer\" data-glb=\"" + p.file + "\" data-still=\"" + number(p.still, 6) + "\" data-view=\"" + p.view + "\"></div>";
+          h += "<div class=\"viewer\" data-glb=\"" + p.file + "\" data-still=\"" + number(p.still, 6) + "\" data-view=\"" + p.view + "\"" +
+               (p.lighting.empty() ? std::string() : " data-lighting=\"" + p.lighting + "\"") + "></div>";
         else
           h += "<img src=\"" + p.file + "\" alt=\"" + html_escape(p.caption) + "\">";
         h += "<figcaption>" + html_escape(p.caption) + "</figcaption></figure>\n";
@@ -629,11 +1062,9 @@ std::string page(const Gallery& g, bool have_three)
     h += "</section>\n";
   }
   h += "<section class=\"figure\" id=\"not-yet\">\n<h2>Not yet available</h2>\n<ul>\n"
-       "<li>Figure 1: a genus 2 surface in the hyperbolic disk with its fundamental domain (closed surfaces of genus &gt; 1)</li>\n"
-       "<li>Figure 3: a genus 0 surface mapped to the sphere with its shading carried over (closed surfaces of genus 0)</li>\n"
-       "<li>Figure 6: a torus in its flat fundamental domain (closed surfaces of genus 1)</li>\n"
-       "<li>Figure 7: the torus, conformal against skewed checkerboard (closed surfaces of genus 1)</li>\n"
-       "</ul>\n<p>They need the flows of closed surfaces, which this version does not have.</p>\n</section>\n";
+       "<li>Figure 1: a genus 2 surface in the hyperbolic disk with its fundamental domain</li>\n"
+       "<li>Figure 6: a genus 2 surface uniformized in the hyperbolic plane</li>\n"
+       "</ul>\n<p>Genus &gt;= 2 needs the hyperbolic flow, which is not in this version.</p>\n</section>\n";
   h += gallery_page_tail(have_three);
   return h;
 }
@@ -670,7 +1101,7 @@ int run_gallery(const Gallery_options& o)
     print_failure("FILE_NOT_WRITABLE", not_writable("output directory '" + g.dir + "': " + error));
     return 1;
   }
-  for(const char* sub : {"fig4", "fig5", "fig8", "fig9", "fig10"})
+  for(const char* sub : {"fig3", "fig4", "fig5", "fig7", "fig8", "fig9", "fig10"})
     if(!make_directories(g.path(sub), error)) {
       print_failure("FILE_NOT_WRITABLE", not_writable(g.path(sub) + ": " + error));
       return 1;
@@ -684,6 +1115,14 @@ int run_gallery(const Gallery_options& o)
   std::string face = surface;
   if(!o.quick && !corpus.empty() && file_exists(corpus + "/disk/bff_face.obj")) face = corpus + "/disk/bff_face.obj";
   const std::string cap = data + "/paraboloid_cap.off";
+  // the closed surfaces: a bumpy sphere made here (quick) or the corpus's Stanford bunny, which
+  // uniformize_sphere() maps injectively (several other genus-0 corpus meshes end with
+  // TRIANGLE_INEQUALITY_VIOLATED); a torus of revolution made here
+  std::string sphere = "generated bumpy sphere";
+  if(!o.quick && !corpus.empty() && file_exists(corpus + "/genus0/cgal_bunny00.off")) sphere = corpus + "/genus0/cgal_bunny00.off";
+  const double torus_R = 2, torus_r = 1;
+  const std::size_t torus_nu = o.quick ? 96 : 160, torus_nv = o.quick ? 36 : 60;
+  const std::string torus = "generated torus of revolution (R, r) = (2, 1), " + std::to_string(2 * torus_nu * torus_nv) + " faces";
   if(!o.quiet) {
     std::printf("ricci_flow gallery: %s figures into %s (meshes from %s%s)\n", o.quick ? "quick" : "full", g.dir.c_str(), data.c_str(),
                 face != surface ? (", " + corpus).c_str() : "");
@@ -692,8 +1131,10 @@ int run_gallery(const Gallery_options& o)
 
   struct Job { const char* id; const char* paper; const char* title; int which; std::string mesh; };
   const std::vector<Job> jobs = {
+    {"fig3", "3", "a genus 0 surface mapped to the sphere, with its shading carried over", 3, sphere},
     {"fig4", "4", "curvature diffusion", 4, surface},
     {"fig5", "5, 9d", "the curvature flow as a texture (image-based flow visualization)", 5, face},
+    {"fig7", "7", "a torus: conformal against skewed checkerboard", 7, torus},
     {"fig8", "8", "equipotential and gradient lines of a potential", 8, face},
     {"fig9", "9a-b", "equipotential and gradient lines of a conformal map", 9, face},
     {"fig10", "10-13", "a conformal deformation to a convex cap, with the checkerboard", 10, cap}};
@@ -720,6 +1161,21 @@ int run_gallery(const Gallery_options& o)
     }
     if(interrupt_requested()) f.message = interrupt_message();
     else if(j.which == 10) f.ok = figure_10(g, f, j.mesh);
+    else if(j.which == 3 || j.which == 7) {
+      Closed c;
+      std::string message;
+      RF::Status s = RF::Status::OK;
+      if(j.which == 7) torus_of_revolution(c, torus_R, torus_r, torus_nu, torus_nv);
+      else if(j.mesh == "generated bumpy sphere") bumpy_sphere(c, o.quick ? 3 : 4);
+      else {
+        c.name = stem_of(j.mesh);
+        s = read_mesh_file(j.mesh, c.mesh, message);
+      }
+      if(s == RF::Status::OK) s = check_closed(c, j.which == 3 ? 0 : 1, message);
+      if(s != RF::Status::OK) f.message = c.name + ": " + message;
+      else if(j.which == 3) f.ok = figure_3(g, f, c);
+      else f.ok = figure_7(g, f, c, torus_R, torus_r);
+    }
     else {
       std::string message;
       Disk* d = disk_of(j.mesh, message);

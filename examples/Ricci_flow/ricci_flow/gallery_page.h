@@ -8,7 +8,8 @@
 // The viewer loads every `<div class="viewer" data-glb=FILE>` with three.js's GLTFLoader, frames
 // the mesh, plays its animation (morph targets of shape and colour) and sets `data-loaded="true"`
 // on the div after the first picture (`data-error` and a console error when the file cannot be
-// loaded). With `?still` in the page's address every animation stands at its `data-still` time
+// loaded); `data-view` chooses the camera's direction and `data-lighting="none"` shows the vertex
+// colours unlit (baked shading). With `?still` in the page's address every animation stands at its `data-still` time
 // and is drawn once (the snapshots of doc/Ricci_flow/fig/ and the browser test).
 
 #ifndef RICCI_FLOW_PROGRAM_GALLERY_PAGE_H
@@ -102,13 +103,14 @@ function setup(el) {
   new GLTFLoader().load(el.dataset.glb, (gltf) => {
     const root = gltf.scene;
     root.traverse((o) => {
+      if (o.isMesh && el.dataset.lighting === 'none') // (baked shading: the colours as they are)
+        o.material = new THREE.MeshBasicMaterial({ vertexColors: true, map: o.material.map || null });
       if (o.isMesh) {
         o.material.side = THREE.DoubleSide;
         o.material.polygonOffset = true; // the lines on the surface stay in front of it
         o.material.polygonOffsetFactor = 1;
         o.material.polygonOffsetUnits = 1;
-        o.material.metalness = 0;
-        o.material.roughness = 0.8;
+        if ('metalness' in o.material) { o.material.metalness = 0; o.material.roughness = 0.8; }
       }
     });
     scene.add(root);
@@ -143,7 +145,10 @@ function setup(el) {
         }
     });
     const centre = box.getCenter(new THREE.Vector3());
-    const n = meanNormal(root);
+    // (closed surfaces, whose mean normal is 0: "front" along +z with y up, "tilted" 50 degrees
+    // from +z towards -y)
+    const n = el.dataset.view === 'front' || el.dataset.view === 'tilted' ? new THREE.Vector3(0, 0, 1) : meanNormal(root);
+    if (el.dataset.view === 'tilted') n.set(0, -Math.sin(THREE.MathUtils.degToRad(50)), Math.cos(THREE.MathUtils.degToRad(50)));
     const side = Math.abs(n.y) < 0.9 ? new THREE.Vector3(0, 1, 0) : new THREE.Vector3(1, 0, 0);
     const up = side.clone().sub(n.clone().multiplyScalar(side.dot(n))).normalize();
     const direction = el.dataset.view === 'oblique' ? n.clone().sub(up).normalize() : n.clone();
