@@ -883,8 +883,9 @@ bool figure_7(Gallery& g, Figure& f, Closed& c, double R, double r_tube)
   if(!t || t.input_corner_uv.size() != itr.number_of_halfedges()) { f.message = "the flat torus failed: " + t.message; return false; }
 
   // the layout turned so that the first period is along the u axis, and a square size that fits
-  // both periods with whole squares (the first exactly, the second as nearly as 6..24 squares
-  // along the first allow), so that the checkerboard meets itself across the seams
+  // both periods with whole squares (the first exactly, the second as nearly as an even number
+  // of 6..24 squares along the first allows), so that the checkerboard meets itself across the
+  // seams (a translation by (a, b) squares with a + b even keeps the colours)
   typedef std::complex<double> C;
   const C w1 = t.periods[0], w2 = t.periods[1], turn = std::conj(w1) / std::abs(w1), v2 = w2 * turn;
   std::size_t best_n = 0;
@@ -1175,6 +1176,18 @@ int run_gallery(const Gallery_options& o)
       if(s != RF::Status::OK) f.message = c.name + ": " + message;
       else if(j.which == 3) f.ok = figure_3(g, f, c);
       else f.ok = figure_7(g, f, c, torus_R, torus_r);
+      if(!f.ok && j.which == 3 && j.mesh != "generated bumpy sphere" && !interrupt_requested()) {
+        // the corpus mesh failed: the bumpy sphere instead, saying why
+        const std::string why = f.message;
+        Closed b;
+        bumpy_sphere(b, 4);
+        f.files.clear();
+        f.panels.clear();
+        f.message.clear();
+        if(check_closed(b, 0, message) != RF::Status::OK) f.message = b.name + ": " + message;
+        else f.ok = figure_3(g, f, b);
+        f.mesh = "generated bumpy sphere (" + stem_of(j.mesh) + ": " + why + ")";
+      }
     }
     else {
       std::string message;
