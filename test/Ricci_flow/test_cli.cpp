@@ -908,7 +908,7 @@ void check_gallery_torus(const std::string& dir)
 /// `gallery --quick -o DIR`: progress per figure, the page's path printed last; every figure's
 /// files (the PNGs decode and are not blank, the SVGs are well-formed drawings, the .glb files pass
 /// the Khronos validator), the page names them (the 3D ones in viewers, three.js from the local
-/// copy, nothing from the network) and lists figures 1 and 6 (genus 2) as not yet available; the
+/// copy, nothing from the network) and lists figure 1 (genus 2) as not yet available; the
 /// closed surfaces' figures checked from their files (fig3: the sphere map's vertices on the unit
 /// sphere; fig7: the conformal checkerboard square on the torus, the skewed one not, and tau); the
 /// deformation's report is the deform command's. The page in a browser: ctest -L browser.
@@ -920,7 +920,7 @@ void test_gallery()
   std::string out = r.out;
   while(!out.empty() && out.back() == '\n') out.pop_back();
   RF_CHECK_MSG(out.substr(out.find_last_of('\n') + 1) == dir + "/index.html", "gallery: the last line is not the page: " + out);
-  for(const char* f : {"3", "4", "5, 9d", "7", "8", "9a-b", "10-13"})
+  for(const char* f : {"3, 6", "4", "5, 9d", "7", "8", "9a-b", "10-13"})
     RF_CHECK_MSG(r.err.find(std::string(": ") + f + " (") != std::string::npos, std::string("gallery: no progress line of figure ") + f);
   const std::vector<std::string> pngs = {"fig3/surface_and_sphere.png", "fig4/curvature_frames.png", "fig5/curvature_flow_texture.png", "fig7/torus_conformal_texture.png",
                                          "fig7/torus_skewed_texture.png", "fig7/torus_conformal_domain.png", "fig7/torus_skewed_domain.png", "fig10/frames/texture_checker.png"};
@@ -946,15 +946,16 @@ void test_gallery()
     RF_CHECK_MSG(page.find("data-glb=\"" + f + "\"") != std::string::npos, "gallery: " + f + " is not in a viewer");
   }
   visual_checks::check_glb(glb_paths, "gallery");
-  // every figure made, the closed surfaces 3 and 7 among them; genus 2 (1 and 6) listed as not yet available
+  // every figure made, the closed surfaces 3, 6 and 7 among them; genus 2 (figure 1) listed as not yet available
   RF_CHECK_MSG(page.find("data-status=\"failed\"") == std::string::npos, "gallery: a figure failed");
   for(const char* id : {"fig3", "fig4", "fig5", "fig7", "fig8", "fig9", "fig10"})
     RF_CHECK_MSG(page.find(std::string("id=\"") + id + "\" data-status=\"ok\"") != std::string::npos, std::string("gallery: no figure ") + id);
   const std::size_t not_yet = page.find("id=\"not-yet\"");
   RF_CHECK_MSG(not_yet != std::string::npos, "gallery: no list of the figures not yet available");
-  for(const char* f : {"Figure 1:", "Figure 6:"})
+  for(const char* f : {"Figure 1:"})
     RF_CHECK_MSG(not_yet != std::string::npos && page.find(f, not_yet) != std::string::npos, std::string("gallery: ") + f + " is not listed");
-  for(const char* f : {"Figure 3:", "Figure 7:"})
+  RF_CHECK_MSG(page.find("Figure 3, 6: ") != std::string::npos, "gallery: the sphere map is not titled as the paper's figures 3 and 6");
+  for(const char* f : {"Figure 3", "Figure 6", "Figure 7"})
     RF_CHECK_MSG(not_yet == std::string::npos || page.find(f, not_yet) == std::string::npos, std::string("gallery: ") + f + " is still listed as not yet available");
   RF_CHECK_MSG(not_yet == std::string::npos || page.find("hyperbolic flow", not_yet) != std::string::npos, "gallery: the reason (the hyperbolic flow) is not given");
   // the closed surfaces' mathematics, from their files

@@ -49,16 +49,16 @@ typedef std::array<double, 2> P2;
 
 const char* const gallery_description =
   "Regenerates the figures of the paper (Visualization of 2-Dimensional Ricci Flow) that the\n"
-  "package can make: 3 (a genus-0 surface mapped onto the sphere, its shading carried over), 4\n"
+  "package can make: 3 and 6 (a genus-0 surface mapped onto the sphere, its shading carried over), 4\n"
   "(curvature diffusion along the flow to the flat disk), 5 and 9d (the curvature flow as an\n"
   "image-based flow visualization texture), 7 (a torus of revolution, conformal against skewed\n"
   "checkerboard, with tau), 8 and 9a-b (equipotential and gradient lines), 10-13 (a conformal\n"
   "deformation to a convex cap with the checkerboard), from the bundled meshes and meshes made\n"
-  "here (and, without --quick, corpus meshes, a face and the bunny, where ../shared/meshes or\n"
+  "here (and, without --quick, corpus meshes, a face and the brain, where ../shared/meshes or\n"
   "--corpus holds them). Each figure's files go to DIR/<figure>/; DIR/index.html shows them all:\n"
   "the 2D figures inline, the 3D ones (glTF binary files) in a viewer that plays their\n"
-  "animations, with three.js copied from node_modules/three into DIR/vendor/. Figures 1 and 6\n"
-  "(genus 2: the hyperbolic flow) are listed as not yet available.";
+  "animations, with three.js copied from node_modules/three into DIR/vendor/. Figure 1\n"
+  "(genus 2: the hyperbolic flow) is listed as not yet available.";
 
 const char* const gallery_footer =
   "The page loads its files as ES modules and glTF files, which browsers refuse from file://:\n"
@@ -594,7 +594,7 @@ bool figure_10(Gallery& g, Figure& f, const std::string& mesh)
   return true;
 }
 
-// figures 3 and 7: closed surfaces ---------------------------------------------------------------
+// figures 3 and 6, and 7: closed surfaces ---------------------------------------------------------------
 
 /// a closed surface, read from a file or made here, with its intrinsic triangulation
 struct Closed
@@ -1064,7 +1064,6 @@ std::string page(const Gallery& g, bool have_three)
   }
   h += "<section class=\"figure\" id=\"not-yet\">\n<h2>Not yet available</h2>\n<ul>\n"
        "<li>Figure 1: a genus 2 surface in the hyperbolic disk with its fundamental domain</li>\n"
-       "<li>Figure 6: a genus 2 surface uniformized in the hyperbolic plane</li>\n"
        "</ul>\n<p>Genus &gt;= 2 needs the hyperbolic flow, which is not in this version.</p>\n</section>\n";
   h += gallery_page_tail(have_three);
   return h;
@@ -1116,11 +1115,14 @@ int run_gallery(const Gallery_options& o)
   std::string face = surface;
   if(!o.quick && !corpus.empty() && file_exists(corpus + "/disk/bff_face.obj")) face = corpus + "/disk/bff_face.obj";
   const std::string cap = data + "/paraboloid_cap.off";
-  // the closed surfaces: a bumpy sphere made here (quick) or the corpus's Stanford bunny, which
-  // uniformize_sphere() maps injectively (several other genus-0 corpus meshes end with
-  // TRIANGLE_INEQUALITY_VIOLATED); a torus of revolution made here
+  // the closed surfaces: a bumpy sphere made here (quick) or the corpus brain (the paper's figure 6),
+  // else the corpus's Stanford bunny, which uniformize_sphere() maps injectively (spot, armadillo
+  // and sphere966 end with TRIANGLE_INEQUALITY_VIOLATED); a torus of revolution made here
   std::string sphere = "generated bumpy sphere";
-  if(!o.quick && !corpus.empty() && file_exists(corpus + "/genus0/cgal_bunny00.off")) sphere = corpus + "/genus0/cgal_bunny00.off";
+  if(!o.quick && !corpus.empty()) {
+    if(file_exists(corpus + "/genus0/brain.obj")) sphere = corpus + "/genus0/brain.obj";
+    else if(file_exists(corpus + "/genus0/cgal_bunny00.off")) sphere = corpus + "/genus0/cgal_bunny00.off";
+  }
   const double torus_R = 2, torus_r = 1;
   const std::size_t torus_nu = o.quick ? 96 : 160, torus_nv = o.quick ? 36 : 60;
   const std::string torus = "generated torus of revolution (R, r) = (2, 1), " + std::to_string(2 * torus_nu * torus_nv) + " faces";
@@ -1132,7 +1134,7 @@ int run_gallery(const Gallery_options& o)
 
   struct Job { const char* id; const char* paper; const char* title; int which; std::string mesh; };
   const std::vector<Job> jobs = {
-    {"fig3", "3", "a genus 0 surface mapped to the sphere, with its shading carried over", 3, sphere},
+    {"fig3", "3, 6", "a genus 0 surface mapped to the sphere, with its shading carried over", 3, sphere},
     {"fig4", "4", "curvature diffusion", 4, surface},
     {"fig5", "5, 9d", "the curvature flow as a texture (image-based flow visualization)", 5, face},
     {"fig7", "7", "a torus: conformal against skewed checkerboard", 7, torus},

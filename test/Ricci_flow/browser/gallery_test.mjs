@@ -11,7 +11,7 @@
 // by SwiftShader) and checks: no console error, no failed request, nothing requested from another
 // host; every 3D figure loads (its viewer sets data-loaded="true"); every image decodes; a
 // screenshot of every panel of every figure is not blank (more than one colour in most of its
-// cells); figures 3 and 7 (closed surfaces) are on the page, 1 and 6 (genus 2) listed as not yet
+// cells); figures 3, 6 and 7 (closed surfaces) are on the page, 1 (genus 2) listed as not yet
 // available. With --snapshots DIR the screenshots are written there as DIR/<panel>.png
 // (doc/Ricci_flow/fig/: the manual's pictures are the ones this test checks). Exit codes: 0 pass, 1 fail, 77 skipped (no Chromium, no
 // node_modules/playwright-core), printed as SKIP.
@@ -124,9 +124,9 @@ try {
     if (!figures.some((f) => f.id === id)) fail('figure ' + id + ' (a closed surface) is not on the page');
   for (const f of figures) if (f.status !== 'ok') fail('figure ' + f.id + ' was not made');
   const notYet = await page.$eval('#not-yet', (e) => e.textContent).catch(() => '');
-  for (const n of ['Figure 1:', 'Figure 6:'])
+  for (const n of ['Figure 1:'])
     if (!notYet.includes(n)) fail(n + ' is not listed as not yet available');
-  for (const n of ['Figure 3:', 'Figure 7:'])
+  for (const n of ['Figure 3', 'Figure 6', 'Figure 7'])
     if (notYet.includes(n)) fail(n + ' is made but still listed as not yet available');
 
   const viewers = await page.$$eval('.viewer', (vs) => vs.map((v) => ({ glb: v.dataset.glb, loaded: v.dataset.loaded, error: v.dataset.error })));
