@@ -883,7 +883,9 @@ static void test_prefix_cyclic()
   }
   RF::Common_subdivision cs;
   std::string msg;
-  RF_CHECK_MSG(RF::compute_common_subdivision(t0, seq, fl, cs, &msg, prefix) == Status::OK, msg);
+  const Status subdivision_status = RF::compute_common_subdivision(t0, seq, fl, cs, &msg, prefix);
+  RF_CHECK_MSG(subdivision_status == Status::OK, msg);
+  if(subdivision_status != Status::OK) return; // (nothing to measure)
   std::size_t kinds[4];
   count_kinds(cs, kinds);
   std::cout << "prefix cyclic: " << prefix << " euclidean + " << seq.size() - prefix << " ptolemy flips, " << cs.vertices.size() << " vertices ("
@@ -1157,7 +1159,9 @@ static void test_prefix_general()
     delaunay_flips(t, fl, seq);
     RF::Common_subdivision cs;
     std::string msg;
-    RF_CHECK_MSG(RF::compute_common_subdivision(t0, seq, fl, cs, &msg, prefix) == Status::OK, msg);
+    const Status subdivision_status = RF::compute_common_subdivision(t0, seq, fl, cs, &msg, prefix);
+    RF_CHECK_MSG(subdivision_status == Status::OK, msg);
+    if(subdivision_status != Status::OK) continue; // (nothing to measure)
     std::size_t kinds[4];
     count_kinds(cs, kinds);
     std::cout << name << ": " << prefix << " euclidean + " << seq.size() - prefix << " ptolemy flips, " << cs.vertices.size() << " vertices ("

@@ -490,6 +490,7 @@ static void test_own_curvature(const Itr& itr, const std::string& mesh)
         std::vector<double> lengths;
         const RF::Flow_result r = RF::compute_ricci_flow(itr, target, u, st, RF::Flow_callbacks(), &lengths);
         RF_CHECK_MSG(r.status == Status::OK, mesh + " " + name(s) + ": " + r.message);
+        if(r.status != Status::OK) continue; // (no metric to check)
         double umax = 0;
         for(double x : u) umax = std::max(umax, std::abs(x));
         if(!perturbed) RF_CHECK(r.iterations == 0 && umax == 0);

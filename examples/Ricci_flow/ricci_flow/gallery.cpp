@@ -1064,7 +1064,10 @@ std::string page(const Gallery& g, bool have_three)
   }
   h += "<section class=\"figure\" id=\"not-yet\">\n<h2>Not yet available</h2>\n<ul>\n"
        "<li>Figure 1: a genus 2 surface in the hyperbolic disk with its fundamental domain</li>\n"
-       "</ul>\n<p>Genus &gt;= 2 needs the hyperbolic flow, which is not in this version.</p>\n</section>\n";
+       "<li>Figure 9c: a genus 0 surface with three boundaries mapped to a circle domain</li>\n"
+       "<li>Figure 11: the visual proof of the Poincar&eacute;-Koebe theorem (two convex caps glued)</li>\n"
+       "</ul>\n<p>Genus &gt;= 2 needs the hyperbolic flow, and figures 9c and 11 the circle-domain layout, which are not in "
+       "this version. Figure 2 (the circle packing metric of one triangle) is a diagram.</p>\n</section>\n";
   h += gallery_page_tail(have_three);
   return h;
 }
