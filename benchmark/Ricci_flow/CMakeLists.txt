@@ -6,3 +6,6 @@ target_link_libraries(disk_corpus_benchmark PRIVATE Ricci_flow_programs CLI11::C
 
 add_executable(make_disk_1m make_disk_1m.cpp)
 target_link_libraries(make_disk_1m PRIVATE Ricci_flow_programs CLI11::CLI11)
+
+add_executable(closed_corpus_benchmark closed_corpus_benchmark.cpp)
+target_link_libraries(closed_corpus_benchmark PRIVATE Ricci_flow_programs CLI11::CLI11)
