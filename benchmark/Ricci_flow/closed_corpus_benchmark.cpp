@@ -320,10 +320,12 @@ Run_result run_method(const std::string& path, const std::string& method, std::s
     r.flips = (long long)rs.flow.flips;
     r.self_folded_flips = (long long)rs.flow.self_folded_flips;
     r.final_error = rs.flow.max_curvature_error;
-    r.inverted_faces = (long long)rs.inverted_faces;
-    r.covering_degree = rs.covering_degree;
-    r.input_faces_flipped = (long long)rs.input_faces_flipped;
     r.infinity_attempts = (long long)rs.infinity_attempts;
+    if(rs || rs.status == RF::Status::LAYOUT_NOT_INJECTIVE) { // the result holds the map
+      r.inverted_faces = (long long)rs.inverted_faces;
+      r.covering_degree = rs.covering_degree;
+      r.input_faces_flipped = (long long)rs.input_faces_flipped;
+    }
     if(!rs) set_text(r.note, sizeof r.note, rs.message);
   } else if(method == "ricci_flow_torus") {
     auto huv = m.add_property_map<HI, K::Point_2>("h:uv", K::Point_2(0, 0)).first;
