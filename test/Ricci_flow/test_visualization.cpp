@@ -8,6 +8,7 @@
 // conformal map keeps its squares, a skewed one does not. Files: PNG decodes through libpng and
 // is not blank, SVG parses as XML (python3), PLY/OBJ/MTL have their declared contents, every .glb
 // passes the Khronos glTF validator (node + npm gltf-validator; a visible skip where absent).
+// `--part corpus`: the conservation on five corpus disks, from the input metric to the flat disk.
 
 #include "ricci_flow_test.h"
 
@@ -22,6 +23,7 @@
 #include <CGAL/Ricci_flow/potential_lines.h>
 #include <CGAL/Ricci_flow/visual_quantities.h>
 
+#include <CGAL/Ricci_flow/IO/read_polygon_soup.h>
 #include <CGAL/Ricci_flow/IO/write_glb.h>
 #include <CGAL/Ricci_flow/IO/write_ply.h>
 #include <CGAL/Ricci_flow/IO/write_png.h>
@@ -290,6 +292,54 @@ void conservation()
     double e = 0;
     for(const auto& x : g) e = (std::max)(e, std::abs(x[0] - 2) + std::abs(x[1] + 3));
     RF_CHECK_LE(e, 1e-12);
+  }
+}
+
+/// (corpus) the conservation on the corpus disks that flatten without flips (devil and camelhead
+/// need flips, test_flow): the curvature that flows along the edges from the input metric to the
+/// flat disk (Newton's solution, one path of 16 steps) adds up to every vertex's curvature change,
+/// and the inflows sum to 0
+void conservation_corpus()
+{
+  for(const char* name : {"disk/bff_face.obj", "disk/bff_hemisphere.obj", "disk/cgal_lion-head.off", "disk/cgal_mushroom.off",
+                          "disk/cgal_nefertiti.off"}) {
+    const std::string path = ricci_flow_test::corpus_path(name);
+    RF::Polygon_soup soup;
+    std::string detail;
+    const RF::Status read = RF::IO::read_polygon_soup(path, soup, &detail);
+    RF_CHECK_MSG(read == RF::Status::OK, path + ": " + detail);
+    Disk d;
+    if(read != RF::Status::OK || !make_disk(soup, d)) { RF_CHECK_MSG(false, path + ": not a disk"); continue; }
+    const Itr& itr = d.itr;
+    const std::vector<double> l0 = itr.lengths();
+    const std::vector<double> k0 = RF::vertex_curvatures(itr, l0);
+    RF::Flow_settings newton;
+    newton.edge_flips = false;
+    std::vector<double> un;
+    const RF::Flow_result r = RF::compute_ricci_flow(itr, RF::make_curvature_target(itr, RF::flat_disk_curvature(itr)), un, newton);
+    RF_CHECK_MSG(r.status == RF::Status::OK, std::string(name) + ": " + r.message);
+    if(r.status != RF::Status::OK) continue;
+    const std::vector<double> zero(un.size(), 0.0);
+    std::vector<double> flow;
+    RF_CHECK(RF::curvature_flow_between(itr, l0, zero, un, flow, 16) == RF::Status::OK);
+    const std::vector<double> in = RF::edge_flow_inflow(itr, flow);
+    std::vector<double> l(l0.size());
+    for(Index e = 0; e < Index(l.size()); ++e) {
+      const Index h = itr.edge_halfedge(e);
+      l[e] = std::exp(0.5 * (un[itr.origin(h)] + un[itr.target(h)])) * l0[e];
+    }
+    const std::vector<double> kb = RF::vertex_curvatures(itr, l);
+    double err = 0, sum = 0, largest = 0;
+    for(std::size_t v = 0; v < in.size(); ++v) {
+      err = (std::max)(err, std::abs(in[v] - (kb[v] - k0[v])));
+      largest = (std::max)(largest, std::abs(kb[v] - k0[v]));
+      sum += in[v];
+    }
+    std::printf("   %s (%zu faces): max |inflow - dk| = %.2e (largest dk %.2e), |sum of inflows| = %.2e\n", name, itr.number_of_faces(), err,
+                largest, std::abs(sum));
+    RF_CHECK(largest > 1e-3);
+    RF_CHECK_LE(err, 1e-12);
+    RF_CHECK_LE(std::abs(sum), 1e-10); // (a sum over up to 10^5 vertices)
   }
 }
 
@@ -696,6 +746,7 @@ int main(int argc, char** argv)
     {"svg", svg_files, Needs::NOTHING},
     {"ply_obj", ply_obj_files, Needs::NOTHING},
     {"glb", glb_files_section, Needs::NOTHING},
+    {"conservation corpus", conservation_corpus, Needs::CORPUS},
   };
   return ricci_flow_test::run_sections(argc, argv, sections, validate_glb);
 }
