@@ -7,9 +7,9 @@ set -euo pipefail
 # build: the compiler, CMake, CGAL and its dependencies, zlib (.gz meshes), CHOLMOD, TBB, CLI11 (the
 # command line), nlohmann-json (the reports); tests: Python 3 with jsonschema (the reports against
 # their schemas), GNU parallel (the sharded batch run); libpng (the PNG textures and pictures); node and
-# npm for the npm packages of package.json (three.js for the gallery's viewer, the Khronos glTF
+# npm for the npm packages of package.json; pybind11, python3-dev and numpy for the Python module (python/) (three.js for the gallery's viewer, the Khronos glTF
 # validator, playwright-core to drive Chromium), installed with `npm ci` below
-PKGS="g++ make cmake libcgal-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev zlib1g-dev libsuitesparse-dev libtbb-dev libcli11-dev nlohmann-json3-dev python3 python3-jsonschema parallel libpng-dev"
+PKGS="g++ make cmake libcgal-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev zlib1g-dev libsuitesparse-dev libtbb-dev libcli11-dev nlohmann-json3-dev python3 python3-jsonschema parallel libpng-dev pybind11-dev python3-dev python3-numpy"
 if [ "${1:-}" = "--ci" ]; then PKGS="$PKGS clang libclang-rt-14-dev chromium"; fi
 # node and npm: Debian's, unless a node with its npm is already installed (another distribution of it)
 if ! command -v npm >/dev/null 2>&1; then PKGS="$PKGS nodejs npm"; fi

@@ -24,11 +24,16 @@ endforeach()
 find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3.2 REQUIRED CONFIG)
 configure_file(${PROJECT_SOURCE_DIR}/cmake/ricci_flow_version.h.in ${PROJECT_BINARY_DIR}/generated/ricci_flow_version.h @ONLY)
-add_executable(ricci_flow
-  ricci_flow/main.cpp ricci_flow/program.cpp ricci_flow/disk.cpp ricci_flow/cap.cpp ricci_flow/deform.cpp
+# the commands, built once for the program and the Python module (python/, which runs them in
+# memory): a static library of position-independent code
+add_library(ricci_flow_commands STATIC
+  ricci_flow/program.cpp ricci_flow/disk.cpp ricci_flow/cap.cpp ricci_flow/deform.cpp
   ricci_flow/uniformize.cpp ricci_flow/batch.cpp ricci_flow/visual_outputs.cpp ricci_flow/gallery.cpp)
+set_target_properties(ricci_flow_commands PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # the gallery finds the bundled meshes and node_modules/three of the source tree (or --data, --three)
 set_source_files_properties(ricci_flow/gallery.cpp PROPERTIES COMPILE_DEFINITIONS RICCI_FLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_include_directories(ricci_flow PRIVATE ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(ricci_flow PRIVATE Ricci_flow_programs CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_include_directories(ricci_flow_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ricci_flow ${PROJECT_BINARY_DIR}/generated)
+target_link_libraries(ricci_flow_commands PUBLIC Ricci_flow_programs CLI11::CLI11 nlohmann_json::nlohmann_json)
+add_executable(ricci_flow ricci_flow/main.cpp)
+target_link_libraries(ricci_flow PRIVATE ricci_flow_commands)
 install(TARGETS ricci_flow RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -143,3 +143,34 @@ foreach(mode find_package add_subdirectory)
             -DMESH=${PROJECT_SOURCE_DIR}/examples/Ricci_flow/data/nefertiti.off
             -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 endforeach()
+
+# The Python module (python/, label `python`): test/Ricci_flow/python/test_python.py with unittest,
+# run by the module's interpreter with PYTHONPATH=<build>/python; `test_python` the generated meshes
+# and the comparisons with the program, `test_python_corpus` corpus meshes. A visible skip (77)
+# where the module is not built (no pybind11, numpy or python3-dev; RICCI_FLOW_BUILD_PYTHON=OFF).
+if(TARGET ricci_flow AND RICCI_FLOW_PYTHON_FOUND)
+  foreach(part core corpus)
+    if(part STREQUAL "core")
+      set(name test_python)
+      set(labels "core;fast;python;program")
+    else()
+      set(name test_python_corpus)
+      set(labels "corpus;slow;python;program")
+    endif()
+    add_test(NAME ${name}
+             COMMAND ${RICCI_FLOW_MODULE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_python.py
+                     --program $<TARGET_FILE:ricci_flow> --source ${PROJECT_SOURCE_DIR} --part ${part}
+                     --build ${PROJECT_BINARY_DIR} --site ${RICCI_FLOW_PYTHON_INSTALL_DIR}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 LABELS "${labels}"
+                         ENVIRONMENT "PYTHONPATH=${RICCI_FLOW_PYTHON_DIR}")
+  endforeach()
+else()
+  if(NOT RICCI_FLOW_PYTHON_MISSING)
+    set(RICCI_FLOW_PYTHON_MISSING "the program ricci_flow")
+  endif()
+  foreach(name test_python test_python_corpus)
+    add_test(NAME ${name} COMMAND sh -c "echo 'SKIP: the Python module is not built: ${RICCI_FLOW_PYTHON_MISSING} missing'; exit 77")
+    set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 LABELS "python")
+  endforeach()
+endif()

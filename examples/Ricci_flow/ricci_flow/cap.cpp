@@ -128,14 +128,14 @@ Json cap_report(const Cap_run& s)
 bool write_report(const Cap_run& s)
 {
   if(!s.report_enabled) return false;
-  return write_report_file(s.report_path, cap_report(s), s.quiet);
+  return write_run_report(s.paths, s.report_path, cap_report(s), s.quiet);
 }
 
 int fail(Cap_run& s, RF::Status status, const std::string& message)
 {
   s.status = RF::status_name(status);
   s.message = message.empty() ? std::string(RF::status_message(status)) : message;
-  print_failure(s.status, s.message);
+  if(s.paths.memory == nullptr) print_failure(s.status, s.message);
   write_report(s);
   return 1;
 }
@@ -144,6 +144,8 @@ int run_cap(Cap_run& s)
 {
   const Cap_options& o = *s.options;
   const std::string& input = s.paths.input;
+  if(s.paths.memory != nullptr) s.report_enabled = true; // a run in memory writes nothing
+  else {
   resolve_output_paths(s.paths.output, s.paths.report, stem_of(input) + "_cap", s.output_path, s.report_path);
   if(same_file(s.report_path, input))
     return fail(s, RF::Status::FILE_NOT_WRITABLE, not_writable("the report '" + s.report_path + "' would overwrite the input"));
@@ -164,9 +166,10 @@ int run_cap(Cap_run& s)
         return fail(s, RF::Status::FILE_NOT_WRITABLE, not_writable("the texture file '" + p + "' would overwrite the " +
                                                                    (same_file(p, input) ? "input" : "report")));
   }
+  }
 
   std::string message;
-  const RF::Status rs = read_disk(input, s.input, message);
+  const RF::Status rs = read_disk(s.paths, s.input, message);
   if(rs != RF::Status::OK) return fail(s, rs, message);
   if(interrupt_requested()) return fail(s, RF::Status::INTERRUPTED, interrupt_message());
   const Itr& itr = s.input.itr;
@@ -203,11 +206,11 @@ int run_cap(Cap_run& s)
   s.texture_coordinates = !uvs.empty();
   if(!o.texture.empty() && uvs.empty())
     std::fprintf(stderr, "warning: the flat conformal map of the input failed: the OBJ has no texture coordinates and no texture\n");
-  const RF::Status ws = write_mesh_obj(s.output_path, s.input.mesh, input_order(itr, s.input.mesh, s.cap.positions), header, uvs,
+  const RF::Status ws = write_mesh_obj(s.paths, s.output_path, s.input.mesh, input_order(itr, s.input.mesh, s.cap.positions), header, uvs,
                                        o.texture.empty() || uvs.empty() ? nullptr : &s.texture.material);
   if(ws != RF::Status::OK) return fail(s, ws, not_writable(s.output_path));
-  s.output_written = true;
-  if(!s.quiet) std::printf("wrote %s\n", s.output_path.c_str());
+  s.output_written = s.paths.memory == nullptr;
+  if(!s.quiet && s.output_written) std::printf("wrote %s\n", s.output_path.c_str());
   if(!o.texture.empty() && !uvs.empty()) {
     std::string which;
     const RF::Status ts = write_texture(s.texture, checker_image(), header.substr(0, header.find('\n')), which);

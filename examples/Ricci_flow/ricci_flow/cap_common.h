@@ -44,9 +44,9 @@ struct Disk_input
 
 /// reads `path` and builds its intrinsic triangulation (unreferenced vertices allowed, one
 /// component, a topological disk); `OK` or the refusal with its message
-inline RF::Status read_disk(const std::string& path, Disk_input& in, std::string& message)
+inline RF::Status read_disk(const Run_paths& paths, Disk_input& in, std::string& message)
 {
-  const RF::Status rs = read_mesh_file(path, in.mesh, message);
+  const RF::Status rs = read_input(paths, in.mesh, message);
   if(rs != RF::Status::OK) return rs;
   RF::Input_check_options options;
   options.allow_isolated_vertices = true;
@@ -151,21 +151,16 @@ inline std::vector<std::array<std::size_t, 3> > file_triangles(const Mesh_input&
 
 /// writes the file's faces with `points` (per file vertex) and, if `uvs` is not empty, one
 /// texture coordinate per file vertex and the material `material` (null: none), atomically
-inline RF::Status write_mesh_obj(const std::string& path, const Mesh_input& in,
+inline RF::Status write_mesh_obj(const Run_paths& paths, const std::string& path, const Mesh_input& in,
                                  const std::vector<std::array<double, 3> >& points, const std::string& header,
                                  const std::vector<std::array<double, 2> >& uvs = std::vector<std::array<double, 2> >(),
                                  const RF::IO::Obj_material* material = nullptr)
 {
-  const std::vector<std::array<std::size_t, 3> > triangles = file_triangles(in);
-  if(!uvs.empty())
-    return write_atomically(path, [&](const std::string& p) {
-      return RF::IO::write_textured_obj(p, points, triangles, uvs, header, nullptr, material);
-    });
-  const std::vector<std::array<double, 2> > no_uvs;
-  const std::vector<std::array<std::size_t, 3> > no_uv_indices;
-  return write_atomically(path, [&](const std::string& p) {
-    return RF::IO::write_textured_obj(p, points, triangles, no_uvs, no_uv_indices, header, nullptr, material);
-  });
+  Mesh_output m;
+  m.points = points;
+  m.triangles = file_triangles(in);
+  m.uv = uvs;
+  return write_run_obj(paths, path, std::move(m), header, nullptr, material);
 }
 
 /// per vertex of the file, the (x, y) of `per_vertex` (one point per intrinsic vertex) moved and

@@ -142,14 +142,14 @@ Json deform_report(const Deform_run& s)
 bool write_report(const Deform_run& s)
 {
   if(!s.report_enabled) return false;
-  return write_report_file(s.report_path, deform_report(s), s.quiet);
+  return write_run_report(s.paths, s.report_path, deform_report(s), s.quiet);
 }
 
 int fail(Deform_run& s, RF::Status status, const std::string& message)
 {
   s.status = RF::status_name(status);
   s.message = message.empty() ? std::string(RF::status_message(status)) : message;
-  print_failure(s.status, s.message);
+  if(s.paths.memory == nullptr) print_failure(s.status, s.message);
   write_report(s);
   return 1;
 }
@@ -247,6 +247,8 @@ int run_deform(Deform_run& s)
 {
   const Deform_options& o = *s.options;
   const std::string& input = s.paths.input;
+  if(s.paths.memory != nullptr) s.report_enabled = true; // a run in memory writes nothing
+  else {
   s.directory = s.paths.output.empty() ? default_directory(input) : s.paths.output;
   while(s.directory.size() > 1 && s.directory.back() == '/') s.directory.pop_back();
   s.report_path = s.paths.report.empty() ? s.directory + "/REPORT.json" : s.paths.report;
@@ -271,9 +273,10 @@ int run_deform(Deform_run& s)
       return fail(s, RF::Status::FILE_NOT_WRITABLE,
                   not_writable("the frame '" + f + "' would overwrite the " + (same_file(f, input) ? "input" : "report")));
   }
+  }
 
   std::string message;
-  const RF::Status rs = read_disk(input, s.input, message);
+  const RF::Status rs = read_disk(s.paths, s.input, message);
   if(rs != RF::Status::OK) return fail(s, rs, message);
   if(interrupt_requested()) return fail(s, RF::Status::INTERRUPTED, interrupt_message());
   const Itr& itr = s.input.itr;
@@ -319,11 +322,11 @@ int run_deform(Deform_run& s)
       if(ts != RF::Status::OK) { f.status = RF::status_name(ts); f.message = write_error; return false; }
     }
     if(!o.glb.empty()) glb_frames.add(itr, s.input.mesh, vertex_area, positions, d.target);
-    const std::string path = s.directory + "/" + f.file;
+    const std::string path = s.paths.memory != nullptr ? f.file : s.directory + "/" + f.file;
     const std::string header = std::string("ricci_flow ") + program_version() + ": conformal deformation to a convex cap, frame " +
                                std::to_string(d.index) + " of " + std::to_string(o.frames) + ", t = " + shortest(f.t) +
                                "\ninput: " + input;
-    const RF::Status ws = write_mesh_obj(path, s.input.mesh, input_order(itr, s.input.mesh, positions), header, uvs,
+    const RF::Status ws = write_mesh_obj(s.paths, path, s.input.mesh, input_order(itr, s.input.mesh, positions), header, uvs,
                                          s.texture_written ? &s.texture.material : nullptr);
     f.seconds = d.seconds;
     if(ws != RF::Status::OK) {
@@ -336,7 +339,7 @@ int run_deform(Deform_run& s)
       std::fprintf(stderr, "frame %zu/%zu  t = %.4g  flow %zu it  cap %zu it  max|kappa| = %.2g  height %.4g\n", d.index + 1,
                    o.frames, f.t, f.flow.iterations, f.cap.iterations, f.capped ? f.cap.max_defect : 0.0, f.height);
       std::fflush(stderr);
-      std::printf("wrote %s\n", path.c_str());
+      if(s.paths.memory == nullptr) std::printf("wrote %s\n", path.c_str());
     }
     if(interrupt_requested()) { stopped = true; return false; }
     return true;

@@ -85,15 +85,15 @@ struct Vertex_value
 /// file in messages ("cones", "corners", "scale"), `value_name` the second field. Returns OK or
 /// INVALID_PARAMETER / FILE_NOT_READABLE with a message naming the line; the values themselves are
 /// checked by the caller.
-RF::Status read_vertex_values(const std::string& what, const char* value_name, bool on_boundary,
+RF::Status read_vertex_values(const Run_paths& paths, const std::string& what, const char* value_name, bool on_boundary,
                               const std::string& filename, const Mesh_input& mesh,
                               const RF::Intrinsic_triangulation& itr, std::vector<Vertex_value>& values,
                               std::string& message)
 {
   typedef RF::Intrinsic_triangulation::Index Index;
   values.clear();
-  std::ifstream in(filename.c_str(), std::ios::binary);
-  if(!in) {
+  const std::unique_ptr<std::istream> stream = open_input_text(paths, filename);
+  if(!stream) {
     message = std::string(RF::status_message(RF::Status::FILE_NOT_READABLE)) + " (" + what + " file '" + filename + "')";
     return RF::Status::FILE_NOT_READABLE;
   }
@@ -109,6 +109,7 @@ RF::Status read_vertex_values(const std::string& what, const char* value_name, b
   std::vector<std::size_t> seen_on_line(mesh.soup.points.size(), 0);
   std::string text;
   std::size_t line = 0;
+  std::istream& in = *stream;
   while(std::getline(in, text)) {
     ++line;
     const std::size_t hash = text.find('#');
@@ -161,14 +162,14 @@ RF::Status read_vertex_values(const std::string& what, const char* value_name, b
 /// reads and validates the cones file ('VERTEX_INDEX CURVATURE' per interior vertex) against the
 /// triangulation; fills the interior curvature per intrinsic vertex. Returns OK or the status,
 /// with a message naming the line.
-RF::Status read_cones(const std::string& filename, const Mesh_input& in,
+RF::Status read_cones(const Run_paths& paths, const std::string& filename, const Mesh_input& in,
                       const RF::Intrinsic_triangulation& itr, std::vector<double>& interior,
                       std::size_t& cone_count, std::string& message)
 {
   const double two_pi = 2 * RF::internal::pi;
   cone_count = 0;
   std::vector<Vertex_value> values;
-  const RF::Status st = read_vertex_values("cones", "CURVATURE", false, filename, in, itr, values, message);
+  const RF::Status st = read_vertex_values(paths, "cones", "CURVATURE", false, filename, in, itr, values, message);
   if(st != RF::Status::OK) return st;
   interior.assign(itr.number_of_vertices(), 0.0);
   for(const Vertex_value& b : values) {
@@ -185,11 +186,11 @@ RF::Status read_cones(const std::string& filename, const Mesh_input& in,
 }
 
 /// the polygon target of a corners file (angles in degrees, 0 < angle < 360)
-RF::Status read_corners(const std::string& filename, const Mesh_input& in, const RF::Intrinsic_triangulation& itr,
+RF::Status read_corners(const Run_paths& paths, const std::string& filename, const Mesh_input& in, const RF::Intrinsic_triangulation& itr,
                         const std::vector<double>& interior, RF::Flow_target& target, std::string& message)
 {
   std::vector<Vertex_value> values;
-  const RF::Status st = read_vertex_values("corners", "ANGLE_DEGREES", true, filename, in, itr, values, message);
+  const RF::Status st = read_vertex_values(paths, "corners", "ANGLE_DEGREES", true, filename, in, itr, values, message);
   if(st != RF::Status::OK) return st;
   std::vector<std::pair<RF::Intrinsic_triangulation::Index, double> > corners;
   for(const Vertex_value& b : values) {
@@ -207,11 +208,11 @@ RF::Status read_corners(const std::string& filename, const Mesh_input& in, const
 
 /// the mixed target of a scale file: u prescribed at its vertices, curvature elsewhere (0 on the
 /// boundary, `interior` inside)
-RF::Status read_scale(const std::string& filename, const Mesh_input& in, const RF::Intrinsic_triangulation& itr,
+RF::Status read_scale(const Run_paths& paths, const std::string& filename, const Mesh_input& in, const RF::Intrinsic_triangulation& itr,
                       const std::vector<double>& interior, RF::Flow_target& target, std::string& message)
 {
   std::vector<Vertex_value> values;
-  const RF::Status st = read_vertex_values("scale", "U", true, filename, in, itr, values, message);
+  const RF::Status st = read_vertex_values(paths, "scale", "U", true, filename, in, itr, values, message);
   if(st != RF::Status::OK) return st;
   std::vector<double> k(itr.number_of_vertices(), 0.0);
   for(std::size_t v = 0; v < k.size() && !interior.empty(); ++v) k[v] = interior[v];
@@ -354,7 +355,7 @@ Json disk_report(const Disk_run& s)
 bool write_report(const Disk_run& s)
 {
   if(!s.report_enabled) return false;
-  return write_report_file(s.report_path, disk_report(s), s.quiet);
+  return write_run_report(s.paths, s.report_path, disk_report(s), s.quiet);
 }
 
 /// records a failure, prints it, writes the report; returns the exit code 1
@@ -362,7 +363,7 @@ int fail(Disk_run& s, RF::Status status, const std::string& message)
 {
   s.status = RF::status_name(status);
   s.message = message.empty() ? std::string(RF::status_message(status)) : message;
-  print_failure(s.status, s.message);
+  if(s.paths.memory == nullptr) print_failure(s.status, s.message);
   write_report(s);
   return 1;
 }
@@ -402,7 +403,10 @@ int run_disk(Disk_run& s)
   const std::string& input = s.paths.input;
 
   // output paths: the outputs must not overwrite the input, nor each other; missing parent
-  // directories are created (the report's first, so that it can tell when OUT.obj's cannot be)
+  // directories are created (the report's first, so that it can tell when OUT.obj's cannot be);
+  // a run in memory writes nothing
+  if(s.paths.memory != nullptr) s.report_enabled = true;
+  else {
   resolve_output_paths(s.paths.output, s.paths.report, stem_of(input), s.output_path, s.report_path);
   if(same_file(s.report_path, input))
     return fail(s, RF::Status::FILE_NOT_WRITABLE, not_writable("the report '" + s.report_path + "' would overwrite the input"));
@@ -430,11 +434,12 @@ int run_disk(Disk_run& s)
         return fail(s, RF::Status::FILE_NOT_WRITABLE, not_writable("SVG '" + o.svg + "': " + error));
     }
   }
+  }
 
   // read (and, with --repair, merge duplicate points)
   {
     std::string message;
-    const RF::Status rs = read_mesh_file(input, s.in, message);
+    const RF::Status rs = read_input(s.paths, s.in, message);
     if(rs != RF::Status::OK) return fail(s, rs, message);
   }
   if(interrupt_requested()) return fail(s, RF::Status::INTERRUPTED, interrupt_message());
@@ -460,7 +465,7 @@ int run_disk(Disk_run& s)
   std::vector<double> interior;
   if(!o.cones_file.empty()) {
     std::string message;
-    const RF::Status cs = read_cones(o.cones_file, s.in, itr, interior, s.cones, message);
+    const RF::Status cs = read_cones(s.paths, o.cones_file, s.in, itr, interior, s.cones, message);
     if(cs != RF::Status::OK) return fail(s, cs, message);
   }
   RF::Flow_target target;
@@ -468,8 +473,8 @@ int run_disk(Disk_run& s)
     target = RF::make_riemann_map_target(itr, interior);
   else if(o.boundary == "polygon" || o.boundary == "mixed") {
     std::string message;
-    const RF::Status ts = o.boundary == "polygon" ? read_corners(o.corners_file, s.in, itr, interior, target, message)
-                                                  : read_scale(o.scale_file, s.in, itr, interior, target, message);
+    const RF::Status ts = o.boundary == "polygon" ? read_corners(s.paths, o.corners_file, s.in, itr, interior, target, message)
+                                                  : read_scale(s.paths, o.scale_file, s.in, itr, interior, target, message);
     if(ts != RF::Status::OK) return fail(s, ts, message);
     // refused targets (Gauss-Bonnet) are named here, with the file
     const RF::Status cs = RF::check_target(itr, target, 0.5 * o.tolerance, &message);
@@ -593,25 +598,29 @@ int run_disk(Disk_run& s)
       vertex_uv[i] = soup_uv[s.in.soup_vertex_of(i)];
       if(low) vertex_uv_low[i] = soup_uv_low[s.in.soup_vertex_of(i)];
     }
-    ws = write_atomically(s.output_path, [&](const std::string& path) {
-      return RF::IO::write_textured_obj(path, out.points, triangles, vertex_uv, header, low ? &vertex_uv_low : nullptr, material);
-    });
+    Mesh_output m;
+    m.points = out.points;
+    m.triangles = triangles;
+    m.uv = vertex_uv;
+    ws = write_run_obj(s.paths, s.output_path, std::move(m), header, low ? &vertex_uv_low : nullptr, material);
   } else {
     std::vector<std::array<std::size_t, 3> > uv_index(out.polygons.size());
     for(Index f = 0; f < Index(itr.number_of_faces()); ++f)
       for(int k = 0; k < 3; ++k) uv_index[itr.input_face(f)][std::size_t(k)] = std::size_t(3 * f + Index(k));
     // intrinsic corner 3f+k is corner k of input face input_face(f)
-    ws = write_atomically(s.output_path, [&](const std::string& path) {
-      return RF::IO::write_textured_obj(path, out.points, triangles, corner_uv, uv_index, header,
-                                        low ? &pr.input_corner_uv_low : nullptr, material);
-    });
+    Mesh_output m;
+    m.points = out.points;
+    m.triangles = triangles;
+    m.uv = corner_uv;
+    m.uv_index = uv_index;
+    ws = write_run_obj(s.paths, s.output_path, std::move(m), header, low ? &pr.input_corner_uv_low : nullptr, material);
   }
   if(ws != RF::Status::OK)
     return fail(s, ws, std::string(RF::status_message(ws)) + " (" + s.output_path + ")");
-  s.output_written = true;
-  if(!s.quiet) std::printf("wrote %s\n", s.output_path.c_str());
+  s.output_written = s.paths.memory == nullptr;
+  if(!s.quiet && s.output_written) std::printf("wrote %s\n", s.output_path.c_str());
   auto remove_outputs = [&s, &o]() {
-    std::remove(s.output_path.c_str());
+    if(s.output_written) std::remove(s.output_path.c_str());
     s.output_written = false;
     if(s.texture_written) { std::remove(s.texture.image_path.c_str()); std::remove(s.texture.material_path.c_str()); }
     s.texture_written = false;

@@ -141,7 +141,9 @@ RF::Status load_disk(const std::string& path, Disk& d, std::string& message)
 {
   d.path = path;
   d.name = stem_of(path);
-  const RF::Status s = read_disk(path, d.in, message);
+  Run_paths input;
+  input.input = path;
+  const RF::Status s = read_disk(input, d.in, message);
   if(s != RF::Status::OK) return s;
   const Itr& itr = d.in.itr;
   d.positions.resize(itr.number_of_vertices());

@@ -22,6 +22,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <sstream>
 
 #include <sys/stat.h>
@@ -65,7 +66,18 @@ void install_interrupt_handlers(bool second_signal_ends)
   sigaction(SIGTERM, &sa, nullptr);
 }
 
-bool interrupt_requested() { return received_signal != 0; }
+namespace {
+thread_local const Run_hooks* current_hooks = nullptr;
+} // namespace
+
+Run_hooks_guard::Run_hooks_guard(const Run_hooks* hooks) : previous_(current_hooks) { current_hooks = hooks; }
+Run_hooks_guard::~Run_hooks_guard() { current_hooks = previous_; }
+
+bool interrupt_requested()
+{
+  if(received_signal != 0) return true;
+  return current_hooks != nullptr && current_hooks->interrupt && current_hooks->interrupt();
+}
 int interrupt_signal() { return int(received_signal); }
 int interrupt_count() { return int(received_count); }
 
@@ -346,6 +358,9 @@ RF::Flow_callbacks Progress::flow_callbacks(const std::string& prefix)
 {
   RF::Flow_callbacks cb;
   cb.on_iteration = [this, prefix](const RF::Flow_state& st) {
+    if(current_hooks != nullptr && current_hooks->progress &&
+       !current_hooks->progress(prefix, st.iteration, st.max_curvature_error))
+      return false;
     if(due()) {
       std::fprintf(stderr, "%siteration %zu  max|k-k*| = %.2g  step %.3g\n", prefix.c_str(), st.iteration,
                    st.max_curvature_error, st.step);
@@ -423,6 +438,52 @@ RF::Status read_mesh_file(const std::string& path, Mesh_input& in, std::string& 
   in.file_faces = in.soup.polygons.size();
   in.unreferenced = count_unreferenced(in.soup);
   return RF::Status::OK;
+}
+
+RF::Status read_input(const Run_paths& paths, Mesh_input& in, std::string& message)
+{
+  if(paths.memory == nullptr || !paths.memory->have_soup) return read_mesh_file(paths.input, in, message);
+  in.reader = "arrays";
+  in.soup = paths.memory->soup;
+  in.have_soup = true;
+  in.file_vertices = in.soup.points.size();
+  in.file_faces = in.soup.polygons.size();
+  in.unreferenced = count_unreferenced(in.soup);
+  return RF::Status::OK;
+}
+
+std::unique_ptr<std::istream> open_input_text(const Run_paths& paths, const std::string& filename)
+{
+  if(paths.memory != nullptr) {
+    const auto t = paths.memory->texts.find(filename);
+    if(t != paths.memory->texts.end()) return std::unique_ptr<std::istream>(new std::istringstream(t->second));
+  }
+  std::unique_ptr<std::istream> in(new std::ifstream(filename.c_str(), std::ios::binary));
+  if(!*in) return nullptr;
+  return in;
+}
+
+bool write_run_report(const Run_paths& paths, const std::string& path, const Json& j, bool quiet)
+{
+  if(paths.memory == nullptr) return write_report_file(path, j, quiet);
+  paths.memory->report = j;
+  paths.memory->have_report = true;
+  return true;
+}
+
+RF::Status write_run_obj(const Run_paths& paths, const std::string& path, Mesh_output m, const std::string& header,
+                         const std::vector<std::array<double, 2> >* uv_low, const RF::IO::Obj_material* material)
+{
+  if(paths.memory != nullptr) {
+    m.name = path;
+    paths.memory->meshes.push_back(std::move(m));
+    return RF::Status::OK;
+  }
+  return write_atomically(path, [&](const std::string& p) {
+    if(!m.uv.empty() && m.uv_index.empty())
+      return RF::IO::write_textured_obj(p, m.points, m.triangles, m.uv, header, uv_low, material);
+    return RF::IO::write_textured_obj(p, m.points, m.triangles, m.uv, m.uv_index, header, uv_low, material);
+  });
 }
 
 void merge_duplicate_points(Mesh_input& in)

@@ -15,13 +15,17 @@
 #include <CGAL/Ricci_flow/Flow_settings.h>
 #include <CGAL/Ricci_flow/Polygon_soup.h>
 #include <CGAL/Ricci_flow/Status.h>
+#include <CGAL/Ricci_flow/IO/write_textured_obj.h>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <chrono>
 #include <cstddef>
 #include <functional>
+#include <istream>
+#include <map>
 #include <memory>
 #include <string>
 #include <utility>
@@ -52,7 +56,8 @@ inline double seconds_since(Clock::time_point t)
 /// stop (the flows and the cap iteration end with `INTERRUPTED`, the report is written, no
 /// partial output); with `second_signal_ends`, a second one ends the program at once
 void install_interrupt_handlers(bool second_signal_ends = true);
-/// true once SIGINT or SIGTERM was received
+/// true once SIGINT or SIGTERM was received, or when the interrupt poll of the calling thread's
+/// run hooks says so (the Python module: Ctrl-C in the interpreter)
 bool interrupt_requested();
 /// how many were received
 int interrupt_count();
@@ -60,6 +65,30 @@ int interrupt_count();
 int interrupt_signal();
 /// the message of an interrupted run
 std::string interrupt_message();
+
+// ------------------------------------------------------------------------------------------------
+// run hooks: what a caller other than the program (the Python module) sees of a run in its thread
+
+/// the hooks of the runs of one thread: `interrupt` is polled where the program checks for Ctrl-C
+/// (true stops the run with INTERRUPTED); `progress` sees every flow iteration (its stage prefix,
+/// "" or "flow " or "texture map ", the iteration and max |k - k*|) and returns false to stop
+struct Run_hooks
+{
+  std::function<bool()> interrupt;
+  std::function<bool(const std::string& stage, std::size_t iteration, double error)> progress;
+};
+/// installs `hooks` for the calling thread until the guard ends (null: none); not copied into
+/// other threads (the flows call their callbacks from the thread that runs them)
+class Run_hooks_guard
+{
+public:
+  explicit Run_hooks_guard(const Run_hooks* hooks);
+  ~Run_hooks_guard();
+  Run_hooks_guard(const Run_hooks_guard&) = delete;
+  Run_hooks_guard& operator=(const Run_hooks_guard&) = delete;
+private:
+  const Run_hooks* previous_;
+};
 
 // ------------------------------------------------------------------------------------------------
 // option values (CLI11 validators with the program's own messages)
@@ -175,13 +204,52 @@ std::size_t count_unreferenced(const RF::Polygon_soup& soup);
 // ------------------------------------------------------------------------------------------------
 // commands
 
+/// what a command would write to one OBJ file, kept in memory (`Memory_run`)
+struct Mesh_output
+{
+  std::string name;                                      // the file's name (deform: frame_NNNN.obj)
+  std::vector<std::array<double, 3> > points;            // the v lines, in file order
+  std::vector<std::array<std::size_t, 3> > triangles;    // the f lines
+  std::vector<std::array<double, 2> > uv;                // the vt lines (empty: none)
+  std::vector<std::array<std::size_t, 3> > uv_index;     // per face, its corners' vt (empty: vt per vertex)
+};
+
+/// a run of a command in memory (the Python module): the input given as a soup instead of a file
+/// (or `paths.input` read as usual when `have_soup` is false), no file written: the OBJ content
+/// and the report are kept here; files named by options (cones, corners, scale) may be texts
+/// given here by name instead
+struct Memory_run
+{
+  bool have_soup = false;
+  RF::Polygon_soup soup;                                 // the input (have_soup)
+  std::map<std::string, std::string> texts;              // "file name" -> content
+  std::vector<Mesh_output> meshes;                       // what the run would have written as OBJ
+  Json report;                                           // the report (also on failure)
+  bool have_report = false;
+};
+
 /// where one run of a command writes
 struct Run_paths
 {
   std::string input;
   std::string output;  // disk, cap, uniformize: OUT.obj; deform: DIR; empty: the command's default
   std::string report;  // empty: the command's default
+  Memory_run* memory = nullptr; // non-null: a run in memory, nothing read but `input` if given, nothing written
 };
+
+/// the input of a run: `paths.memory`'s soup, or the file `paths.input` (read_mesh_file())
+RF::Status read_input(const Run_paths& paths, Mesh_input& in, std::string& message);
+/// the text file `filename` named by an option, or the memory run's text of that name; null if
+/// it cannot be opened
+std::unique_ptr<std::istream> open_input_text(const Run_paths& paths, const std::string& filename);
+/// the report of a run: written to `path` (write_report_file()), or kept in the memory run
+bool write_run_report(const Run_paths& paths, const std::string& path, const Json& j, bool quiet);
+/// an OBJ file of a run: written atomically to `path` (per-vertex vt when `m.uv_index` is empty),
+/// or kept in the memory run as `m` named `path`; `uv_low` are the binary128 low parts (null:
+/// none; not kept in memory)
+RF::Status write_run_obj(const Run_paths& paths, const std::string& path, Mesh_output m, const std::string& header,
+                         const std::vector<std::array<double, 2> >* uv_low = nullptr,
+                         const RF::IO::Obj_material* material = nullptr);
 
 /// a command of the program (`disk`, `cap`, `deform`, and later ones): its options, one run on
 /// one input, and what `batch` needs to run it over many inputs

@@ -122,23 +122,23 @@ Json uniformize_report(const Uniformize_run& s)
 bool write_report(const Uniformize_run& s)
 {
   if(!s.report_enabled) return false;
-  return write_report_file(s.report_path, uniformize_report(s), s.quiet);
+  return write_run_report(s.paths, s.report_path, uniformize_report(s), s.quiet);
 }
 
 int fail(Uniformize_run& s, RF::Status status, const std::string& message)
 {
   s.status = RF::status_name(status);
   s.message = message.empty() ? std::string(RF::status_message(status)) : message;
-  print_failure(s.status, s.message);
+  if(s.paths.memory == nullptr) print_failure(s.status, s.message);
   write_report(s);
   return 1;
 }
 
 /// reads and checks INPUT (one component, unreferenced vertices allowed); the topology is
 /// decided by the caller
-RF::Status read_surface(const std::string& path, Disk_input& in, std::string& message)
+RF::Status read_surface(const Run_paths& paths, Disk_input& in, std::string& message)
 {
-  const RF::Status rs = read_mesh_file(path, in.mesh, message);
+  const RF::Status rs = read_input(paths, in.mesh, message);
   if(rs != RF::Status::OK) return rs;
   RF::Input_check_options options;
   options.allow_isolated_vertices = true;
@@ -152,6 +152,8 @@ RF::Status read_surface(const std::string& path, Disk_input& in, std::string& me
 int run_uniformize(Uniformize_run& s)
 {
   const std::string& input = s.paths.input;
+  if(s.paths.memory != nullptr) s.report_enabled = true; // a run in memory writes nothing
+  else {
   resolve_output_paths(s.paths.output, s.paths.report, stem_of(input) + "_uniformized", s.output_path, s.report_path);
   if(same_file(s.report_path, input))
     return fail(s, RF::Status::FILE_NOT_WRITABLE, not_writable("the report '" + s.report_path + "' would overwrite the input"));
@@ -165,9 +167,10 @@ int run_uniformize(Uniformize_run& s)
                              (same_file(s.output_path, input) ? "input" : "report")));
   if(!make_parent_directories(s.output_path, error))
     return fail(s, RF::Status::FILE_NOT_WRITABLE, not_writable("output '" + s.output_path + "': " + error));
+  }
 
   std::string message;
-  const RF::Status rs = read_surface(input, s.input, message);
+  const RF::Status rs = read_surface(s.paths, s.input, message);
   if(rs != RF::Status::OK) return fail(s, rs, message);
   if(interrupt_requested()) return fail(s, RF::Status::INTERRUPTED, interrupt_message());
   const Itr& itr = s.input.itr;
@@ -200,7 +203,7 @@ int run_uniformize(Uniformize_run& s)
     if(s.sphere.status == RF::Status::INTERRUPTED) return fail(s, RF::Status::INTERRUPTED, interrupt_message());
     if(!s.sphere) return fail(s, s.sphere.status, s.sphere.message);
     const std::string header = header_start + "the sphere map (vertex-scaling Ricci flow, vertex at infinity, Moebius normalisation)\ninput: " + input;
-    ws = write_mesh_obj(s.output_path, s.input.mesh, input_order(itr, s.input.mesh, s.sphere.positions), header);
+    ws = write_mesh_obj(s.paths, s.output_path, s.input.mesh, input_order(itr, s.input.mesh, s.sphere.positions), header);
   } else {
     s.torus = RF::uniformize_torus(itr, settings, progress.flow_callbacks("flow "));
     s.flow = s.torus.flow;
@@ -216,13 +219,16 @@ int run_uniformize(Uniformize_run& s)
     for(Index f = 0; f < Index(itr.number_of_faces()); ++f)
       for(int k = 0; k < 3; ++k) uv_index[itr.input_face(f)][std::size_t(k)] = std::size_t(3 * f + Index(k));
     const std::string header = header_start + "the flat torus (vertex-scaling Ricci flow), a fundamental domain as vt\ninput: " + input;
-    ws = write_atomically(s.output_path, [&](const std::string& p) {
-      return RF::IO::write_textured_obj(p, out.points, triangles, s.torus.input_corner_uv, uv_index, header);
-    });
+    Mesh_output m;
+    m.points = out.points;
+    m.triangles = triangles;
+    m.uv = s.torus.input_corner_uv;
+    m.uv_index = uv_index;
+    ws = write_run_obj(s.paths, s.output_path, std::move(m), header);
   }
   if(ws != RF::Status::OK) return fail(s, ws, not_writable(s.output_path));
-  s.output_written = true;
-  if(!s.quiet) std::printf("wrote %s\n", s.output_path.c_str());
+  s.output_written = s.paths.memory == nullptr;
+  if(!s.quiet && s.output_written) std::printf("wrote %s\n", s.output_path.c_str());
   s.status = "OK";
   s.message = RF::status_message(RF::Status::OK);
   if(!write_report(s)) {
