@@ -68,21 +68,30 @@ void install_interrupt_handlers(bool second_signal_ends)
 
 namespace {
 thread_local const Run_hooks* current_hooks = nullptr;
+thread_local int stopped_by_hook = 0; // 1: the interrupt poll, 2: the progress callback
 } // namespace
 
-Run_hooks_guard::Run_hooks_guard(const Run_hooks* hooks) : previous_(current_hooks) { current_hooks = hooks; }
+Run_hooks_guard::Run_hooks_guard(const Run_hooks* hooks) : previous_(current_hooks)
+{
+  current_hooks = hooks;
+  stopped_by_hook = 0;
+}
 Run_hooks_guard::~Run_hooks_guard() { current_hooks = previous_; }
 
 bool interrupt_requested()
 {
   if(received_signal != 0) return true;
-  return current_hooks != nullptr && current_hooks->interrupt && current_hooks->interrupt();
+  if(stopped_by_hook != 0) return true;
+  if(current_hooks != nullptr && current_hooks->interrupt && current_hooks->interrupt()) stopped_by_hook = 1;
+  return stopped_by_hook != 0;
 }
 int interrupt_signal() { return int(received_signal); }
 int interrupt_count() { return int(received_count); }
 
 std::string interrupt_message()
 {
+  if(received_signal == 0 && stopped_by_hook == 2)
+    return std::string(RF::status_message(RF::Status::INTERRUPTED)) + " (the progress callback returned False)";
   return std::string(RF::status_message(RF::Status::INTERRUPTED)) + " (" +
          (interrupt_signal() == SIGTERM ? "SIGTERM" : "SIGINT, Ctrl-C") + ")";
 }
@@ -359,8 +368,10 @@ RF::Flow_callbacks Progress::flow_callbacks(const std::string& prefix)
   RF::Flow_callbacks cb;
   cb.on_iteration = [this, prefix](const RF::Flow_state& st) {
     if(current_hooks != nullptr && current_hooks->progress &&
-       !current_hooks->progress(prefix, st.iteration, st.max_curvature_error))
+       !current_hooks->progress(prefix, st.iteration, st.max_curvature_error)) {
+      stopped_by_hook = 2;
       return false;
+    }
     if(due()) {
       std::fprintf(stderr, "%siteration %zu  max|k-k*| = %.2g  step %.3g\n", prefix.c_str(), st.iteration,
                    st.max_curvature_error, st.step);

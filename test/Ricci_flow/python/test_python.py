@@ -520,6 +520,7 @@ class Runs(unittest.TestCase):
             ricci_flow.flatten(self.V, self.F, progress=lambda i, e: i < 2)
         self.assertEqual(c.exception.status, "INTERRUPTED")
         self.assertEqual(c.exception.report["iterations"], 2)
+        self.assertIn("progress callback", c.exception.message)
         # an exception in the callback comes out of the call as it was raised
         def boom(i, e):
             raise ValueError("from the callback")
@@ -538,13 +539,19 @@ class Runs(unittest.TestCase):
 
     def test_ctrl_c_interrupts_the_flow(self):
         # SIGINT to this process 0.5 s into a long gradient flow: KeyboardInterrupt, promptly
-        # (tolerance 1e-300 is never reached: the flow runs until the signal)
-        timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
-        t0 = time.monotonic()
-        timer.start()
-        with self.assertRaises(KeyboardInterrupt):
-            ricci_flow.flatten(self.V, self.F, solver="gradient", max_iterations=10 ** 9, tolerance=1e-300, max_seconds=120)
-        self.assertLess(time.monotonic() - t0, 10)
+        # (tolerance 1e-300 is never reached: the flow runs until the signal; Python's own SIGINT
+        # handler is installed, since a shell starting ctest in the background ignores SIGINT)
+        previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+        try:
+            timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
+            t0 = time.monotonic()
+            timer.start()
+            with self.assertRaises(KeyboardInterrupt):
+                ricci_flow.flatten(self.V, self.F, solver="gradient", max_iterations=10 ** 9, tolerance=1e-300, max_seconds=120)
+            self.assertLess(time.monotonic() - t0, 10)
+            timer.join()
+        finally:
+            signal.signal(signal.SIGINT, previous)
         uv, rep = ricci_flow.flatten(self.V, self.F)
         self.assertEqual(rep["status"], "OK")
 
