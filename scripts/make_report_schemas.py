@@ -209,7 +209,7 @@ def complex_number(description):
 
 
 UNIFORMIZE = COMMON_HEAD + [("command", key({"const": "uniformize"}, "`\"uniformize\"`")), STATUS, MESSAGE, INPUT] + INPUT_FIELDS + [UNREFERENCED] + [
-    ("geometry", key(enum(["spherical", "euclidean", "hyperbolic"], True), "the geometry the topology chooses: `\"spherical\"` (genus 0), `\"euclidean\"` (genus 1), `\"hyperbolic\"` (genus >= 2, refused in this version with `WRONG_TOPOLOGY`); `null` unless the input is a closed surface")),
+    ("geometry", key(enum(["spherical", "euclidean", "hyperbolic"], True), "the geometry the topology chooses: `\"spherical\"` (genus 0), `\"euclidean\"` (genus 1), `\"hyperbolic\"` (genus >= 2); `null` unless the input is a closed surface")),
     ("flips", key(count(), "intrinsic Delaunay flips of the flow")),
     ("iterations", key(count(), "Newton steps of the flow")),
     ("max_curvature_error", key(number(True), "the flow's final max \\|k - k_target\\| (radians); `null` if no flow ran")),
@@ -222,7 +222,17 @@ UNIFORMIZE = COMMON_HEAD + [("command", key({"const": "uniformize"}, "`\"uniform
     ("tau_reduction", key({"type": ["array", "null"], "items": {"type": "array", "items": {"type": "integer"}, "minItems": 2, "maxItems": 2}, "minItems": 2, "maxItems": 2}, "genus 1: the SL(2, Z) matrix `[[a, b], [c, d]]` with tau_reduced = (a tau + b) / (c tau + d); `null` otherwise")),
     ("periods", key({"type": ["array", "null"], "items": PAIR, "minItems": 2, "maxItems": 2}, "genus 1: the periods w1, w2 (two `[re, im]`), the translations of the fundamental domain's side pairings; `null` otherwise")),
     ("seam_error", key(number(True), "genus 1: max over the cut edges of the distance of their side pairing to the lattice, over \\|w1\\|; `null` otherwise")),
-    ("input_faces_flipped", key(count(True), "input faces not positively oriented in the output (on the sphere, or in the vt of the fundamental domain; exact); `null` if no map was computed")),
+    ("hyperbolic_area", key(number(True), "genus >= 2: the hyperbolic area of the metric of curvature -1 (4 pi (g - 1) at the solution); `null` otherwise")),
+    ("boundary_word", key(string(True), "genus >= 2: the boundary of the fundamental domain as a word in the generator loops of the greedy homotopy basis, letters separated by spaces: `x<j>` loop j forwards, `X<j>` backwards (4g letters, each generator once with each sign; not yet the canonical a1 b1 A1 B1 ...); `null` otherwise")),
+    ("generators", key({"type": ["array", "null"], "items": {"type": "object", "additionalProperties": False, "required": ["name", "matrix"], "properties": {
+        "name": {"type": "string", "description": "`x<j>`: the side pairing across the generator edge of loop j"},
+        "matrix": {"type": "array", "items": {"type": "array", "items": {"type": ["number", "null"]}, "minItems": 2, "maxItems": 2}, "minItems": 4, "maxItems": 4,
+                   "description": "the SU(1,1) entries a, b, c, d row by row, each `[re, im]`: z -> (a z + b) / (c z + d), c = conj(b), d = conj(a)"}}}},
+        "genus >= 2: the 2g side pairings of the fundamental domain across the generator edges, deck transformations of the Poincare disk that generate the surface's Fuchsian group; `null` otherwise")),
+    ("translation_lengths", key({"type": ["array", "null"], "items": {"type": ["number", "null"]}}, "genus >= 2: per generator, its translation length 2 arccosh(\\|tr\\|/2), the length of the closed geodesic of its class; `null` otherwise")),
+    ("relation_error", key(number(True), "genus >= 2: max over the vertices of the cut graph of the distance from +-I (max entry) of the product of the side pairings around their copies on the domain's boundary; `null` otherwise")),
+    ("side_length_error", key(number(True), "genus >= 2: max over the cut edges of the relative difference of the hyperbolic lengths of their two copies in the layout; `null` otherwise")),
+    ("input_faces_flipped", key(count(True), "input faces not positively oriented in the output (on the sphere, or in the vt of the fundamental domain: as Euclidean triangles for genus 1, as geodesic triangles of the Poincare disk for genus >= 2; exact); `null` if no map was computed")),
     ("seconds_flow", key(number(True), "seconds of the flow; `null` if no flow ran")),
     ("seconds_total", key(number(), "wall-clock seconds of the whole run")),
     ("output", key(string(True), "the path of OUT.obj, or `null` if it was not written")),

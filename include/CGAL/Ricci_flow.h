@@ -31,5 +31,6 @@
 #include <CGAL/Ricci_flow/surface_topology.h>
 #include <CGAL/Ricci_flow/uniformize_sphere.h>
 #include <CGAL/Ricci_flow/uniformize_torus.h>
+#include <CGAL/Ricci_flow/uniformize_hyperbolic.h>
 
 #endif // CGAL_RICCI_FLOW_H

@@ -867,7 +867,8 @@ Textured read_textured_obj(const std::string& path)
 }
 
 /// the report of uniformize at `path`, with the checks across keys: the command, an output
-/// exactly when OK, the genus-1 fields exactly for a torus, the genus-0 ones for a sphere
+/// exactly when OK, the genus-1 fields exactly for a torus, the genus-0 ones for a sphere, the
+/// hyperbolic ones for genus >= 2
 Json load_uniformize_report(const std::string& path, const std::string& context, bool& ok)
 {
   const Json j = report_checks::load_report("uniformize", path, context, ok);
@@ -876,9 +877,12 @@ Json load_uniformize_report(const std::string& path, const std::string& context,
   const bool succeeded = str_of(j, "status") == "OK";
   RF_CHECK_MSG(succeeded == !is_null(j, "output"), context + ": an output exactly when the status is OK");
   if(succeeded) {
-    const bool torus = str_of(j, "geometry") == "euclidean";
-    RF_CHECK_MSG(torus == !is_null(j, "tau") && torus == !is_null(j, "periods") && torus == is_null(j, "infinity_vertex"),
-                 context + ": the torus fields exactly for a torus, the sphere fields exactly for a sphere");
+    const bool torus = str_of(j, "geometry") == "euclidean", sphere = str_of(j, "geometry") == "spherical",
+               hyperbolic = str_of(j, "geometry") == "hyperbolic";
+    RF_CHECK_MSG(torus == !is_null(j, "tau") && torus == !is_null(j, "periods") && sphere == !is_null(j, "infinity_vertex") &&
+                 hyperbolic == !is_null(j, "hyperbolic_area") && hyperbolic == !is_null(j, "generators") &&
+                 hyperbolic == !is_null(j, "boundary_word") && hyperbolic == !is_null(j, "translation_lengths"),
+                 context + ": the torus fields exactly for a torus, the sphere fields for a sphere, the hyperbolic ones for genus >= 2");
   }
   return j;
 }
@@ -1004,22 +1008,55 @@ void test_uniformize()
     } else
       RF_CHECK_MSG(false, "uniformize torus: tau_reduced and periods in the report");
   }
-  // genus 2: refused, with its report
+  // genus 2: the hyperbolic metric, its fundamental domain in the Poincare disk, the generators
   std::vector<P3> gp;
   std::vector<Tri> gf;
   two_holed_slab(gp, gf);
   write_off(tmp("uni/genus2.off"), gp, gf);
   {
     const Run r = run({"uniformize", "uni/genus2.off", "-o", "uni/genus2.obj"});
-    RF_CHECK_MSG(r.exited && r.code == 1 && r.err.find("WRONG_TOPOLOGY") != std::string::npos && r.err.find("hyperbolic") != std::string::npos,
-                 "uniformize genus 2: " + describe(r));
+    RF_CHECK_MSG(r.exited && r.code == 0, "uniformize genus 2: " + describe(r));
     bool ok = false;
     const Json rep = load_uniformize_report(tmp("uni/genus2_report.json"), "uniformize genus 2", ok);
-    if(ok)
-      RF_CHECK_MSG(str_of(rep, "status") == "WRONG_TOPOLOGY" && num_of(rep, "genus") == 2 && str_of(rep, "geometry") == "hyperbolic" &&
-                   str_of(rep, "message").find("genus >= 2 needs the hyperbolic flow") != std::string::npos,
-                   "uniformize genus 2: WRONG_TOPOLOGY, hyperbolic: " + str_of(rep, "message"));
-    RF_CHECK_MSG(!exists(tmp("uni/genus2.obj")), "uniformize genus 2: no OBJ");
+    if(ok) {
+      RF_CHECK_MSG(str_of(rep, "status") == "OK" && num_of(rep, "genus") == 2 && str_of(rep, "geometry") == "hyperbolic",
+                   "uniformize genus 2: OK, hyperbolic: " + str_of(rep, "message"));
+      RF_CHECK_MSG(std::abs(num_of(rep, "hyperbolic_area") - 4 * 3.14159265358979323846) <= 1e-9, "uniformize genus 2: area 4 pi");
+      RF_CHECK(num_of(rep, "max_curvature_error") <= 1e-10 && num_of(rep, "relation_error") <= 1e-8 && num_of(rep, "side_length_error") <= 1e-10);
+      // the word: 8 letters, each generator once forwards (x) and once backwards (X)
+      const std::string word = str_of(rep, "boundary_word");
+      std::map<std::string, int> letters;
+      std::istringstream in(word);
+      for(std::string w; in >> w;) ++letters[w];
+      RF_CHECK_MSG(letters.size() == 8 && letters["x1"] == 1 && letters["X1"] == 1 && letters["x4"] == 1 && letters["X4"] == 1,
+                   "uniformize genus 2: boundary_word " + word);
+      // the generators: SU(1,1) (c = conj b, d = conj a, |a|^2 - |b|^2 = 1), their translation lengths 2 acosh |Re a|
+      const Json& g = rep["generators"];
+      const Json& tl = rep["translation_lengths"];
+      RF_CHECK(g.is_array() && g.size() == 4 && tl.is_array() && tl.size() == 4);
+      for(std::size_t j = 0; g.is_array() && j < g.size() && j < tl.size(); ++j) {
+        const Json& m = g[j]["matrix"];
+        RF_CHECK(g[j]["name"] == "x" + std::to_string(j + 1));
+        const double ar = m[0][0], ai = m[0][1], br = m[1][0], bi = m[1][1], cr = m[2][0], ci = m[2][1], dr = m[3][0], di = m[3][1];
+        RF_CHECK(cr == br && ci == -bi && dr == ar && di == -ai);
+        RF_CHECK(std::abs(ar * ar + ai * ai - br * br - bi * bi - 1) <= 1e-10);
+        RF_CHECK(std::abs(double(tl[j]) - 2 * std::acosh(std::abs(ar))) <= 1e-12 && double(tl[j]) > 0.1);
+      }
+      // the OBJ: the input positions, one vt per input corner inside the unit disk
+      const std::string obj = report_checks::read_all(tmp("uni/genus2.obj"));
+      std::size_t vt = 0;
+      bool inside = true;
+      std::istringstream lines(obj);
+      for(std::string line; std::getline(lines, line);)
+        if(line.compare(0, 3, "vt ") == 0) {
+          ++vt;
+          std::istringstream p(line.substr(3));
+          double x = 2, y = 2;
+          p >> x >> y;
+          inside = inside && x * x + y * y < 1;
+        }
+      RF_CHECK_MSG(vt == 3 * gf.size() && inside, "uniformize genus 2: per-corner vt in the Poincare disk");
+    }
   }
   // a disk: refused, naming the commands that take it
   {
@@ -1039,11 +1076,11 @@ void test_uniformize()
     const Run r = run({"batch", "uniformize", "uni/sphere.off", "uni/torus.off", "uni/genus2.off", "-o", "uni/batch"}, 300);
     RF_CHECK_MSG(r.exited && r.code == 0, "batch uniformize: " + describe(r));
     const std::string csv = report_checks::read_all(tmp("uni/batch/batch.csv"));
-    RF_CHECK_MSG(csv.find("geometry,tau_reduced_re,tau_reduced_im") != std::string::npos && csv.find("uni/sphere.off,OK,") != std::string::npos &&
-                 csv.find("uni/torus.off,OK,") != std::string::npos && csv.find("uni/genus2.off,WRONG_TOPOLOGY,") != std::string::npos,
+    RF_CHECK_MSG(csv.find("geometry,tau_reduced_re,tau_reduced_im,hyperbolic_area") != std::string::npos && csv.find("uni/sphere.off,OK,") != std::string::npos &&
+                 csv.find("uni/torus.off,OK,") != std::string::npos && csv.find("uni/genus2.off,OK,") != std::string::npos,
                  "batch uniformize: batch.csv: " + csv);
-    RF_CHECK_MSG(exists(tmp("uni/batch/sphere.obj")) && exists(tmp("uni/batch/torus.obj")) && !exists(tmp("uni/batch/genus2.obj")),
-                 "batch uniformize: the OBJs of the successes only");
+    RF_CHECK_MSG(exists(tmp("uni/batch/sphere.obj")) && exists(tmp("uni/batch/torus.obj")) && exists(tmp("uni/batch/genus2.obj")),
+                 "batch uniformize: the OBJs");
   }
 }
 

@@ -24,6 +24,8 @@
 
 #include "ricci_flow_test.h"
 
+#include <Eigen/Dense>
+
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -515,6 +517,258 @@ bool read(const std::string& path, RF::Polygon_soup& soup, Itr& itr)
   return bool(in);
 }
 
+
+// ------------------------------------------------------------------------------------------------
+// the hyperbolic flow (Flow_settings::geometry = HYPERBOLIC) and genus >= 2
+
+RF::Flow_settings hyperbolic_settings(bool flips)
+{
+  RF::Flow_settings s;
+  s.geometry = RF::Geometry::HYPERBOLIC;
+  s.edge_flips = flips;
+  return s;
+}
+
+/// the soup with every point moved by up to `amount` (uniform in each coordinate)
+RF::Polygon_soup jittered(RF::Polygon_soup soup, double amount, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> U(-amount, amount);
+  for(auto& p : soup.points) for(double& x : p) x += U(rng);
+  return soup;
+}
+
+/// the sum of the angles of the hyperbolic faces of `lengths` at every vertex, recomputed here
+std::vector<double> hyperbolic_curvature(const Itr& T, const std::vector<double>& lengths, double& area)
+{
+  std::vector<double> k(T.number_of_vertices());
+  for(Index v = 0; v < Index(k.size()); ++v) k[v] = T.is_boundary_vertex(v) ? PI : 2 * PI;
+  area = 0;
+  for(Index f = 0; f < Index(T.number_of_faces()); ++f) {
+    double l[3];
+    for(int m = 0; m < 3; ++m) l[m] = lengths[T.edge(Itr::next(3 * f + Index(m)))];
+    RF::Triangle<double> t;
+    RF_CHECK(RF::Hyperbolic_geometry::is_valid_triangle(l[0], l[1], l[2]) && RF::Hyperbolic_geometry::triangle(l, t));
+    for(int m = 0; m < 3; ++m) k[T.origin(3 * f + Index(m))] -= t.angle[m];
+    area += t.area;
+  }
+  return k;
+}
+
+/// the Jacobian dk/du of the hyperbolic flow against central differences of k(u), on the fixed
+/// triangulation of `itr` (every vertex a curvature target, so boundary vertices too)
+void check_hyperbolic_jacobian(const Itr& itr, const std::string& what, unsigned seed)
+{
+  typedef RF::internal::Curved_vertex_scaling_flow<RF::Hyperbolic_geometry> Flow;
+  const RF::Flow_target target = RF::make_curvature_target(itr, std::vector<double>(itr.number_of_vertices(), 0.0));
+  const RF::Flow_callbacks cb;
+  Flow flow(itr, target, hyperbolic_settings(false), cb);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> U(-0.2, 0.2);
+  std::vector<double> u(itr.number_of_vertices());
+  for(double& x : u) x = 0.3 + U(rng);
+  RF_CHECK(flow.evaluate_at(u));
+  Flow::Matrix H;
+  flow.jacobian(H);
+  const Eigen::MatrixXd Hd = Eigen::MatrixXd(H).selfadjointView<Eigen::Lower>();
+  const double step = 1e-5;
+  double worst = 0, scale = 0;
+  for(Index j = 0; j < Index(u.size()); j += 1 + Index(u.size() / 40)) {
+    std::vector<double> up = u, um = u;
+    up[j] += step;
+    um[j] -= step;
+    RF_CHECK(flow.evaluate_at(up));
+    const std::vector<double> kp = flow.curvature();
+    RF_CHECK(flow.evaluate_at(um));
+    const std::vector<double> km = flow.curvature();
+    for(Index i = 0; i < Index(u.size()); ++i) {
+      const double fd = (kp[i] - km[i]) / (2 * step);
+      worst = (std::max)(worst, std::abs(fd - Hd(int(flow.unknown(i)), int(flow.unknown(j)))));
+      scale = (std::max)(scale, std::abs(Hd(int(flow.unknown(i)), int(flow.unknown(j)))));
+    }
+  }
+  std::printf("  %s: %zu vertices, max |dk/du - central difference| = %.2e (max entry %.2e)\n", what.c_str(), u.size(), worst, scale);
+  RF_CHECK_MSG(worst <= 1e-6 * scale, what + ": the Jacobian against central differences");
+  // positive definite (the energy is strictly convex): a Cholesky factorization succeeds
+  Eigen::LLT<Eigen::MatrixXd> llt(Hd);
+  RF_CHECK_MSG(llt.info() == Eigen::Success, what + ": dk/du positive definite");
+}
+
+void hyperbolic_jacobian()
+{
+  check_hyperbolic_jacobian(build(jittered(polycube({"###", "#.#", "###"}, 1), 0.05, 3)), "jittered genus-1 polycube", 1);
+  check_hyperbolic_jacobian(build(jittered(polycube({"#####", "#.#.#", "#####"}, 1), 0.05, 4)), "jittered genus-2 polycube", 2);
+  RF::Polygon_soup slab = polycube({"##"}, 2);
+  slab.polygons.erase(slab.polygons.begin()); // a disk: the box with one face removed
+  check_hyperbolic_jacobian(build(jittered(slab, 0.03, 5)), "jittered disk", 3);
+  // Newton on the fixed triangulation converges quadratically: the order log(e2/e1) / log(e1/e0)
+  // of three consecutive errors (the last above rounding) reaches 1.8
+  const Itr itr = build(jittered(polycube({"#####", "#.#.#", "#####"}, 2), 0.02, 9));
+  std::vector<double> errors, u;
+  RF::Flow_callbacks cb;
+  cb.on_iteration = [&errors](const RF::Flow_state& st) { errors.push_back(st.max_curvature_error); return true; };
+  const RF::Flow_result r = RF::compute_ricci_flow(itr, RF::make_curvature_target(itr, std::vector<double>(itr.number_of_vertices(), 0.0)), u,
+                                                   hyperbolic_settings(false), cb);
+  RF_CHECK_MSG(bool(r), r.message);
+  double order = 0;
+  for(std::size_t i = 0; i + 2 < errors.size(); ++i)
+    if(errors[i + 2] > 1e-13 && errors[i + 1] < errors[i] && errors[i] < 1e-1)
+      order = (std::max)(order, std::log(errors[i + 2] / errors[i + 1]) / std::log(errors[i + 1] / errors[i]));
+  std::printf("  Newton on the fixed triangulation of a jittered genus-2 polycube: %zu steps, order %.2f\n", r.iterations, order);
+  RF_CHECK_MSG(order >= 1.8, "Newton's order of convergence");
+}
+
+/// a region of the hyperbolic plane: rings of points in the Poincare disk, the lengths their
+/// hyperbolic distances; with the free boundary (u = 0 there) and interior curvature 0 the
+/// solution is u = 0, from u = 0 and from a perturbed start
+void hyperbolic_region()
+{
+  const int rings = 6;
+  std::vector<std::complex<double> > z{0.0};
+  std::vector<std::vector<std::size_t> > ring{{0}};
+  for(int k = 1; k <= rings; ++k) {
+    std::vector<std::size_t> r;
+    for(int j = 0; j < 6 * k; ++j) {
+      r.push_back(z.size());
+      z.push_back(std::tanh(0.5 * 0.15 * k) * std::polar(1.0, 2 * PI * (j + 0.5 * (k % 2)) / (6 * k))); // hyperbolic radius 0.15 k
+    }
+    ring.push_back(r);
+  }
+  // zip consecutive rings by angle
+  RF::Polygon_soup soup;
+  for(const auto& w : z) soup.points.push_back({{w.real(), w.imag(), 0.0}});
+  auto angle = [&](std::size_t v) { double a = std::arg(z[v]); return a < 0 ? a + 2 * PI : a; };
+  for(int k = 1; k <= rings; ++k) {
+    const std::vector<std::size_t>& in = ring[std::size_t(k - 1)];
+    const std::vector<std::size_t>& out = ring[std::size_t(k)];
+    if(k == 1) { for(int j = 0; j < 6; ++j) soup.polygons.push_back({0, out[std::size_t(j)], out[std::size_t((j + 1) % 6)]}); continue; }
+    std::size_t i = 0, j = 0;
+    const std::size_t ni = in.size(), no = out.size();
+    auto a_in = [&](std::size_t t) { return angle(in[t % ni]) + 2 * PI * double(t / ni); };
+    auto a_out = [&](std::size_t t) { return angle(out[t % no]) + 2 * PI * double(t / no); };
+    while(i < ni || j < no) {
+      const double ai = i < ni ? a_in(i + 1) : 1e300, ao = j < no ? a_out(j + 1) : 1e300;
+      if(ao <= ai) { soup.polygons.push_back({in[i % ni], out[j % no], out[(j + 1) % no]}); ++j; }
+      else { soup.polygons.push_back({in[i % ni], out[j % no], in[(i + 1) % ni]}); ++i; }
+    }
+  }
+  Itr itr = build(soup);
+  for(Index e = 0; e < Index(itr.number_of_edges()); ++e) {
+    const Index h = itr.edge_halfedge(e);
+    itr.set_length(e, RF::Hyperbolic_geometry::distance(z[itr.input_vertex(itr.origin(h))], z[itr.input_vertex(itr.target(h))]));
+  }
+  const RF::Flow_target target = RF::make_free_boundary_target(itr);
+  {
+    // the premise: the geodesic triangles tile the region (angle sum 2 pi at every interior vertex)
+    double area = 0, worst = 0;
+    const std::vector<double> k = hyperbolic_curvature(itr, itr.lengths(), area);
+    for(Index v = 0; v < Index(k.size()); ++v) if(!itr.is_boundary_vertex(v)) worst = (std::max)(worst, std::abs(k[v]));
+    RF_CHECK_MSG(worst <= 1e-12, "the hyperbolic region is flat inside: " + std::to_string(worst));
+  }
+  for(bool flips : {false, true}) {
+    if(flips) {
+      // the region's own Delaunay triangulation (isometric flips: the metric is kept), so that
+      // the Ptolemy flips of the flow have nothing to do at the solution
+      std::vector<double> l = itr.lengths();
+      RF_CHECK(RF::flip_to_delaunay(itr, l, 0, RF::Flip_rule::HYPERBOLIC).status == Status::OK);
+      for(Index e = 0; e < Index(l.size()); ++e) itr.set_length(e, l[e]);
+    }
+    for(double perturbation : {0.0, 0.1}) {
+      std::mt19937 rng(7);
+      std::uniform_real_distribution<double> U(-perturbation, perturbation);
+      std::vector<double> u(itr.number_of_vertices(), 0.0);
+      for(Index v = 0; v < Index(u.size()); ++v) if(!itr.is_boundary_vertex(v)) u[v] = U(rng);
+      RF::Flow_settings s = hyperbolic_settings(flips);
+      s.accuracy = 1e-13;
+      const RF::Flow_result r = RF::compute_ricci_flow(itr, target, u, s);
+      double worst = 0;
+      for(double x : u) worst = (std::max)(worst, std::abs(x));
+      std::printf("  hyperbolic region (%zu vertices), flips %d, start perturbed by %.1f: %s, %zu steps, %zu flips, max |u| = %.1e\n",
+                  itr.number_of_vertices(), int(flips), perturbation, RF::status_name(r.status), r.iterations, r.flips, worst);
+      RF_CHECK_MSG(bool(r), r.message);
+      RF_CHECK_LE(worst, 1e-12);
+      RF_CHECK(r.flips == 0);
+    }
+  }
+}
+
+/// genus >= 2: the flow to curvature 0 (Gauss-Bonnet with area, area 4 pi (g - 1), Newton
+/// quadratic) and the fundamental domain (injective, relations, equal side lengths)
+void check_hyperbolic_surface(const Itr& itr, const std::string& name, int genus, double relation_bound, double side_bound)
+{
+  std::vector<double> errors;
+  RF::Flow_callbacks cb;
+  cb.on_iteration = [&errors](const RF::Flow_state& st) { errors.push_back(st.max_curvature_error); return true; };
+  const auto t0 = std::chrono::steady_clock::now();
+  const RF::Hyperbolic_uniformization_result r = RF::uniformize_hyperbolic(itr, flow_settings(), cb);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  RF_CHECK_MSG(bool(r), name + ": " + r.message);
+  RF_CHECK(r.genus == genus);
+  if(!r) return;
+  double area = 0;
+  const std::vector<double> k = hyperbolic_curvature(r.triangulation, r.lengths, area);
+  double sum = 0, worst = 0;
+  for(double x : k) { sum += x; worst = (std::max)(worst, std::abs(x)); }
+  const double chi = double(itr.euler_characteristic());
+  RF_CHECK_MSG(std::abs(sum - (2 * PI * chi + area)) <= 1e-10 * (1 + area), name + ": Gauss-Bonnet with area, sum k = 2 pi chi + A");
+  RF_CHECK_LE(worst, 1e-10);
+  RF_CHECK_MSG(std::abs(area - 4 * PI * (genus - 1)) <= 1e-10 * area + double(k.size()) * worst,
+               name + ": the area is 4 pi (g - 1): " + std::to_string(area));
+  RF_CHECK(std::abs(r.area - area) <= 1e-12 * area);
+  RF_CHECK_MSG(r.layout.injective && r.input_faces_flipped <= itr.number_of_faces(), name + ": the domain is injective");
+  RF_CHECK(r.generators.size() == std::size_t(2 * genus) && r.word.size() == std::size_t(4 * genus));
+  std::vector<int> count(std::size_t(2 * genus + 1), 0);
+  for(int w : r.word) count[std::size_t(w > 0 ? w : -w)] += w > 0 ? 1 : 100;
+  for(int j = 1; j <= 2 * genus; ++j) RF_CHECK_MSG(count[std::size_t(j)] == 101, name + ": each generator once with each sign");
+  for(double t : r.translation_lengths) RF_CHECK_MSG(t > 0.1, name + ": every generator is hyperbolic");
+  RF_CHECK_MSG(r.relation_error <= relation_bound, name + ": the relations at the cut's vertices: " + std::to_string(r.relation_error));
+  RF_CHECK_MSG(r.side_length_error <= side_bound, name + ": the two copies of a cut edge: " + std::to_string(r.side_length_error));
+  std::printf("  %s (%zu faces): genus %d, %zu steps, %zu flips, area - 4 pi (g-1) = %.1e, %zu relations to %.1e, sides to %.1e, "
+              "input faces flipped %zu, translation lengths", name.c_str(), itr.number_of_faces(), genus, r.flow.iterations, r.flow.flips,
+              area - 4 * PI * (genus - 1), r.relations, r.relation_error, r.side_length_error, r.input_faces_flipped);
+  for(double t : r.translation_lengths) std::printf(" %.6f", t);
+  std::printf(", %.2f s\n", seconds);
+}
+
+void hyperbolic_generated()
+{
+  check_hyperbolic_surface(build(polycube({"#####", "#.#.#", "#####"}, 2)), "genus-2 polycube", 2, 1e-8, 1e-10);
+  check_hyperbolic_surface(build(jittered(polycube({"#####", "#.#.#", "#####"}, 2), 0.02, 9)), "jittered genus-2 polycube", 2, 1e-8, 1e-10);
+  check_hyperbolic_surface(build(polycube({"#######", "#.#.#.#", "#######"}, 2)), "genus-3 polycube", 3, 1e-8, 1e-10);
+  // triangulation independence: the genus-2 polycube at three resolutions (each square split into
+  // s x s): the shortest translation length of the generators (the classes of the shortest loops
+  // of the greedy basis) converges, the differences shrinking under refinement
+  {
+    std::vector<double> shortest;
+    for(int s : {2, 4, 8}) {
+      const RF::Hyperbolic_uniformization_result r = RF::uniformize_hyperbolic(build(polycube({"#####", "#.#.#", "#####"}, s)), flow_settings());
+      RF_CHECK_MSG(bool(r), r.message);
+      shortest.push_back(r ? *std::min_element(r.translation_lengths.begin(), r.translation_lengths.end()) : 0.0);
+    }
+    std::printf("  genus-2 polycube refined: shortest translation length %.6f, %.6f, %.6f\n", shortest[0], shortest[1], shortest[2]);
+    RF_CHECK_MSG(std::abs(shortest[2] - shortest[1]) < std::abs(shortest[1] - shortest[0]), "the translation lengths converge under refinement");
+  }
+  // refusals
+  RF_CHECK(RF::uniformize_hyperbolic(build(polycube({"###", "#.#", "###"}, 1))).status == Status::WRONG_TOPOLOGY);
+  RF_CHECK(RF::uniformize_hyperbolic(build(polycube({"#"}, 1))).status == Status::WRONG_TOPOLOGY);
+  {
+    const Itr itr = build(polycube({"#####", "#.#.#", "#####"}, 1));
+    std::vector<double> u;
+    RF::Flow_settings s = hyperbolic_settings(true);
+    // Gauss-Bonnet with area: curvature 2 pi chi / V at every vertex implies the area 0
+    const RF::Flow_result r0 = RF::compute_ricci_flow(itr, RF::make_curvature_target(itr, std::vector<double>(itr.number_of_vertices(),
+                                                      2 * PI * double(itr.euler_characteristic()) / double(itr.number_of_vertices()))), u, s);
+    RF_CHECK_MSG(r0.status == Status::GAUSS_BONNET_VIOLATED, r0.message);
+    s.precision = RF::Precision::QUAD;
+    RF_CHECK(RF::compute_ricci_flow(itr, RF::make_curvature_target(itr, std::vector<double>(itr.number_of_vertices(), 0.0)), u, s).status ==
+             Status::INVALID_PARAMETER);
+    s = hyperbolic_settings(false);
+    s.conformal_scheme = RF::Conformal_scheme::TANGENTIAL;
+    RF_CHECK(RF::compute_ricci_flow(itr, RF::make_curvature_target(itr, std::vector<double>(itr.number_of_vertices(), 0.0)), u, s).status ==
+             Status::INVALID_PARAMETER);
+  }
+}
+
 void corpus_closed(const std::string& folder)
 {
   for(const std::string& path : corpus_files(folder)) {
@@ -554,6 +808,15 @@ void corpus_closed(const std::string& folder)
       check_cut(itr, basis, t.genus);
       std::printf("  %s (%zu faces): genus %d, canonical system checked, %.2f s\n", name.c_str(), itr.number_of_faces(), t.genus,
                   std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      // the hyperbolic metric and its fundamental domain; the relations and the side lengths to
+      // the resolution of double in the domain (deep domains lose digits: 1 - |z| ~ 2 e^-d)
+      if(t.genus > 20) {
+        const RF::Hyperbolic_uniformization_result r = RF::uniformize_hyperbolic(itr, flow_settings());
+        RF_EXPECT_LIMITATION(name, "genus " + std::to_string(t.genus) + ": the fundamental domain reaches farther from its root face "
+                                   "than double coordinates of the Poincare disk resolve (about 36 in hyperbolic distance)",
+                             "LAYOUT_NOT_INJECTIVE", RF::status_name(r.status));
+      } else
+        check_hyperbolic_surface(itr, name, t.genus, t.genus <= 4 ? 1e-5 : std::numeric_limits<double>::infinity(), 1e-6); // (relations: genus <= 4, the issue's range)
     }
   }
 }
@@ -568,6 +831,9 @@ int main(int argc, char** argv)
     {"sphere Moebius oracle", sphere_moebius_oracle, Needs::NOTHING},
     {"sphere generated", sphere_generated, Needs::NOTHING},
     {"torus of revolution", torus_of_revolution_modulus, Needs::NOTHING},
+    {"hyperbolic Jacobian", hyperbolic_jacobian, Needs::NOTHING},
+    {"hyperbolic region", hyperbolic_region, Needs::NOTHING},
+    {"hyperbolic genus 2 and 3", hyperbolic_generated, Needs::NOTHING},
     {"corpus genus 0", [] { corpus_closed("genus0"); }, Needs::CORPUS},
     {"corpus genus 1", [] { corpus_closed("genus1"); }, Needs::CORPUS},
     {"corpus genus >= 2", [] { corpus_closed("genus2plus"); }, Needs::CORPUS},

@@ -12,6 +12,7 @@
 
 #include <CGAL/Ricci_flow/uniformize_sphere.h>
 #include <CGAL/Ricci_flow/uniformize_torus.h>
+#include <CGAL/Ricci_flow/uniformize_hyperbolic.h>
 
 #include <complex>
 
@@ -28,14 +29,18 @@ const char* const uniformize_description =
   "the area-weighted centre at the origin and the rotation of the principal axes); every face is\n"
   "checked positively oriented on the sphere (exact). Genus 1: the flat torus, cut along a\n"
   "shortest homotopy basis into a fundamental domain; the periods, tau = w2 / w1 (Im tau > 0) and\n"
-  "tau reduced to the modular fundamental domain (|tau| >= 1, |Re tau| <= 1/2). Genus >= 2 needs\n"
-  "the hyperbolic flow, which is not in this version (WRONG_TOPOLOGY, the report is written). A\n"
-  "surface with boundary is refused: `ricci_flow disk` maps a disk, `ricci_flow cap` embeds one.";
+  "tau reduced to the modular fundamental domain (|tau| >= 1, |Re tau| <= 1/2). Genus >= 2: the\n"
+  "hyperbolic metric of curvature -1 (hyperbolic vertex scaling, the input lengths read as\n"
+  "hyperbolic lengths, with hyperbolic Ptolemy flips), cut into a fundamental domain in the\n"
+  "Poincare disk; the side pairings of the generators as SU(1,1) matrices and their translation\n"
+  "lengths. A surface with boundary is refused: `ricci_flow disk` maps a disk, `ricci_flow cap`\n"
+  "embeds one.";
 
 const char* const uniformize_footer =
   "OUT.obj (default ricci_flow_output/<stem>_uniformized.obj): genus 0: the sphere positions as v\n"
   "in input vertex order with the input faces; genus 1: the input positions as v and the\n"
-  "fundamental domain as per-corner vt (across a seam, the vt differ by a period).\n"
+  "fundamental domain as per-corner vt (across a seam, the vt differ by a period); genus >= 2: the\n"
+  "input positions as v and the fundamental domain in the Poincare disk as per-corner vt.\n"
   "Ctrl-C (SIGINT) or SIGTERM stops the flow: status INTERRUPTED, the report is written, no OBJ.\n"
   "exit codes: 0 success, 1 input refused or flow/layout failed (the report says why),\n"
   "            2 usage error";
@@ -62,6 +67,8 @@ struct Uniformize_run
   RF::Sphere_uniformization_result sphere;
   bool torus_done = false;           // genus 1: the periods were computed
   RF::Torus_uniformization_result torus;
+  bool hyperbolic_done = false;      // genus >= 2: the domain and its pairings were computed
+  RF::Hyperbolic_uniformization_result hyperbolic;
   bool output_written = false;
 };
 
@@ -110,8 +117,37 @@ Json uniformize_report(const Uniformize_run& s)
     j["periods"] = nullptr;
     j["seam_error"] = nullptr;
   }
+  // genus >= 2
+  if(s.hyperbolic_done) {
+    const RF::Hyperbolic_uniformization_result& h = s.hyperbolic;
+    j["hyperbolic_area"] = number_or_null(h.area);
+    std::string word;
+    for(int w : h.word) word += (word.empty() ? "" : " ") + std::string(w > 0 ? "x" : "X") + std::to_string(w > 0 ? w : -w);
+    j["boundary_word"] = word;
+    Json generators = Json::array(), lengths = Json::array();
+    for(std::size_t g = 0; g < h.generators.size(); ++g) {
+      const RF::Disk_isometry& m = h.generators[g].isometry;
+      Json gj;
+      gj["name"] = "x" + std::to_string(g + 1);
+      gj["matrix"] = Json::array({complex_json(m.a), complex_json(m.b), complex_json(std::conj(m.b)), complex_json(std::conj(m.a))});
+      generators.push_back(gj);
+      lengths.push_back(number_or_null(h.translation_lengths[g]));
+    }
+    j["generators"] = generators;
+    j["translation_lengths"] = lengths;
+    j["relation_error"] = number_or_null(h.relation_error);
+    j["side_length_error"] = number_or_null(h.side_length_error);
+  } else {
+    j["hyperbolic_area"] = nullptr;
+    j["boundary_word"] = nullptr;
+    j["generators"] = nullptr;
+    j["translation_lengths"] = nullptr;
+    j["relation_error"] = nullptr;
+    j["side_length_error"] = nullptr;
+  }
   if(s.sphere_done) j["input_faces_flipped"] = s.sphere.input_faces_flipped;
   else if(s.torus_done) j["input_faces_flipped"] = s.torus.input_faces_flipped;
+  else if(s.hyperbolic_done) j["input_faces_flipped"] = s.hyperbolic.input_faces_flipped;
   else j["input_faces_flipped"] = nullptr;
   j["seconds_flow"] = s.flowed ? number_or_null(s.flow.seconds) : Json(nullptr);
   j["seconds_total"] = seconds_since(s.start);
@@ -181,9 +217,6 @@ int run_uniformize(Uniformize_run& s)
                   std::to_string(s.input.check.boundary_loops) + " boundary loop" + (s.input.check.boundary_loops > 1 ? "s" : "") +
                   ": 'ricci_flow disk' maps a topological disk to the plane, 'ricci_flow cap' embeds its metric as a convex cap)");
   s.closed = true;
-  if(genus >= 2)
-    return fail(s, RF::Status::WRONG_TOPOLOGY,
-                "genus >= 2 needs the hyperbolic flow, not in this version (the surface has genus " + std::to_string(genus) + ")");
 
   Progress progress;
   progress.quiet = s.quiet;
@@ -204,6 +237,28 @@ int run_uniformize(Uniformize_run& s)
     if(!s.sphere) return fail(s, s.sphere.status, s.sphere.message);
     const std::string header = header_start + "the sphere map (vertex-scaling Ricci flow, vertex at infinity, Moebius normalisation)\ninput: " + input;
     ws = write_mesh_obj(s.paths, s.output_path, s.input.mesh, input_order(itr, s.input.mesh, s.sphere.positions), header);
+  } else if(genus >= 2) {
+    s.hyperbolic = RF::uniformize_hyperbolic(itr, settings, progress.flow_callbacks("flow "));
+    s.flow = s.hyperbolic.flow;
+    s.flowed = true;
+    s.hyperbolic_done = s.hyperbolic.input_corner_z.size() == itr.number_of_halfedges();
+    if(s.hyperbolic.status == RF::Status::INTERRUPTED) return fail(s, RF::Status::INTERRUPTED, interrupt_message());
+    if(!s.hyperbolic) return fail(s, s.hyperbolic.status, s.hyperbolic.message);
+    // the file's faces in file order, the Poincare-disk positions per corner as vt
+    const RF::Polygon_soup& out = s.input.mesh.output_soup();
+    std::vector<std::array<std::size_t, 3> > triangles(out.polygons.size()), uv_index(out.polygons.size());
+    for(std::size_t f = 0; f < out.polygons.size(); ++f)
+      for(int k = 0; k < 3; ++k) triangles[f][std::size_t(k)] = out.polygons[f][std::size_t(k)];
+    for(Index f = 0; f < Index(itr.number_of_faces()); ++f)
+      for(int k = 0; k < 3; ++k) uv_index[itr.input_face(f)][std::size_t(k)] = std::size_t(3 * f + Index(k));
+    Mesh_output m;
+    m.points = out.points;
+    m.triangles = triangles;
+    m.uv.resize(s.hyperbolic.input_corner_z.size());
+    for(std::size_t c = 0; c < m.uv.size(); ++c) m.uv[c] = {{s.hyperbolic.input_corner_z[c].real(), s.hyperbolic.input_corner_z[c].imag()}};
+    m.uv_index = uv_index;
+    const std::string header = header_start + "the hyperbolic metric (hyperbolic vertex-scaling Ricci flow), a fundamental domain in the Poincare disk as vt\ninput: " + input;
+    ws = write_run_obj(s.paths, s.output_path, std::move(m), header);
   } else {
     s.torus = RF::uniformize_torus(itr, settings, progress.flow_callbacks("flow "));
     s.flow = s.torus.flow;
@@ -273,12 +328,13 @@ public:
     return write_report(s);
   }
 
-  std::vector<std::string> csv_columns() const override { return {"geometry", "tau_reduced_re", "tau_reduced_im"}; }
+  std::vector<std::string> csv_columns() const override { return {"geometry", "tau_reduced_re", "tau_reduced_im", "hyperbolic_area"}; }
   std::vector<std::string> csv_values(const Json& r) const override
   {
     const bool tau = r.contains("tau_reduced") && r["tau_reduced"].is_array() && r["tau_reduced"].size() == 2;
     return {r.contains("geometry") ? csv_text(r["geometry"]) : std::string(), tau ? csv_text(r["tau_reduced"][0]) : std::string(),
-            tau ? csv_text(r["tau_reduced"][1]) : std::string()};
+            tau ? csv_text(r["tau_reduced"][1]) : std::string(),
+            r.contains("hyperbolic_area") ? csv_text(r["hyperbolic_area"]) : std::string()};
   }
 
 private:

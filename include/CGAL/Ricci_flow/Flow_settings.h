@@ -13,6 +13,7 @@
 #include <CGAL/Ricci_flow/Deprecated_setting.h>
 #include <CGAL/Ricci_flow/Sparse_symmetric_solver.h>
 #include <CGAL/Ricci_flow/Status.h>
+#include <CGAL/Ricci_flow/internal/geometry/geometry_types.h>
 
 #include <cmath>
 #include <cstddef>
@@ -146,6 +147,15 @@ struct Flow_settings
   /// layout that the injectivity checks test. Refused (`Status::INVALID_PARAMETER`) with the
   /// gradient flow, a circle-packing scheme, `symmetric_double`, `mollification` and `sparse_solver`.
   Precision precision = Precision::DOUBLE;
+  /// the background geometry of the faces (named parameter `background_geometry`): `EUCLIDEAN`
+  /// (default; everything above), `HYPERBOLIC` (vertex scaling sinh(l/2) = e^{(u_i+u_j)/2}
+  /// sinh(l0/2), the input lengths read as hyperbolic lengths; Newton on the strictly convex
+  /// energy or the gradient flow, hyperbolic Ptolemy flips with `edge_flips`; curvature and scale
+  /// targets, Gauss-Bonnet with area, sum k = 2 pi chi + A) or `SPHERICAL` (sin(l/2) scales; the
+  /// gradient flow on the fixed triangulation only: its energy is not convex). Curved geometries
+  /// run vertex scaling in double precision, without symmetric double, mollification, recorded
+  /// flips or cyclic boundary (`INVALID_PARAMETER` otherwise)
+  Geometry geometry = Geometry::EUCLIDEAN;
   /// effective iteration cap
   std::size_t iteration_cap() const
   { return number_of_iterations != 0 ? number_of_iterations : (flow_method == Flow_method::NEWTON ? 100 : 100000); }

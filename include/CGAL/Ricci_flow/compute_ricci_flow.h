@@ -22,6 +22,7 @@
 #include <CGAL/Ricci_flow/internal/constants.h>
 #include <CGAL/Ricci_flow/internal/Extended_precision_flow.h>
 #include <CGAL/Ricci_flow/internal/Warm_start_rounds.h>
+#include <CGAL/Ricci_flow/internal/flow/curved_flow.h>
 #include <CGAL/Ricci_flow/internal/vertex_scaling_flow.h>
 
 #include <cmath>
@@ -56,6 +57,8 @@ inline Flow_result compute_ricci_flow_impl(const Intrinsic_triangulation& itr, c
     r.message = std::string(status_message(r.status)) + detail;
     return r;
   }
+  if(settings.geometry != Geometry::EUCLIDEAN)
+    return compute_curved_ricci_flow(itr, target, u, settings, callbacks, final_lengths, geometry);
   if(settings.conformal_scheme != Conformal_scheme::VERTEX_SCALING) {
     auto invalid = [&r](const char* detail) {
       r.status = Status::INVALID_PARAMETER;
@@ -372,13 +375,18 @@ Flow_callbacks make_callbacks(Visitor& visitor)
 /// metric, not the length of a curve of the flipped triangulation). The one place where the
 /// mesh-level functions turn a flow's result into input edge lengths.
 inline std::vector<double> vertex_scaled_input_lengths(const Intrinsic_triangulation& in, const Intrinsic_triangulation& T,
-                                                       const std::vector<double>& lengths, const std::vector<double>& u)
+                                                       const std::vector<double>& lengths, const std::vector<double>& u,
+                                                       Geometry geometry = Geometry::EUCLIDEAN)
 {
   if(!T.has_flips() && T.number_of_edges() == in.number_of_edges()) return lengths;
   std::vector<double> l(in.number_of_edges());
   for(Intrinsic_triangulation::Index e = 0; e < Intrinsic_triangulation::Index(in.number_of_edges()); ++e) {
     const Intrinsic_triangulation::Index h = in.edge_halfedge(e);
-    l[e] = std::exp(0.5 * (u[in.origin(h)] + u[in.target(h)])) * in.length(e);
+    const double s = std::exp(0.5 * (u[in.origin(h)] + u[in.target(h)]));
+    // the Ptolemy coordinate scales: l (E), sinh(l/2) (H), sin(l/2) (S)
+    if(geometry == Geometry::HYPERBOLIC) l[e] = Hyperbolic_geometry::length_from_ptolemy(s * Hyperbolic_geometry::ptolemy_coordinate(in.length(e)));
+    else if(geometry == Geometry::SPHERICAL) l[e] = Spherical_geometry::length_from_ptolemy(s * Spherical_geometry::ptolemy_coordinate(in.length(e)));
+    else l[e] = s * in.length(e);
   }
   return l;
 }
@@ -405,6 +413,7 @@ Flow_settings flow_settings_from(const NamedParameters& np)
   s.record_flips = choose_parameter(get_parameter(np, Ricci_flow::internal_np::record_flips), s.record_flips);
   s.self_folded_triangles = choose_parameter(get_parameter(np, Ricci_flow::internal_np::self_folded_triangles), s.self_folded_triangles);
   s.precision = choose_parameter(get_parameter(np, Ricci_flow::internal_np::precision), s.precision);
+  s.geometry = choose_parameter(get_parameter(np, Ricci_flow::internal_np::background_geometry), s.geometry);
   return s;
 }
 
@@ -575,7 +584,8 @@ Flow_result compute_ricci_flow(const TriangleMesh& tm, const NamedParameters& np
   Flow_geometry g;
   r = compute_ricci_flow(itr, target, u, internal::flow_settings_from(np), cb, nullptr, &g);
   if(r) {
-    internal::write_metric(tm, itr, corr, u, internal::vertex_scaled_input_lengths(itr, g.triangulation, g.lengths, u), np);
+    internal::write_metric(tm, itr, corr, u, internal::vertex_scaled_input_lengths(itr, g.triangulation, g.lengths, u,
+                                                                                   internal::flow_settings_from(np).geometry), np);
   }
   return r;
 }

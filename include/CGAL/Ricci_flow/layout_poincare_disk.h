@@ -104,6 +104,12 @@ Layout_result layout_poincare_disk_t(const Intrinsic_triangulation& itr, const s
   }
   corner_z.resize(nh);
   for(Index c = 0; c < Index(nh); ++c) corner_z[c] = wpos[wedge[c]];
+  // the exact checks need points of the open disk: beyond the resolution of FT a position rounds
+  // onto (or outside) the unit circle
+  for(const std::complex<FT>& w : corner_z)
+    if(!is_finite_value(w.real()) || !is_finite_value(w.imag()) || !(squared_modulus(w) < FT(1)))
+      return fail(Status::LAYOUT_NOT_INJECTIVE, " (a corner is farther from the root face than the number type resolves, about "
+                                                "36 in hyperbolic distance for double: its position rounds onto the unit circle)");
   r.per_vertex = single_position_per_vertex(itr, wedge);
   for(Index h = 0; h < Index(nh); ++h) {
     const FT l = len(h);

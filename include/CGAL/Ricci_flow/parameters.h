@@ -63,6 +63,7 @@ enum dynamic_flips_t { dynamic_flips };
 enum record_flips_t { record_flips };
 enum self_folded_triangles_t { self_folded_triangles };
 enum precision_t { precision };
+enum background_geometry_t { background_geometry };
 } // namespace internal_np
 /// \endcond
 

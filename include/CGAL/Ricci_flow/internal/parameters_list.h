@@ -32,3 +32,4 @@ CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, dynamic_flips_t, dynami
 CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, record_flips_t, record_flips)
 CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, self_folded_triangles_t, self_folded_triangles)
 CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, precision_t, precision)
+CGAL_RICCI_FLOW_PARAMETER(CGAL::Ricci_flow::internal_np, background_geometry_t, background_geometry)

@@ -15,6 +15,8 @@
 
 #include <CGAL/Ricci_flow/internal/disk_model_predicates.h>
 #include <CGAL/Ricci_flow/internal/extended_precision.h>
+#include <CGAL/Ricci_flow/internal/geometry/disk_frames.h>
+#include <CGAL/Ricci_flow/internal/geometry/exact_conversion.h>
 
 #include <algorithm>
 #include <array>
@@ -31,8 +33,12 @@ template <class FT>
 std::size_t count_non_positive_disk_faces(const std::vector<std::complex<FT> >& corner_z, std::size_t nf)
 {
   std::size_t bad = 0;
+  auto inside = [](const std::complex<FT>& w) {
+    return is_finite_value(w.real()) && is_finite_value(w.imag()) && squared_modulus(w) < FT(1);
+  };
   for(std::size_t f = 0; f < nf; ++f)
-    if(disk_orientation(corner_z[3 * f], corner_z[3 * f + 1], corner_z[3 * f + 2]) != CGAL::POSITIVE) ++bad;
+    if(!inside(corner_z[3 * f]) || !inside(corner_z[3 * f + 1]) || !inside(corner_z[3 * f + 2]) ||
+       disk_orientation(corner_z[3 * f], corner_z[3 * f + 1], corner_z[3 * f + 2]) != CGAL::POSITIVE) ++bad;
   return bad;
 }
 
