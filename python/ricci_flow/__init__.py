@@ -14,7 +14,7 @@ and ``F`` (m x 3, integer, 0-based), or as a file path (the program's reader).
     uv, report = ricci_flow.riemann_map(V, F)                # onto the unit disk
     X, report = ricci_flow.cap(V, F, flow=0.05)              # convex cap of the flowed metric
     frames, uv, report = ricci_flow.deform(V, F, frames=10)  # flat disk -> convex cap
-    X, report = ricci_flow.uniformize(V, F)                  # closed: sphere or flat torus
+    X, report = ricci_flow.uniformize(V, F)                  # closed: sphere, flat torus, Poincare disk
 
 Failures raise :class:`Error` (its ``status`` is the name of the package's Status, e.g.
 ``"WRONG_TOPOLOGY"``, ``message`` the report's message, ``report`` the report); with
@@ -259,8 +259,10 @@ def uniformize(V, F=None, max_seconds=None, progress=None, check=True):
     """The constant-curvature metric of a closed surface (``ricci_flow uniformize``): returns
     ``(X, report)``. Genus 0 (``report["geometry"] == "spherical"``): X the vertices on the unit
     sphere, (n, 3). Genus 1 ("euclidean"): X the flat torus's fundamental domain per face corner,
-    (m, 3, 2), with ``report["periods"]`` and ``report["tau"]``. Genus >= 2 is refused
-    (WRONG_TOPOLOGY) until the hyperbolic flow lands."""
+    (m, 3, 2), with ``report["periods"]`` and ``report["tau"]``. Genus >= 2 ("hyperbolic"): X the
+    fundamental domain in the Poincare disk per face corner, (m, 3, 2), with
+    ``report["hyperbolic_area"]``, ``report["generators"]`` (the side pairings as SU(1,1)
+    matrices), ``report["translation_lengths"]`` and ``report["boundary_word"]``."""
     a = []
     if max_seconds is not None:
         a += ["--max-seconds", _number_text(max_seconds, "max_seconds")]

@@ -690,6 +690,22 @@ void hyperbolic_region()
       RF_CHECK(r.flips == 0);
     }
   }
+  // the gradient flow du/dt = k* - k from the perturbed start: back to u = 0
+  {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> U(-0.1, 0.1);
+    std::vector<double> u(itr.number_of_vertices(), 0.0);
+    for(Index v = 0; v < Index(u.size()); ++v) if(!itr.is_boundary_vertex(v)) u[v] = U(rng);
+    RF::Flow_settings s = hyperbolic_settings(true);
+    s.flow_method = RF::Flow_method::GRADIENT_FLOW;
+    s.accuracy = 1e-11;
+    const RF::Flow_result r = RF::compute_ricci_flow(itr, target, u, s);
+    double worst = 0;
+    for(double x : u) worst = (std::max)(worst, std::abs(x));
+    std::printf("  hyperbolic region, gradient flow: %s, %zu steps, max |u| = %.1e\n", RF::status_name(r.status), r.iterations, worst);
+    RF_CHECK_MSG(bool(r), r.message);
+    RF_CHECK_LE(worst, 1e-10);
+  }
 }
 
 /// genus >= 2: the flow to curvature 0 (Gauss-Bonnet with area, area 4 pi (g - 1), Newton
@@ -728,6 +744,20 @@ void check_hyperbolic_surface(const Itr& itr, const std::string& name, int genus
               area - 4 * PI * (genus - 1), r.relations, r.relation_error, r.side_length_error, r.input_faces_flipped);
   for(double t : r.translation_lengths) std::printf(" %.6f", t);
   std::printf(", %.2f s\n", seconds);
+}
+
+/// the spherical flow is refused (not implemented: its energy is not convex), with its reason
+void spherical_refused()
+{
+  const Itr itr = build(random_sphere(60, 5));
+  RF::Flow_settings s;
+  s.geometry = RF::Geometry::SPHERICAL;
+  for(RF::Flow_method m : {RF::Flow_method::NEWTON, RF::Flow_method::GRADIENT_FLOW}) {
+    s.flow_method = m;
+    std::vector<double> u;
+    const RF::Flow_result r = RF::compute_ricci_flow(itr, RF::make_curvature_target(itr, std::vector<double>(itr.number_of_vertices(), 0.0)), u, s);
+    RF_CHECK_MSG(r.status == Status::INVALID_PARAMETER && r.message.find("spherical flow is not implemented") != std::string::npos, r.message);
+  }
 }
 
 void hyperbolic_generated()
@@ -834,6 +864,7 @@ int main(int argc, char** argv)
     {"hyperbolic Jacobian", hyperbolic_jacobian, Needs::NOTHING},
     {"hyperbolic region", hyperbolic_region, Needs::NOTHING},
     {"hyperbolic genus 2 and 3", hyperbolic_generated, Needs::NOTHING},
+    {"spherical flow refused", spherical_refused, Needs::NOTHING},
     {"corpus genus 0", [] { corpus_closed("genus0"); }, Needs::CORPUS},
     {"corpus genus 1", [] { corpus_closed("genus1"); }, Needs::CORPUS},
     {"corpus genus >= 2", [] { corpus_closed("genus2plus"); }, Needs::CORPUS},

@@ -151,10 +151,10 @@ struct Flow_settings
   /// (default; everything above), `HYPERBOLIC` (vertex scaling sinh(l/2) = e^{(u_i+u_j)/2}
   /// sinh(l0/2), the input lengths read as hyperbolic lengths; Newton on the strictly convex
   /// energy or the gradient flow, hyperbolic Ptolemy flips with `edge_flips`; curvature and scale
-  /// targets, Gauss-Bonnet with area, sum k = 2 pi chi + A) or `SPHERICAL` (sin(l/2) scales; the
-  /// gradient flow on the fixed triangulation only: its energy is not convex). Curved geometries
-  /// run vertex scaling in double precision, without symmetric double, mollification, recorded
-  /// flips or cyclic boundary (`INVALID_PARAMETER` otherwise)
+  /// targets, Gauss-Bonnet with area, sum k = 2 pi chi + A); `SPHERICAL` is refused for now (its
+  /// energy is not convex; genus 0 goes to the sphere by `uniformize_sphere()`). The hyperbolic
+  /// flow runs vertex scaling in double precision, without symmetric double, mollification,
+  /// recorded flips or cyclic boundary (`INVALID_PARAMETER` otherwise)
   Geometry geometry = Geometry::EUCLIDEAN;
   /// effective iteration cap
   std::size_t iteration_cap() const

@@ -172,6 +172,42 @@ def octahedron_sphere(levels):
     return np.array(V), np.array(F, dtype=np.int64)
 
 
+def polycube(cells):
+    """the boundary of a slab of unit cubes (`cells`: rows of '#' a cube, '.' a hole), each square
+    split into two triangles, oriented outwards: genus = the number of holes"""
+    index, V, F = {}, [], []
+    full = lambda x, y, z: z == 0 and 0 <= y < len(cells) and 0 <= x < len(cells[0]) and cells[y][x] == "#"
+
+    def vid(p):
+        if p not in index:
+            index[p] = len(V)
+            V.append(p)
+        return index[p]
+    for y in range(len(cells)):
+        for x in range(len(cells[0])):
+            if not full(x, y, 0):
+                continue
+            c = (x, y, 0)
+            for k in range(3):
+                for sg in (-1, 1):
+                    n = list(c)
+                    n[k] += sg
+                    if full(*n):
+                        continue
+                    k1, k2 = (k + 1) % 3, (k + 2) % 3
+                    quad = []
+                    for da, db in ((0, 0), (1, 0), (1, 1), (0, 1)):
+                        g = [0, 0, 0]
+                        g[k] = c[k] + (1 if sg > 0 else 0)
+                        g[k1] = c[k1] + da
+                        g[k2] = c[k2] + db
+                        quad.append(vid(tuple(g)))
+                    if sg < 0:
+                        quad = quad[::-1]
+                    F += [(quad[0], quad[1], quad[2]), (quad[0], quad[2], quad[3])]
+    return np.array(V, dtype=float), np.array(F, dtype=np.int64)
+
+
 def cross_ratio(z, q):
     a, b, c, d = (z[i] for i in q)
     return (a - c) * (b - d) / ((a - d) * (b - c))
@@ -377,6 +413,19 @@ class Oracles(unittest.TestCase):
             errs.append(abs(min(modulus, 1 / modulus) - min(exact, 1 / exact)))
         self.assertLessEqual(errs[1], 2e-2 * min(exact, 1 / exact), "modulus of the finer torus: %r" % errs)
         self.assertLess(errs[1], errs[0], "the modulus converges under refinement: %r" % errs)
+
+    def test_genus_2(self):
+        # the hyperbolic metric: area 4 pi (g - 1), the fundamental domain in the Poincare disk
+        V, F = polycube(["#####", "#.#.#", "#####"])
+        X, rep = ricci_flow.uniformize(V, F)
+        self.assertEqual((rep["genus"], rep["geometry"]), (2, "hyperbolic"))
+        self.assertAlmostEqual(rep["hyperbolic_area"], 4 * math.pi, delta=1e-9)
+        self.assertEqual(X.shape, (len(F), 3, 2))
+        self.assertLess(np.linalg.norm(X, axis=2).max(), 1)
+        self.assertEqual(len(rep["generators"]), 4)
+        self.assertEqual(sorted(rep["boundary_word"].split()), sorted(["x1", "x2", "x3", "x4", "X1", "X2", "X3", "X4"]))
+        self.assertLessEqual(rep["relation_error"], 1e-8)
+        self.assertEqual(validate("uniformize", rep) or [], [])
 
     def test_sphere(self):
         V, F = octahedron_sphere(3)
@@ -613,7 +662,7 @@ class Program(unittest.TestCase):
                 v, vt, _ = read_obj(os.path.join(d, "out.obj"))
                 self.assertTrue(bitwise_equal(result[0], v) and bitwise_equal(arrays[0], v), "cap %s: the cap's points" % name)
             elif command == "uniformize":
-                expected = obj_uv(os.path.join(d, "out.obj")) if py_report["geometry"] == "euclidean" else \
+                expected = obj_uv(os.path.join(d, "out.obj")) if py_report["geometry"] != "spherical" else \
                     read_obj(os.path.join(d, "out.obj"))[0]
                 self.assertTrue(bitwise_equal(result[0], expected) and bitwise_equal(arrays[0], expected))
             elif command == "deform":
@@ -642,7 +691,8 @@ class Program(unittest.TestCase):
         self.compare("cap", nef, self.call(ricci_flow.cap, flow=0.1), ["--flow", "0.1"], "nefertiti flow")
         self.compare("deform", nef, self.call(ricci_flow.deform, frames=3), ["--frames", "3"], "nefertiti")
         with tempfile.TemporaryDirectory() as d:
-            for name, (V, F) in (("torus", torus_of_revolution(3.0, 1.0, 16, 8)), ("sphere", octahedron_sphere(2))):
+            for name, (V, F) in (("torus", torus_of_revolution(3.0, 1.0, 16, 8)), ("sphere", octahedron_sphere(2)),
+                                 ("genus 2", polycube(["#####", "#.#.#", "#####"]))):
                 p = os.path.join(d, name + ".off")
                 with open(p, "w") as f:
                     f.write("OFF\n%d %d 0\n" % (len(V), len(F)))

@@ -29,8 +29,11 @@ namespace internal {
 /// what the curved flows do not run, as the detail of INVALID_PARAMETER (empty: runnable)
 inline std::string curved_flow_refusal(const Flow_settings& s, const Flow_target& target)
 {
-  const bool hyperbolic = s.geometry == Geometry::HYPERBOLIC;
-  if(s.geometry != Geometry::HYPERBOLIC && s.geometry != Geometry::SPHERICAL) return " (unknown background geometry)";
+  if(s.geometry == Geometry::SPHERICAL)
+    return " (the spherical flow is not implemented yet: its vertex-scaling energy is not convex, and the gradient flow du/dt = k* - k "
+           "was measured to leave the round metric of a sphere triangulation from a start perturbed by 5%; genus 0 goes to the sphere "
+           "through the Euclidean route, uniformize_sphere())";
+  if(s.geometry != Geometry::HYPERBOLIC) return " (unknown background geometry)";
   if(s.conformal_scheme != Conformal_scheme::VERTEX_SCALING)
     return " (the hyperbolic and spherical flows run vertex scaling; the circle packings in curved geometry are not implemented yet)";
   if(s.precision != Precision::DOUBLE) return " (the hyperbolic and spherical flows run in double precision)";
@@ -38,9 +41,6 @@ inline std::string curved_flow_refusal(const Flow_settings& s, const Flow_target
   if(s.mollification > 0) return " (the hyperbolic and spherical flows have no mollification)";
   if(s.record_flips) return " (the hyperbolic and spherical flows do not record their flips)";
   if(target.has_cyclic_boundary()) return " (the cyclic boundary (Riemann map) is a Euclidean target)";
-  if(!hyperbolic && s.flow_method == Flow_method::NEWTON)
-    return " (the spherical vertex-scaling energy is not convex: use the gradient flow)";
-  if(!hyperbolic && s.edge_flips) return " (the spherical flow runs on the fixed triangulation: set edge_flips to false)";
   return std::string();
 }
 

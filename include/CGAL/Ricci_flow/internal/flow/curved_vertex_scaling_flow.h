@@ -6,8 +6,8 @@
 #ifndef CGAL_RICCI_FLOW_INTERNAL_FLOW_CURVED_VERTEX_SCALING_FLOW_H
 #define CGAL_RICCI_FLOW_INTERNAL_FLOW_CURVED_VERTEX_SCALING_FLOW_H
 
-// Vertex scaling in a curved background geometry G (Hyperbolic_geometry; Spherical_geometry with
-// the gradient flow): one class template over the geometry, written against the
+// Vertex scaling in a curved background geometry G (Hyperbolic_geometry; Spherical_geometry is
+// refused by its driver, curved_flow.h, for now): one class template over the geometry, written against the
 // BackgroundGeometry concept only (its triangles, angle blocks, Ptolemy coordinate and
 // Gauss-Bonnet), so that a geometry is one model file.
 //
@@ -21,10 +21,11 @@
 // every evaluation first flips to the Delaunay triangulation of the current metric (the exact
 // lambda-length test on p).
 //
-// Newton (H only: the energy is strictly convex, the Jacobian dk/du = -sum_f J^f positive definite,
+// Newton (H: the energy is strictly convex, the Jacobian dk/du = -sum_f J^f positive definite,
 // no gauge): H du = -(k - k*), backtracking on |k - k*|_2 (a descent direction of the residual
-// for the exact Jacobian), halving the step while a triangle is not valid. The gradient flow:
-// u += dt (k* - k), the step halved while a triangle is not valid.
+// for the exact Jacobian), halving the step while a triangle is not valid. The gradient flow
+// du/dt = k* - k by linearly implicit steps (I/dt + H) du = k* - k, as the Euclidean flow's, the
+// step halved while a triangle is not valid.
 
 #include <CGAL/Ricci_flow/Flow_geometry.h>
 #include <CGAL/Ricci_flow/Flow_result.h>
@@ -117,7 +118,7 @@ public:
     report(0, 0.0, u, error, callbacks_.on_start);
     std::unique_ptr<Sparse_symmetric_solver> own;
     Sparse_symmetric_solver* solver = settings_.sparse_solver;
-    if(newton && !solver) { own.reset(new Sparse_cholesky_solver()); solver = own.get(); }
+    if(!solver) { own.reset(new Sparse_cholesky_solver()); solver = own.get(); }
     bool analysed = false;
     std::size_t pattern_flips = flips_;
     for(std::size_t it = 0;; ++it) {
@@ -126,27 +127,25 @@ public:
       if(error <= settings_.accuracy) break;
       if(it == cap) return finish(Status::NOT_CONVERGED, " (" + std::to_string(cap) + " iterations, max |k - k*| = " + std::to_string(error) + ")");
       if(seconds() > time_limit) return finish(Status::TIME_LIMIT_REACHED, "");
+      // Newton: H d = -(k - k*); the gradient flow du/dt = k* - k by linearly implicit steps,
+      // (I/dt + H) d = k* - k (stable for every dt where H is positive definite)
       std::vector<double> d(nv, 0.0);
-      if(newton) {
-        if(n_ > 0) {
-          Matrix H;
-          assemble(H);
-          if(!analysed || pattern_flips != flips_) {
-            if(analysed) solver->pattern_changed();
-            if(!analysed && !solver->analyze(H, false)) return finish(Status::SOLVER_FAILED, " (symbolic analysis)");
-            analysed = true;
-            pattern_flips = flips_;
-          }
-          ++r.factorizations;
-          if(!solver->factorize(H)) return finish(Status::SOLVER_FAILED, " (the Hessian is not positive definite)");
-          Eigen::VectorXd b(n_), x(n_);
-          for(Index v = 0; v < Index(nv); ++v) if(unknown_[v] >= 0) b[unknown_[v]] = -(k_[v] - target_.value[v]);
-          ++r.linear_solves;
-          if(!solver->solve(b, x)) return finish(Status::SOLVER_FAILED, " (the Newton system)");
-          for(Index v = 0; v < Index(nv); ++v) if(unknown_[v] >= 0) d[v] = x[unknown_[v]];
+      if(n_ > 0) {
+        Matrix H;
+        assemble(H, newton ? 0.0 : 1.0 / settings_.time_step);
+        if(!analysed || pattern_flips != flips_) {
+          if(analysed) solver->pattern_changed();
+          if(!analysed && !solver->analyze(H, false)) return finish(Status::SOLVER_FAILED, " (symbolic analysis)");
+          analysed = true;
+          pattern_flips = flips_;
         }
-      } else {
-        for(Index v = 0; v < Index(nv); ++v) if(unknown_[v] >= 0) d[v] = settings_.time_step * (target_.value[v] - k_[v]);
+        ++r.factorizations;
+        if(!solver->factorize(H)) return finish(Status::SOLVER_FAILED, " (the Hessian is not positive definite)");
+        Eigen::VectorXd b(n_), x(n_);
+        for(Index v = 0; v < Index(nv); ++v) if(unknown_[v] >= 0) b[unknown_[v]] = -(k_[v] - target_.value[v]);
+        ++r.linear_solves;
+        if(!solver->solve(b, x)) return finish(Status::SOLVER_FAILED, " (the linear system)");
+        for(Index v = 0; v < Index(nv); ++v) if(unknown_[v] >= 0) d[v] = x[unknown_[v]];
       }
       // the step: Newton backtracks on |k - k*|, the gradient flow only keeps triangles valid
       const double r0 = residual_norm();
@@ -263,8 +262,9 @@ private:
     return std::sqrt(s);
   }
 
-  /// dk/du on the unknowns (lower triangle), from the geometry's blocks: dk_a/du_b = -sum_f J_ab
-  void assemble(Matrix& H) const
+  /// dk/du on the unknowns (lower triangle), from the geometry's blocks: dk_a/du_b = -sum_f J_ab,
+  /// plus `shift` on the diagonal
+  void assemble(Matrix& H, double shift = 0.0) const
   {
     std::vector<Triplet> trip;
     trip.reserve(9 * T_.number_of_faces());
@@ -282,6 +282,7 @@ private:
         if(a >= 0 && b >= 0) trip.emplace_back((std::max)(a, b), (std::min)(a, b), -J.off[m]);
       }
     }
+    if(shift != 0) for(int a = 0; a < int(n_); ++a) trip.emplace_back(a, a, shift);
     H.resize(int(n_), int(n_));
     H.setFromTriplets(trip.begin(), trip.end());
   }
