@@ -14,10 +14,13 @@
 //   halfedge property map, and to torus_map.obj (the fundamental domain as vt).
 // - The same torus's topology: genus, the cut graph, the boundary word of the cut surface and the
 //   canonical system a1 b1 a1^-1 b1^-1.
-// Genus >= 2 needs the hyperbolic flow, which is not in this version.
+// - A double torus (the boundary of a 5 x 3 slab of cubes with two holes, each square in 2 x 2)
+//   is uniformized by uniformize_hyperbolic(): the hyperbolic flow to curvature -1 (area 4 pi),
+//   the fundamental domain in the Poincare disk, the side pairings of the four generators as
+//   SU(1,1) matrices and their translation lengths; the domain goes to genus2_domain.obj (vt).
 //
 // Usage: closed_surfaces
-// Output: sphere_map.obj and torus_map.obj in the current directory.
+// Output: sphere_map.obj, torus_map.obj and genus2_domain.obj in the current directory.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -30,6 +33,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <map>
 #include <random>
 #include <string>
 #include <vector>
@@ -85,6 +89,51 @@ std::string letters(const std::vector<int>& word)
   std::string s;
   for(int x : word) s += (s.empty() ? "" : " ") + std::string(x > 0 ? "x" : "X") + std::to_string(std::abs(x));
   return s;
+}
+
+/// the boundary of a 5 x 3 slab of unit cubes with two holes, each square split into s x s
+/// squares of two triangles: a double torus
+RF::Polygon_soup double_torus(int s)
+{
+  const char* cells[3] = {"#####", "#.#.#", "#####"};
+  RF::Polygon_soup soup;
+  std::map<std::array<int, 3>, std::size_t> id;
+  auto vertex = [&](const std::array<int, 3>& g) {
+    const auto it = id.find(g);
+    if(it != id.end()) return it->second;
+    id[g] = soup.points.size();
+    soup.points.push_back({{double(g[0]) / s, double(g[1]) / s, double(g[2]) / s}});
+    return soup.points.size() - 1;
+  };
+  auto full = [&](int x, int y, int z) { return z == 0 && y >= 0 && y < 3 && x >= 0 && x < 5 && cells[y][x] == '#'; };
+  for(int y = 0; y < 3; ++y)
+    for(int x = 0; x < 5; ++x) {
+      if(!full(x, y, 0)) continue;
+      const int c[3] = {x, y, 0};
+      for(int k = 0; k < 3; ++k)
+        for(int sg = -1; sg <= 1; sg += 2) {
+          int n[3] = {x, y, 0};
+          n[k] += sg;
+          if(full(n[0], n[1], n[2])) continue;
+          const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+          for(int a = 0; a < s; ++a)
+            for(int b = 0; b < s; ++b) {
+              std::size_t q[4];
+              const int d[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+              for(int m = 0; m < 4; ++m) {
+                std::array<int, 3> g;
+                g[std::size_t(k)] = (c[k] + (sg > 0 ? 1 : 0)) * s;
+                g[std::size_t(k1)] = c[k1] * s + a + d[m][0];
+                g[std::size_t(k2)] = c[k2] * s + b + d[m][1];
+                q[m] = vertex(g);
+              }
+              if(sg < 0) std::swap(q[1], q[3]); // outwards
+              soup.polygons.push_back({q[0], q[1], q[2]});
+              soup.polygons.push_back({q[0], q[2], q[3]});
+            }
+        }
+    }
+  return soup;
 }
 
 int main()
@@ -177,5 +226,36 @@ int main()
               basis.generator.size(), basis.loop_length[0], basis.loop_length[1], tc.euler_characteristic, tc.boundary_loops);
   std::printf("  boundary word %s; canonical a1 = %s, b1 = %s\n", letters(canon.schema).c_str(), letters(canon.words[0]).c_str(),
               letters(canon.words[1]).c_str());
+
+  // ---- genus 2: the hyperbolic metric and its fundamental domain in the Poincare disk
+  const RF::Polygon_soup slab = double_torus(2);
+  RF::Intrinsic_triangulation g2;
+  const RF::Input_report in2 = RF::make_intrinsic_triangulation(slab, g2);
+  if(!in2) { std::fprintf(stderr, "double torus: %s\n", in2.message.c_str()); return 1; }
+  RF::Flow_settings settings;
+  settings.edge_flips = true;
+  const RF::Hyperbolic_uniformization_result h = RF::uniformize_hyperbolic(g2, settings);
+  if(!h) { std::fprintf(stderr, "uniformize_hyperbolic: %s\n", h.message.c_str()); return 1; }
+  std::printf("double torus: %zu faces, genus %d: %zu Newton steps, %zu flips, area %.12f (4 pi = %.12f)\n", g2.number_of_faces(), h.genus,
+              h.flow.iterations, h.flow.flips, h.area, 4 * 3.14159265358979323846);
+  std::printf("  boundary word %s; relations at %zu cut vertices to %.1e, cut edges' copies equal to %.1e\n", letters(h.word).c_str(),
+              h.relations, h.relation_error, h.side_length_error);
+  for(std::size_t j = 0; j < h.generators.size(); ++j) {
+    const RF::Disk_isometry& m = h.generators[j].isometry;
+    std::printf("  x%zu: a = %.6f%+.6fi, b = %.6f%+.6fi, translation length %.6f\n", j + 1, m.a.real(), m.a.imag(), m.b.real(), m.b.imag(),
+                h.translation_lengths[j]);
+  }
+  {
+    std::vector<std::array<std::size_t, 3> > faces(slab.polygons.size()), corner_index(slab.polygons.size());
+    std::vector<std::array<double, 2> > corners(h.input_corner_z.size());
+    for(std::size_t f = 0; f < faces.size(); ++f)
+      for(int k = 0; k < 3; ++k) faces[f][std::size_t(k)] = slab.polygons[f][std::size_t(k)];
+    for(std::size_t f = 0; f < g2.number_of_faces(); ++f)
+      for(int k = 0; k < 3; ++k) corner_index[g2.input_face(RF::Intrinsic_triangulation::Index(f))][std::size_t(k)] = 3 * f + std::size_t(k);
+    for(std::size_t c = 0; c < corners.size(); ++c) corners[c] = {{h.input_corner_z[c].real(), h.input_corner_z[c].imag()}};
+    if(RF::IO::write_textured_obj("genus2_domain.obj", slab.points, faces, corners, corner_index,
+                                  "a fundamental domain of the double torus in the Poincare disk") == RF::Status::OK)
+      std::printf("  wrote genus2_domain.obj\n");
+  }
   return 0;
 }

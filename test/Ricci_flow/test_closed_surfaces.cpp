@@ -778,6 +778,29 @@ void hyperbolic_generated()
     std::printf("  genus-2 polycube refined: shortest translation length %.6f, %.6f, %.6f\n", shortest[0], shortest[1], shortest[2]);
     RF_CHECK_MSG(std::abs(shortest[2] - shortest[1]) < std::abs(shortest[1] - shortest[0]), "the translation lengths converge under refinement");
   }
+  // the flow depends on the decorated class only: the input with some edges flipped first by
+  // hyperbolic Ptolemy flips (the same class) reaches the same metric, so the same Delaunay
+  // triangulation, the same basis and the same translation lengths (to rounding)
+  {
+    const Itr a_itr = build(jittered(polycube({"#####", "#.#.#", "#####"}, 2), 0.02, 9));
+    Itr b_itr = a_itr;
+    std::vector<double> l = b_itr.lengths();
+    std::size_t preflipped = 0;
+    for(Index e = 0; e < Index(b_itr.number_of_edges()); e += 7) preflipped += RF::flip_edge(b_itr, l, e, RF::Flip_rule::HYPERBOLIC_PTOLEMY);
+    for(Index e = 0; e < Index(l.size()); ++e) b_itr.set_length(e, l[e]);
+    const RF::Hyperbolic_uniformization_result a = RF::uniformize_hyperbolic(a_itr, flow_settings()), b = RF::uniformize_hyperbolic(b_itr, flow_settings());
+    RF_CHECK_MSG(bool(a) && bool(b), a.message + " / " + b.message);
+    if(a && b) {
+      std::vector<double> ta = a.translation_lengths, tb = b.translation_lengths;
+      std::sort(ta.begin(), ta.end());
+      std::sort(tb.begin(), tb.end());
+      double worst = 0;
+      for(std::size_t j = 0; j < ta.size() && j < tb.size(); ++j) worst = (std::max)(worst, std::abs(ta[j] - tb[j]));
+      std::printf("  %zu edges Ptolemy-flipped before the flow: translation lengths agree to %.1e\n", preflipped, worst);
+      RF_CHECK(preflipped > 20);
+      RF_CHECK_LE(worst, 1e-9);
+    }
+  }
   // refusals
   RF_CHECK(RF::uniformize_hyperbolic(build(polycube({"###", "#.#", "###"}, 1))).status == Status::WRONG_TOPOLOGY);
   RF_CHECK(RF::uniformize_hyperbolic(build(polycube({"#"}, 1))).status == Status::WRONG_TOPOLOGY);

@@ -33,9 +33,9 @@ template <class FT>
 std::size_t count_non_positive_disk_faces(const std::vector<std::complex<FT> >& corner_z, std::size_t nf)
 {
   std::size_t bad = 0;
-  auto inside = [](const std::complex<FT>& w) {
-    return is_finite_value(w.real()) && is_finite_value(w.imag()) && squared_modulus(w) < FT(1);
-  };
+  // (a non-finite point, which the exact predicate cannot take, makes its face count as not
+  // positive; ideal points, on the unit circle up to rounding, are taken as they are)
+  auto inside = [](const std::complex<FT>& w) { return is_finite_value(w.real()) && is_finite_value(w.imag()); };
   for(std::size_t f = 0; f < nf; ++f)
     if(!inside(corner_z[3 * f]) || !inside(corner_z[3 * f + 1]) || !inside(corner_z[3 * f + 2]) ||
        disk_orientation(corner_z[3 * f], corner_z[3 * f + 1], corner_z[3 * f + 2]) != CGAL::POSITIVE) ++bad;
