@@ -185,6 +185,20 @@ RF::Status read_surface(const Run_paths& paths, Disk_input& in, std::string& mes
   return RF::Status::OK;
 }
 
+/// the OBJ of a per-corner layout: the file's points and faces in file order, `corner_uv` per
+/// intrinsic corner as vt (intrinsic corner 3f+k is corner k of input face input_face(f))
+Mesh_output per_corner_obj(const Itr& itr, const Mesh_input& mesh, std::vector<std::array<double, 2> > corner_uv)
+{
+  Mesh_output m;
+  m.points = mesh.output_soup().points;
+  m.triangles = file_triangles(mesh);
+  m.uv_index.resize(m.triangles.size());
+  for(Index f = 0; f < Index(itr.number_of_faces()); ++f)
+    for(int k = 0; k < 3; ++k) m.uv_index[itr.input_face(f)][std::size_t(k)] = std::size_t(3 * f + Index(k));
+  m.uv = std::move(corner_uv);
+  return m;
+}
+
 int run_uniformize(Uniformize_run& s)
 {
   const std::string& input = s.paths.input;
@@ -244,19 +258,10 @@ int run_uniformize(Uniformize_run& s)
     s.hyperbolic_done = s.hyperbolic.input_corner_z.size() == itr.number_of_halfedges();
     if(s.hyperbolic.status == RF::Status::INTERRUPTED) return fail(s, RF::Status::INTERRUPTED, interrupt_message());
     if(!s.hyperbolic) return fail(s, s.hyperbolic.status, s.hyperbolic.message);
-    // the file's faces in file order, the Poincare-disk positions per corner as vt
-    const RF::Polygon_soup& out = s.input.mesh.output_soup();
-    std::vector<std::array<std::size_t, 3> > triangles(out.polygons.size()), uv_index(out.polygons.size());
-    for(std::size_t f = 0; f < out.polygons.size(); ++f)
-      for(int k = 0; k < 3; ++k) triangles[f][std::size_t(k)] = out.polygons[f][std::size_t(k)];
-    for(Index f = 0; f < Index(itr.number_of_faces()); ++f)
-      for(int k = 0; k < 3; ++k) uv_index[itr.input_face(f)][std::size_t(k)] = std::size_t(3 * f + Index(k));
-    Mesh_output m;
-    m.points = out.points;
-    m.triangles = triangles;
-    m.uv.resize(s.hyperbolic.input_corner_z.size());
-    for(std::size_t c = 0; c < m.uv.size(); ++c) m.uv[c] = {{s.hyperbolic.input_corner_z[c].real(), s.hyperbolic.input_corner_z[c].imag()}};
-    m.uv_index = uv_index;
+    // the Poincare-disk positions per corner as vt
+    std::vector<std::array<double, 2> > uv(s.hyperbolic.input_corner_z.size());
+    for(std::size_t c = 0; c < uv.size(); ++c) uv[c] = {{s.hyperbolic.input_corner_z[c].real(), s.hyperbolic.input_corner_z[c].imag()}};
+    Mesh_output m = per_corner_obj(itr, s.input.mesh, std::move(uv));
     const std::string header = header_start + "the hyperbolic metric (hyperbolic vertex-scaling Ricci flow), a fundamental domain in the Poincare disk as vt\ninput: " + input;
     ws = write_run_obj(s.paths, s.output_path, std::move(m), header);
   } else {
@@ -266,19 +271,8 @@ int run_uniformize(Uniformize_run& s)
     s.torus_done = s.torus.input_corner_uv.size() == itr.number_of_halfedges();
     if(s.torus.status == RF::Status::INTERRUPTED) return fail(s, RF::Status::INTERRUPTED, interrupt_message());
     if(!s.torus) return fail(s, s.torus.status, s.torus.message);
-    // the file's faces in file order; intrinsic corner 3f+k is corner k of input face input_face(f)
-    const RF::Polygon_soup& out = s.input.mesh.output_soup();
-    std::vector<std::array<std::size_t, 3> > triangles(out.polygons.size()), uv_index(out.polygons.size());
-    for(std::size_t f = 0; f < out.polygons.size(); ++f)
-      for(int k = 0; k < 3; ++k) triangles[f][std::size_t(k)] = out.polygons[f][std::size_t(k)];
-    for(Index f = 0; f < Index(itr.number_of_faces()); ++f)
-      for(int k = 0; k < 3; ++k) uv_index[itr.input_face(f)][std::size_t(k)] = std::size_t(3 * f + Index(k));
     const std::string header = header_start + "the flat torus (vertex-scaling Ricci flow), a fundamental domain as vt\ninput: " + input;
-    Mesh_output m;
-    m.points = out.points;
-    m.triangles = triangles;
-    m.uv = s.torus.input_corner_uv;
-    m.uv_index = uv_index;
+    Mesh_output m = per_corner_obj(itr, s.input.mesh, s.torus.input_corner_uv);
     ws = write_run_obj(s.paths, s.output_path, std::move(m), header);
   }
   if(ws != RF::Status::OK) return fail(s, ws, not_writable(s.output_path));
